@@ -1,0 +1,7 @@
+# The API backends, and facet_backends: the library that provides rhi::createDevice for every backend.
+add_subdirectory(vulkan)
+add_subdirectory(gl)
+
+add_library(facet_backends STATIC DeviceFactory.cpp)
+add_library(facet::backends ALIAS facet_backends)
+target_link_libraries(facet_backends PUBLIC facet_rhi PRIVATE facet_backend_vulkan facet_backend_gl)

@@ -1,0 +1,28 @@
+#pragma once
+// GLSL 450 to SPIR-V through the glslang library, in process, and SPIR-V validation through SPIRV-Tools
+// (the same checks as the spirv-val tool). Thread-compatible: call from one thread at a time.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "facet/common/Result.h"
+
+namespace facet::glsl {
+
+enum class Stage { Vertex, Fragment, Compute };
+
+struct CompileOptions {
+    bool optimize = false;        // glslang's size optimizer (runs on GLSL input only with size mode)
+    std::string debugName = "shader";  // used in error messages
+};
+
+/// Compiles Vulkan-flavoured GLSL 450 (set/binding layouts) to SPIR-V 1.0 for Vulkan 1.0+ semantics.
+/// Errors carry glslang's log, one "name:line: message" per problem.
+Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view source,
+                                                 const CompileOptions& options = {});
+
+/// Runs the SPIR-V validator for the Vulkan 1.3 environment; the error holds the validator's message.
+Status validateSpirv(const std::vector<uint32_t>& words);
+
+}  // namespace facet::glsl

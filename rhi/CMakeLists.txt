@@ -1,0 +1,11 @@
+# facet_rhi: the backend-neutral interfaces and their shared validation. No graphics API header is included.
+add_library(facet_rhi STATIC
+  src/BlockLayout.cpp
+  src/CommandEncoder.cpp
+  src/Device.cpp
+  src/ParameterBlock.cpp
+  src/Program.cpp
+  src/Types.cpp)
+add_library(facet::rhi ALIAS facet_rhi)
+target_include_directories(facet_rhi PUBLIC include)
+target_link_libraries(facet_rhi PUBLIC facet_common)
