@@ -9,3 +9,8 @@ add_library(facet_rhi STATIC
 add_library(facet::rhi ALIAS facet_rhi)
 target_include_directories(facet_rhi PUBLIC include)
 target_link_libraries(facet_rhi PUBLIC facet_common)
+
+# facet_window: optional GLFW windows (only programs that open one link it).
+add_library(facet_window STATIC window/src/Window.cpp)
+target_include_directories(facet_window PUBLIC window/include)
+target_link_libraries(facet_window PUBLIC facet_rhi PRIVATE glfw)
