@@ -1,7 +1,9 @@
-# The API backends, and facet_backends: the library that provides rhi::createDevice for every backend.
+# The API backends, and facet_backends: the library that provides rhi::createDevice for every backend, plus
+# programs from hand-written GLSL (until the Facet compiler emits code).
 add_subdirectory(vulkan)
 add_subdirectory(gl)
 
-add_library(facet_backends STATIC DeviceFactory.cpp)
+add_library(facet_backends STATIC DeviceFactory.cpp GlslProgram.cpp)
 add_library(facet::backends ALIAS facet_backends)
-target_link_libraries(facet_backends PUBLIC facet_rhi PRIVATE facet_backend_vulkan facet_backend_gl)
+target_include_directories(facet_backends PUBLIC include)
+target_link_libraries(facet_backends PUBLIC facet_rhi PRIVATE facet_backend_vulkan facet_backend_gl facet_glslang)

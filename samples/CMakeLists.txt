@@ -1,1 +1,2 @@
-# filled in below
+# Runnable programs, smallest first.
+add_subdirectory(rhi-demo)

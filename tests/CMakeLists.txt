@@ -1,1 +1,65 @@
-# filled in below
+# The test suite (ctest). GPU tests run on every backend in FACET_BACKENDS (default: all three); a requested
+# backend that does not start fails its tests.
+include(GoogleTest)
+
+# Deterministic drivers everywhere: lavapipe and llvmpipe even on a machine with a GPU, and Mesa's shader
+# cache inside the build tree (platform.md pitfalls 1 and 5).
+set(FACET_TEST_ENV
+  LIBGL_ALWAYS_SOFTWARE=1
+  VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+  MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache
+  FACET_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output
+  LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0
+  ASAN_OPTIONS=detect_leaks=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
+
+add_library(facet_test_harness STATIC harness/GpuHarness.cpp harness/GpuTest.cpp)
+target_include_directories(facet_test_harness PUBLIC harness)
+target_link_libraries(facet_test_harness PUBLIC facet_backends facet_common GTest::gtest)
+
+function(facet_add_gtest target)
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${FACET_TEST_ENV}" ${ARGN})
+endfunction()
+
+# Unit tests of the neutral layers (no GPU).
+add_executable(facet_unit_tests
+  unit/BlockLayoutTest.cpp
+  unit/CommandEncoderTest.cpp
+  unit/ImageTest.cpp
+  unit/NullDevice.cpp)
+target_link_libraries(facet_unit_tests PRIVATE facet_rhi facet_common GTest::gtest_main)
+facet_add_gtest(facet_unit_tests)
+
+# GPU tests, written once, run on every backend.
+add_executable(facet_gpu_tests
+  gpu/BasicScenes.cpp
+  gpu/ComputeTest.cpp
+  gpu/CrossBackendRenderTest.cpp
+  gpu/ErrorPathTest.cpp
+  gpu/ResourceScenes.cpp
+  gpu/ResourceTest.cpp
+  gpu/SceneHelpers.cpp)
+target_link_libraries(facet_gpu_tests PRIVATE facet_test_harness GTest::gtest_main)
+facet_add_gtest(facet_gpu_tests)
+
+# Unavailable backends: each case runs with the backend removed from its environment.
+add_executable(facet_unavailable_backend_test gpu/UnavailableBackendTest.cpp)
+target_link_libraries(facet_unavailable_backend_test PRIVATE facet_test_harness GTest::gtest_main)
+function(facet_unavailable name backend message)
+  add_test(NAME UnavailableBackend.${name} COMMAND facet_unavailable_backend_test)
+  set_tests_properties(UnavailableBackend.${name} PROPERTIES ENVIRONMENT
+    "FACET_EXPECT_UNAVAILABLE=${backend};FACET_EXPECT_MESSAGE=${message};${ARGN}")
+endfunction()
+facet_unavailable(VulkanWithoutDriver vulkan "no Vulkan" "VK_DRIVER_FILES=/nonexistent/icd.json")
+facet_unavailable(VulkanValidationLayerMissing vulkan "VK_LAYER_KHRONOS_validation"
+  "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VK_LAYER_PATH=/nonexistent;FACET_EXPECT_VALIDATION=1")
+facet_unavailable(GlEglWithoutVendor gl-egl "EGL" "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json")
+
+# Lifetime: always built with LeakSanitizer (ASan carries it in sanitizer builds).
+add_executable(facet_lifetime_test lifetime/LifetimeTest.cpp)
+target_link_libraries(facet_lifetime_test PRIVATE facet_test_harness GTest::gtest_main)
+if(NOT FACET_SANITIZE)
+  target_compile_options(facet_lifetime_test PRIVATE -fsanitize=leak)
+  target_link_options(facet_lifetime_test PRIVATE -fsanitize=leak)
+endif()
+facet_add_gtest(facet_lifetime_test)
