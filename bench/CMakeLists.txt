@@ -1,1 +1,2 @@
-# filled in below
+# Benchmark programs: each prints its figures. None of them is a test.
+add_subdirectory(rhi-draws)

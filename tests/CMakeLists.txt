@@ -2,23 +2,18 @@
 # backend that does not start fails its tests.
 include(GoogleTest)
 
-# Deterministic drivers everywhere: lavapipe and llvmpipe even on a machine with a GPU, and Mesa's shader
-# cache inside the build tree (platform.md pitfalls 1 and 5).
-set(FACET_TEST_ENV
-  LIBGL_ALWAYS_SOFTWARE=1
-  VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
-  MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache
-  FACET_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output
-  LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0
-  ASAN_OPTIONS=detect_leaks=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
+# The drivers' environment (lavapipe/llvmpipe, shader cache in the build tree) and the LeakSanitizer
+# suppressions are set by harness/TestMain.cpp, the main() of every test executable.
+add_library(facet_test_main STATIC harness/TestMain.cpp)
+target_link_libraries(facet_test_main PUBLIC GTest::gtest)
+target_compile_definitions(facet_test_main PRIVATE FACET_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 add_library(facet_test_harness STATIC harness/GpuHarness.cpp harness/GpuTest.cpp)
 target_include_directories(facet_test_harness PUBLIC harness)
 target_link_libraries(facet_test_harness PUBLIC facet_backends facet_common GTest::gtest)
 
 function(facet_add_gtest target)
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${FACET_TEST_ENV}" ${ARGN})
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST ${ARGN})
 endfunction()
 
 # Unit tests of the neutral layers (no GPU).
@@ -27,7 +22,7 @@ add_executable(facet_unit_tests
   unit/CommandEncoderTest.cpp
   unit/ImageTest.cpp
   unit/NullDevice.cpp)
-target_link_libraries(facet_unit_tests PRIVATE facet_rhi facet_common GTest::gtest_main)
+target_link_libraries(facet_unit_tests PRIVATE facet_rhi facet_common facet_test_main)
 facet_add_gtest(facet_unit_tests)
 
 # GPU tests, written once, run on every backend.
@@ -39,12 +34,12 @@ add_executable(facet_gpu_tests
   gpu/ResourceScenes.cpp
   gpu/ResourceTest.cpp
   gpu/SceneHelpers.cpp)
-target_link_libraries(facet_gpu_tests PRIVATE facet_test_harness GTest::gtest_main)
+target_link_libraries(facet_gpu_tests PRIVATE facet_test_harness facet_test_main)
 facet_add_gtest(facet_gpu_tests)
 
 # Unavailable backends: each case runs with the backend removed from its environment.
 add_executable(facet_unavailable_backend_test gpu/UnavailableBackendTest.cpp)
-target_link_libraries(facet_unavailable_backend_test PRIVATE facet_test_harness GTest::gtest_main)
+target_link_libraries(facet_unavailable_backend_test PRIVATE facet_test_harness facet_test_main)
 function(facet_unavailable name backend message)
   add_test(NAME UnavailableBackend.${name} COMMAND facet_unavailable_backend_test)
   set_tests_properties(UnavailableBackend.${name} PROPERTIES ENVIRONMENT
@@ -57,7 +52,7 @@ facet_unavailable(GlEglWithoutVendor gl-egl "EGL" "__EGL_VENDOR_LIBRARY_FILENAME
 
 # Lifetime: always built with LeakSanitizer (ASan carries it in sanitizer builds).
 add_executable(facet_lifetime_test lifetime/LifetimeTest.cpp)
-target_link_libraries(facet_lifetime_test PRIVATE facet_test_harness GTest::gtest_main)
+target_link_libraries(facet_lifetime_test PRIVATE facet_test_harness facet_test_main)
 if(NOT FACET_SANITIZE)
   target_compile_options(facet_lifetime_test PRIVATE -fsanitize=leak)
   target_link_options(facet_lifetime_test PRIVATE -fsanitize=leak)

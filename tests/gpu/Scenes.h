@@ -3,6 +3,7 @@
 // They are written once; CrossBackendRenderTest runs every scene on every requested backend, checks the
 // expected pixels on each, and compares the backends' images with each other.
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct RenderScene {
     /// "" when the image holds what the scene draws; otherwise the first mismatch.
     std::function<std::string(const Image&)> expect;
 };
+
+inline void PrintTo(const RenderScene& scene, std::ostream* out) { *out << scene.name; }
 
 std::vector<RenderScene> basicScenes();     // clear, triangle, depth, blend, cull, sRGB
 std::vector<RenderScene> resourceScenes();  // textured instanced quad, two blocks, cube map, mips

@@ -6,6 +6,11 @@
 
 #include "GpuHarness.h"
 
+namespace facet::rhi {
+/// gtest prints test parameters with this: "vulkan" rather than a byte dump.
+inline void PrintTo(Backend backend, std::ostream* out) { *out << backendName(backend); }
+}  // namespace facet::rhi
+
 namespace facet::test {
 
 /// Test-name suffix for a backend ("gl-egl" -> "gl_egl": gtest names allow no '-').

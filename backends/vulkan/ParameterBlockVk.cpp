@@ -1,0 +1,128 @@
+#include "ParameterBlockVk.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "BufferVk.h"
+#include "DeviceVk.h"
+#include "TextureVk.h"
+
+namespace facet::rhi::vk {
+
+namespace {
+bool sameImageInfos(const std::vector<VkDescriptorImageInfo>& a, const std::vector<VkDescriptorImageInfo>& b) {
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].sampler != b[i].sampler || a[i].imageView != b[i].imageView || a[i].imageLayout != b[i].imageLayout)
+            return false;
+    return true;
+}
+bool sameBufferInfos(const std::vector<VkDescriptorBufferInfo>& a, const std::vector<VkDescriptorBufferInfo>& b) {
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].buffer != b[i].buffer || a[i].offset != b[i].offset || a[i].range != b[i].range) return false;
+    return true;
+}
+}  // namespace
+
+ParameterBlockVk::ParameterBlockVk(DeviceVk& device, Ref<BlockLayout> layout)
+    : ParameterBlock(device, std::move(layout)),
+      m_deviceVk(device),
+      m_layoutVk(static_cast<const BlockLayoutVk&>(*m_layout)) {}
+
+ParameterBlockVk::~ParameterBlockVk() {
+    m_deviceVk.descriptorAllocator().free(m_set, m_layoutVk.counts());
+    m_deviceVk.uniformArena().free(m_uniform);
+}
+
+Status ParameterBlockVk::init() {
+    Result<DescriptorAllocation> set =
+        m_deviceVk.descriptorAllocator().allocate(m_layoutVk.handle(), m_layoutVk.counts());
+    if (!set.ok()) return makeError("createParameterBlock '" + m_layout->name() + "': " + set.error().message);
+    m_set = set.value();
+    if (m_layout->uniformSize() > 0) {
+        Result<UniformRange> range = m_deviceVk.uniformArena().allocate(m_layout->uniformSize());
+        if (!range.ok())
+            return makeError("createParameterBlock '" + m_layout->name() + "': " + range.error().message);
+        m_uniform = range.value();
+    }
+
+    // The write list is fixed by the layout; only the infos it points at change from commit to commit.
+    m_imageInfos.assign(m_layoutVk.imageInfoCount(), VkDescriptorImageInfo{});
+    m_bufferInfos.assign(m_layoutVk.bufferInfoCount(), VkDescriptorBufferInfo{});
+    const BlockLayoutDesc& desc = m_layout->desc();
+    if (desc.uniformSize > 0) {
+        m_bufferInfos[0] = {m_uniform.buffer, m_uniform.offset, desc.uniformSize};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = m_set.set;
+        write.dstBinding = desc.uniformVkBinding;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        write.pBufferInfo = &m_bufferInfos[0];
+        m_writes.push_back(write);
+    }
+    for (uint32_t i = 0; i < desc.slots.size(); ++i) {
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = m_set.set;
+        write.dstBinding = desc.slots[i].vkBinding;
+        write.descriptorCount = desc.slots[i].count;
+        write.descriptorType = toVkDescriptorType(desc.slots[i].kind);
+        if (m_layoutVk.usesImageInfo(i)) write.pImageInfo = &m_imageInfos[m_layoutVk.infoStart(i)];
+        else write.pBufferInfo = &m_bufferInfos[m_layoutVk.infoStart(i)];
+        m_writes.push_back(write);
+    }
+    return {};
+}
+
+void ParameterBlockVk::fillInfos() {
+    const BlockLayoutDesc& desc = m_layout->desc();
+    const VkPhysicalDeviceLimits& limits = m_deviceVk.properties().limits;
+    for (uint32_t i = 0; i < desc.slots.size(); ++i) {
+        const SlotDesc& slot = desc.slots[i];
+        for (uint32_t e = 0; e < slot.count; ++e) {
+            const SlotBinding& b = binding(i, e);
+            const uint32_t at = m_layoutVk.infoStart(i) + e;
+            auto* texture = static_cast<TextureVk*>(b.texture.get());
+            switch (slot.kind) {
+                case SlotKind::SampledTexture:
+                    m_imageInfos[at] = {VK_NULL_HANDLE, texture->sampledView(), texture->restingLayout()};
+                    break;
+                case SlotKind::Sampler:
+                    m_imageInfos[at] = {static_cast<SamplerVk&>(*b.sampler).handle(), VK_NULL_HANDLE,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+                    break;
+                case SlotKind::CombinedTextureSampler:
+                    m_imageInfos[at] = {static_cast<SamplerVk&>(*b.sampler).handle(), texture->sampledView(),
+                                        texture->restingLayout()};
+                    break;
+                case SlotKind::StorageImage:
+                    m_imageInfos[at] = {VK_NULL_HANDLE, texture->storageView(b.mipLevel), VK_IMAGE_LAYOUT_GENERAL};
+                    break;
+                case SlotKind::UniformBuffer:
+                case SlotKind::StorageBuffer: {
+                    // An explicit range: VK_WHOLE_SIZE may exceed the uniform range limit of large buffers.
+                    VkDeviceSize range = b.size ? b.size : b.buffer->size() - b.offset;
+                    VkDeviceSize limit = slot.kind == SlotKind::UniformBuffer ? limits.maxUniformBufferRange
+                                                                              : limits.maxStorageBufferRange;
+                    m_bufferInfos[at] = {static_cast<BufferVk&>(*b.buffer).handle(), b.offset,
+                                         std::min(range, limit)};
+                    break;
+                }
+            }
+        }
+    }
+}
+
+Status ParameterBlockVk::commitImpl() {
+    if (m_uniform.mapped) std::memcpy(m_uniform.mapped, m_uniformData.data(), m_uniformData.size());
+    fillInfos();
+    bool unchanged = m_generation > 0 && sameImageInfos(m_imageInfos, m_writtenImageInfos) &&
+                     sameBufferInfos(m_bufferInfos, m_writtenBufferInfos);
+    if (unchanged) return {};
+    if (!m_writes.empty())
+        vkUpdateDescriptorSets(m_deviceVk.vkDevice(), uint32_t(m_writes.size()), m_writes.data(), 0, nullptr);
+    m_writtenImageInfos = m_imageInfos;
+    m_writtenBufferInfos = m_bufferInfos;
+    ++m_generation;
+    return {};
+}
+
+}  // namespace facet::rhi::vk
