@@ -22,15 +22,45 @@ void main() {
 }
 )";
 
+/// The scale kernel's pipeline and a committed block for it.
+struct ScaleKernel {
+    Ref<BlockLayout> layout;
+    Ref<Pipeline> pipeline;
+
+    static Result<ScaleKernel> create(Device& device) {
+        ScaleKernel kernel;
+        auto layout = device.createBlockLayout(
+            BlockLayoutBuilder("Params", 16).storageBuffer("inputs", false).storageBuffer("outputs", true).build());
+        if (!layout.ok()) return layout.error();
+        kernel.layout = layout.value();
+        auto program = makeProgram(device, {{ShaderStage::Compute, kScaleShader}}, {kernel.layout}, "scale");
+        if (!program.ok()) return program.error();
+        auto pipeline = device.createComputePipeline({program.value(), "scale"});
+        if (!pipeline.ok()) return pipeline.error();
+        kernel.pipeline = pipeline.value();
+        return kernel;
+    }
+
+    Result<Ref<ParameterBlock>> block(Device& device, float scale, float offset, uint32_t count,
+                                      const Ref<Buffer>& in, const Ref<Buffer>& out) const {
+        auto block = device.createParameterBlock(layout);
+        if (!block.ok()) return block;
+        struct {
+            float scale, offset;
+            uint32_t count, pad;
+        } params{scale, offset, count, 0};
+        FACET_TRY(block.value()->setUniform(0, params));
+        FACET_TRY(block.value()->setStorageBuffer("inputs", in));
+        FACET_TRY(block.value()->setStorageBuffer("outputs", out));
+        FACET_TRY(block.value()->commit());
+        return block;
+    }
+};
+
 TEST_P(Compute, StorageBuffersAndUniformBlock) {
     constexpr uint32_t kCount = 1000;
-    auto layout = device().createBlockLayout(
-        BlockLayoutBuilder("Params", 16).storageBuffer("inputs", false).storageBuffer("outputs", true).build());
-    FACET_ASSERT_OK(layout);
-    auto program = makeProgram(device(), {{ShaderStage::Compute, kScaleShader}}, {layout.value()}, "scale");
-    FACET_ASSERT_OK(program);
-    auto pipeline = device().createComputePipeline({program.value(), "scale"});
-    FACET_ASSERT_OK(pipeline);
+    auto kernel = ScaleKernel::create(device());
+    FACET_ASSERT_OK(kernel);
 
     std::vector<float> inputs(kCount);
     for (uint32_t i = 0; i < kCount; ++i) inputs[i] = float(i);
@@ -44,19 +74,11 @@ TEST_P(Compute, StorageBuffersAndUniformBlock) {
     FACET_ASSERT_OK(readback);
     ASSERT_NE(readback.value()->mappedData(), nullptr);
 
-    auto block = device().createParameterBlock(layout.value());
+    auto block = kernel.value().block(device(), 2.0f, 0.5f, kCount, in.value(), out.value());
     FACET_ASSERT_OK(block);
-    struct {
-        float scale, offset;
-        uint32_t count, pad;
-    } params{2.0f, 0.5f, kCount, 0};
-    FACET_ASSERT_OK(block.value()->setUniform(0, params));
-    FACET_ASSERT_OK(block.value()->setStorageBuffer("inputs", in.value()));
-    FACET_ASSERT_OK(block.value()->setStorageBuffer("outputs", out.value()));
-    FACET_ASSERT_OK(block.value()->commit());
 
     auto encoder = device().createCommandEncoder();
-    encoder->setPipeline(pipeline.value());
+    encoder->setPipeline(kernel.value().pipeline);
     encoder->setBlock(0, block.value());
     encoder->dispatch((kCount + 63) / 64);
     encoder->copyBuffer(out.value(), 0, readback.value(), 0, kCount * 4);
@@ -127,35 +149,22 @@ void main() {
 
 TEST_P(Compute, TimestampsAreMonotonic) {
     ASSERT_TRUE(device().info().limits.timestamps) << "timestamps are required on every backend";
-    auto layout = device().createBlockLayout(
-        BlockLayoutBuilder("Params", 16).storageBuffer("inputs", false).storageBuffer("outputs", true).build());
-    FACET_ASSERT_OK(layout);
-    auto program = makeProgram(device(), {{ShaderStage::Compute, kScaleShader}}, {layout.value()}, "scale");
-    FACET_ASSERT_OK(program);
-    auto pipeline = device().createComputePipeline({program.value(), "scale"});
-    FACET_ASSERT_OK(pipeline);
+    auto kernel = ScaleKernel::create(device());
+    FACET_ASSERT_OK(kernel);
     constexpr uint32_t kCount = 1 << 16;
     auto in = device().createBuffer({kCount * 4, BufferUsage::Storage, MemoryLocation::DeviceLocal, "in"});
     auto out = device().createBuffer({kCount * 4, BufferUsage::Storage, MemoryLocation::DeviceLocal, "out"});
     FACET_ASSERT_OK(in);
     FACET_ASSERT_OK(out);
-    auto block = device().createParameterBlock(layout.value());
+    auto block = kernel.value().block(device(), 1.0f, 1.0f, kCount, in.value(), out.value());
     FACET_ASSERT_OK(block);
-    struct {
-        float scale, offset;
-        uint32_t count, pad;
-    } params{1.0f, 1.0f, kCount, 0};
-    FACET_ASSERT_OK(block.value()->setUniform(0, params));
-    FACET_ASSERT_OK(block.value()->setStorageBuffer("inputs", in.value()));
-    FACET_ASSERT_OK(block.value()->setStorageBuffer("outputs", out.value()));
-    FACET_ASSERT_OK(block.value()->commit());
     auto pool = device().createQueryPool(4);
     FACET_ASSERT_OK(pool);
 
     for (int round = 0; round < 2; ++round) {  // slots become writable again after each read
         auto encoder = device().createCommandEncoder();
         encoder->writeTimestamp(pool.value(), 0);
-        encoder->setPipeline(pipeline.value());
+        encoder->setPipeline(kernel.value().pipeline);
         encoder->setBlock(0, block.value());
         encoder->dispatch(kCount / 64);
         encoder->writeTimestamp(pool.value(), 1);

@@ -31,6 +31,20 @@ Result<Ref<Sampler>> sampler(Device& device, Filter filter) {
     return device.createSampler(desc);
 }
 
+/// A block of one texture (slot 0) and one sampler (slot 1), paired for GL, committed.
+Result<Ref<ParameterBlock>> textureBlock(Device& device, const std::string& name, TextureType type,
+                                         const Ref<Texture>& texture, const Ref<Sampler>& sampler) {
+    auto layout = device.createBlockLayout(
+        BlockLayoutBuilder(name).texture("tex", type).sampler("samp").pair("tex", "samp").build());
+    if (!layout.ok()) return layout.error();
+    auto block = device.createParameterBlock(layout.value());
+    if (!block.ok()) return block;
+    FACET_TRY(block.value()->setTexture(0, texture));
+    FACET_TRY(block.value()->setSampler(1, sampler));
+    FACET_TRY(block.value()->commit());
+    return block;
+}
+
 /// Draws a full-screen triangle with `fragment` and the given blocks, and returns the image.
 Result<Image> fullScreen(Device& device, const std::string& label, const char* fragment,
                          const std::vector<Ref<ParameterBlock>>& blocks) {
@@ -225,10 +239,10 @@ void main() {
 RenderScene cubeMapScene() {
     static const char* fragment = R"(#version 450
 #ifdef FACET_VK
-layout(set = 0, binding = 1) uniform textureCube env;
+layout(set = 0, binding = 1) uniform textureCube tex;
 layout(set = 0, binding = 2) uniform sampler samp;
 #else
-layout(binding = 0) uniform samplerCube env_samp;
+layout(binding = 0) uniform samplerCube tex_samp;
 #endif
 layout(location = 0) in vec2 vUv;
 layout(location = 0) out vec4 outColor;
@@ -236,17 +250,11 @@ void main() {
     const vec3 directions[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0),
                                        vec3(0, 0, 1), vec3(0, 0, -1));
     int column = min(int(gl_FragCoord.x) * 6 / 64, 5);
-    outColor = texture(TEXCUBE(env, samp), directions[column]);
+    outColor = texture(TEXCUBE(tex, samp), directions[column]);
 }
 )";
     return {"CubeMapFaces",
             [](Device& device) -> Result<Image> {
-                auto layout = device.createBlockLayout(BlockLayoutBuilder("Environment")
-                                                           .texture("env", TextureType::TextureCube)
-                                                           .sampler("samp")
-                                                           .pair("env", "samp")
-                                                           .build());
-                if (!layout.ok()) return layout.error();
                 TextureDesc desc;
                 desc.type = TextureType::TextureCube;
                 desc.width = desc.height = 2;
@@ -262,11 +270,8 @@ void main() {
                 }
                 auto samp = sampler(device, Filter::Nearest);
                 if (!samp.ok()) return samp.error();
-                auto block = device.createParameterBlock(layout.value());
+                auto block = textureBlock(device, "Environment", TextureType::TextureCube, cube.value(), samp.value());
                 if (!block.ok()) return block.error();
-                FACET_TRY(block.value()->setTexture("env", cube.value()));
-                FACET_TRY(block.value()->setSampler("samp", samp.value()));
-                FACET_TRY(block.value()->commit());
                 return fullScreen(device, "cube map", fragment, {block.value()});
             },
             [](const Image& image) {
@@ -297,9 +302,6 @@ void main() {
 )";
     return {"ExplicitMipLevels",
             [](Device& device) -> Result<Image> {
-                auto layout = device.createBlockLayout(
-                    BlockLayoutBuilder("Mipped").texture("tex").sampler("samp").pair("tex", "samp").build());
-                if (!layout.ok()) return layout.error();
                 TextureDesc desc;
                 desc.width = desc.height = 8;
                 desc.mipLevels = 4;
@@ -315,11 +317,8 @@ void main() {
                 }
                 auto samp = sampler(device, Filter::Nearest);
                 if (!samp.ok()) return samp.error();
-                auto block = device.createParameterBlock(layout.value());
+                auto block = textureBlock(device, "Mipped", TextureType::Texture2D, tex.value(), samp.value());
                 if (!block.ok()) return block.error();
-                FACET_TRY(block.value()->setTexture("tex", tex.value()));
-                FACET_TRY(block.value()->setSampler("samp", samp.value()));
-                FACET_TRY(block.value()->commit());
                 return fullScreen(device, "mips", fragment, {block.value()});
             },
             [](const Image& image) {
