@@ -5,7 +5,7 @@ include(GoogleTest)
 # The drivers' environment (lavapipe/llvmpipe, shader cache in the build tree) and the LeakSanitizer
 # suppressions are set by harness/TestMain.cpp, the main() of every test executable.
 add_library(facet_test_main STATIC harness/TestMain.cpp)
-target_link_libraries(facet_test_main PUBLIC GTest::gtest)
+target_link_libraries(facet_test_main PUBLIC GTest::gtest PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(facet_test_main PRIVATE FACET_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 add_library(facet_test_harness STATIC harness/GpuHarness.cpp harness/GpuTest.cpp)

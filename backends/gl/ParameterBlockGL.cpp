@@ -80,6 +80,7 @@ Status ParameterBlockGL::commitImpl() {
     // The neutral commit() refused if in-flight work still reads this block, so overwriting its slot of the
     // coherent mapping is safe and needs no GL call.
     if (m_uniformSlot.data) std::memcpy(m_uniformSlot.data, m_uniformData.data(), m_uniformData.size());
+    if (!resourcesChanged()) return {};  // the binding arrays already name these objects
     const BlockLayout& layout = *m_layout;
     for (uint32_t slot = 0; slot < layout.slotCount(); ++slot) {
         const SlotDesc& desc = layout.slot(slot);

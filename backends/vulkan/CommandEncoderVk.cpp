@@ -1,6 +1,5 @@
 #include "CommandEncoderVk.h"
 
-#include <atomic>
 
 #include "BufferVk.h"
 #include "DeviceVk.h"
@@ -12,11 +11,6 @@
 namespace facet::rhi::vk {
 
 namespace {
-uint64_t nextEncoderTag() {
-    static std::atomic<uint64_t> counter{0};
-    return ++counter;
-}
-
 void pipelineBarrier(VkCommandBuffer cmd, const VkMemoryBarrier2* memory, const VkImageMemoryBarrier2* images,
                      uint32_t imageCount) {
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
@@ -28,23 +22,13 @@ void pipelineBarrier(VkCommandBuffer cmd, const VkMemoryBarrier2* memory, const 
 }
 }  // namespace
 
-CommandListVk::CommandListVk(DeviceVk& device, VkCommandBuffer cmd, std::vector<RecordedBlock> blocks)
-    : CommandList(device), m_deviceVk(device), m_cmd(cmd), m_recordedBlocks(std::move(blocks)) {}
+CommandListVk::CommandListVk(DeviceVk& device, VkCommandBuffer cmd)
+    : CommandList(device), m_deviceVk(device), m_cmd(cmd) {}
 
 CommandListVk::~CommandListVk() { m_deviceVk.recycleCommandBuffer(m_cmd); }
 
-Status CommandListVk::checkBlocksUnchanged() const {
-    for (const RecordedBlock& recorded : m_recordedBlocks)
-        if (recorded.block->generation() != recorded.generation)
-            return makeError("submit: block '" + recorded.block->layout()->name() +
-                             "' had a resource replaced after this command list recorded it; Vulkan command "
-                             "lists refer to a block's descriptors, so record the list again (changing only "
-                             "uniform values and committing keeps recorded lists valid)");
-    return {};
-}
-
 CommandEncoderVk::CommandEncoderVk(DeviceVk& device, VkCommandBuffer cmd, const std::string& error)
-    : CommandEncoder(device), m_deviceVk(device), m_cmd(cmd), m_tag(nextEncoderTag()) {
+    : CommandEncoder(device), m_deviceVk(device), m_cmd(cmd) {
     if (!cmd) fail("createCommandEncoder", error);
 }
 
@@ -148,7 +132,6 @@ void CommandEncoderVk::setBlockImpl(uint32_t index, ParameterBlock& block) {
     m_sets[index] = b.descriptorSet();
     m_boundMask |= 1u << index;
     m_dirtyMask |= 1u << index;
-    if (b.tagForEncoder(m_tag)) m_recordedBlocks.push_back({&b, b.generation()});
 }
 
 void CommandEncoderVk::bindDirtySets() {
@@ -238,7 +221,7 @@ Result<Ref<CommandList>> CommandEncoderVk::finishImpl() {
     pipelineBarrier(m_cmd, &toHost, nullptr, 0);
     VkResult result = vkEndCommandBuffer(m_cmd);
     if (result != VK_SUCCESS) return vkError("finish", "vkEndCommandBuffer", result);
-    auto list = std::make_shared<CommandListVk>(m_deviceVk, m_cmd, std::move(m_recordedBlocks));
+    auto list = std::make_shared<CommandListVk>(m_deviceVk, m_cmd);
     m_cmd = VK_NULL_HANDLE;
     return Ref<CommandList>(std::move(list));
 }

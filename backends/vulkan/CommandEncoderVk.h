@@ -17,24 +17,15 @@ class DeviceVk;
 class ParameterBlockVk;
 class TextureVk;
 
-/// A block as recorded: the descriptor generation it had when first bound by the recording.
-struct RecordedBlock {
-    ParameterBlockVk* block;  // kept alive by the neutral CommandList
-    uint64_t generation;
-};
-
 class CommandListVk final : public CommandList {
 public:
-    CommandListVk(DeviceVk& device, VkCommandBuffer cmd, std::vector<RecordedBlock> blocks);
+    CommandListVk(DeviceVk& device, VkCommandBuffer cmd);
     ~CommandListVk() override;
     VkCommandBuffer commandBuffer() const { return m_cmd; }
-    /// Fails when a block's descriptors were rewritten after this list recorded it.
-    Status checkBlocksUnchanged() const;
 
 private:
     DeviceVk& m_deviceVk;
     VkCommandBuffer m_cmd;
-    std::vector<RecordedBlock> m_recordedBlocks;
 };
 
 class CommandEncoderVk final : public CommandEncoder {
@@ -76,7 +67,6 @@ private:
 
     DeviceVk& m_deviceVk;
     VkCommandBuffer m_cmd;
-    uint64_t m_tag;
 
     VkPipelineLayout m_layout = VK_NULL_HANDLE;
     VkPipelineBindPoint m_bindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
@@ -89,7 +79,6 @@ private:
     uint32_t m_passAttachmentCount = 0;
     bool m_lastWasBarrier = false;
 
-    std::vector<RecordedBlock> m_recordedBlocks;
 };
 
 }  // namespace facet::rhi::vk

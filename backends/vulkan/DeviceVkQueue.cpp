@@ -49,7 +49,6 @@ std::unique_ptr<CommandEncoder> DeviceVk::createCommandEncoderImpl() {
 
 Status DeviceVk::submitImpl(CommandList& list, uint64_t serial) {
     auto& listVk = static_cast<CommandListVk&>(list);
-    FACET_TRY(listVk.checkBlocksUnchanged());
     // A command buffer may not be pending twice (no SIMULTANEOUS_USE, which costs on some drivers): a list
     // resubmitted before its previous run finished waits for that run first.
     if (list.lastSubmitSerial() > completedSerial()) FACET_TRY(wait(list.lastSubmitSerial()));

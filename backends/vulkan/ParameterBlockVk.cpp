@@ -9,20 +9,6 @@
 
 namespace facet::rhi::vk {
 
-namespace {
-bool sameImageInfos(const std::vector<VkDescriptorImageInfo>& a, const std::vector<VkDescriptorImageInfo>& b) {
-    for (size_t i = 0; i < a.size(); ++i)
-        if (a[i].sampler != b[i].sampler || a[i].imageView != b[i].imageView || a[i].imageLayout != b[i].imageLayout)
-            return false;
-    return true;
-}
-bool sameBufferInfos(const std::vector<VkDescriptorBufferInfo>& a, const std::vector<VkDescriptorBufferInfo>& b) {
-    for (size_t i = 0; i < a.size(); ++i)
-        if (a[i].buffer != b[i].buffer || a[i].offset != b[i].offset || a[i].range != b[i].range) return false;
-    return true;
-}
-}  // namespace
-
 ParameterBlockVk::ParameterBlockVk(DeviceVk& device, Ref<BlockLayout> layout)
     : ParameterBlock(device, std::move(layout)),
       m_deviceVk(device),
@@ -113,15 +99,11 @@ void ParameterBlockVk::fillInfos() {
 
 Status ParameterBlockVk::commitImpl() {
     if (m_uniform.mapped) std::memcpy(m_uniform.mapped, m_uniformData.data(), m_uniformData.size());
+    // Same resources as the last commit: the set already points at them (and recorded lists stay valid).
+    if (!resourcesChanged()) return {};
     fillInfos();
-    bool unchanged = m_generation > 0 && sameImageInfos(m_imageInfos, m_writtenImageInfos) &&
-                     sameBufferInfos(m_bufferInfos, m_writtenBufferInfos);
-    if (unchanged) return {};
     if (!m_writes.empty())
         vkUpdateDescriptorSets(m_deviceVk.vkDevice(), uint32_t(m_writes.size()), m_writes.data(), 0, nullptr);
-    m_writtenImageInfos = m_imageInfos;
-    m_writtenBufferInfos = m_bufferInfos;
-    ++m_generation;
     return {};
 }
 

@@ -4,8 +4,8 @@
 // commit() copies the uniform bytes into the arena range, which the set's uniform descriptor points at for
 // the block's whole life, and rewrites the descriptors only when a resource changed. So re-committing new
 // uniform values leaves every recorded command list valid. A resource change rewrites the set, which Vulkan
-// says invalidates command buffers recorded with it: the generation counter lets submit refuse those lists
-// with a message instead of handing the driver an invalid command buffer.
+// says invalidates command buffers recorded with it: the neutral ParameterBlock's resource generation lets
+// submit refuse those lists with a message instead of handing the driver an invalid command buffer.
 #include <vulkan/vulkan.h>
 
 #include <vector>
@@ -26,14 +26,6 @@ public:
     Status init();
 
     VkDescriptorSet descriptorSet() const { return m_set.set; }
-    /// Incremented each time the descriptors are rewritten.
-    uint64_t generation() const { return m_generation; }
-    /// True the first time a given encoder records this block (encoder tags are unique per encoder).
-    bool tagForEncoder(uint64_t tag) {
-        if (m_encoderTag == tag) return false;
-        m_encoderTag = tag;
-        return true;
-    }
 
 protected:
     Status commitImpl() override;
@@ -45,11 +37,9 @@ private:
     const BlockLayoutVk& m_layoutVk;
     DescriptorAllocation m_set;
     UniformRange m_uniform;
-    std::vector<VkDescriptorImageInfo> m_imageInfos, m_writtenImageInfos;
-    std::vector<VkDescriptorBufferInfo> m_bufferInfos, m_writtenBufferInfos;
+    std::vector<VkDescriptorImageInfo> m_imageInfos;
+    std::vector<VkDescriptorBufferInfo> m_bufferInfos;
     std::vector<VkWriteDescriptorSet> m_writes;  // point into m_imageInfos / m_bufferInfos
-    uint64_t m_generation = 0;
-    uint64_t m_encoderTag = 0;
 };
 
 }  // namespace facet::rhi::vk

@@ -35,7 +35,6 @@ Result<UniformRange> UniformArenaVk::allocate(uint32_t size) {
     range.offset = m_chunkUsed;
     range.size = rounded;
     range.mapped = static_cast<uint8_t*>(chunk.mapped) + m_chunkUsed;
-    range.chunk = uint32_t(m_chunks.size() - 1);
     m_chunkUsed += rounded;
     m_reserved += rounded;
     return range;

@@ -22,7 +22,6 @@ struct UniformRange {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;  // rounded up to the alignment
     uint8_t* mapped = nullptr;  // CPU address of offset 0 of the range
-    uint32_t chunk = 0;
 };
 
 class UniformArenaVk {

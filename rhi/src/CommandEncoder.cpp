@@ -109,6 +109,7 @@ void CommandEncoder::setBlock(uint32_t index, const Ref<ParameterBlock>& block) 
     if (raw->m_recordingEncoderId != m_encoderId) {
         raw->m_recordingEncoderId = m_encoderId;
         m_usedBlocks.push_back(block);
+        m_usedGenerations.push_back(raw->resourceGeneration());
     }
     setBlockImpl(index, *raw);
 }
@@ -254,6 +255,19 @@ void CommandEncoder::writeTimestamp(const Ref<QueryPool>& pool, uint32_t index) 
     writeTimestampImpl(*pool, index);
 }
 
+Status CommandList::checkBlocksUnchanged() const {
+    for (size_t i = 0; i < m_blocks.size(); ++i) {
+        if (!m_blocks[i]->committed())
+            return makeError("submit: block '" + m_blocks[i]->layout()->name() +
+                             "' was changed after recording and not committed again");
+        if (m_blocks[i]->resourceGeneration() != m_blockGenerations[i])
+            return makeError("submit: block '" + m_blocks[i]->layout()->name() +
+                             "' had a resource replaced after this command list recorded it; record the list "
+                             "again (changing only uniform values and committing keeps recorded lists valid)");
+    }
+    return {};
+}
+
 Result<Ref<CommandList>> CommandEncoder::finish() {
     if (m_finished) return makeError("finish: the encoder was already finished");
     m_finished = true;
@@ -264,6 +278,7 @@ Result<Ref<CommandList>> CommandEncoder::finish() {
     Result<Ref<CommandList>> list = finishImpl();
     if (!list.ok()) return list;
     list.value()->m_blocks = std::move(m_usedBlocks);
+    list.value()->m_blockGenerations = std::move(m_usedGenerations);
     list.value()->m_keepAlive = std::move(m_keepAlive);
     return list;
 }

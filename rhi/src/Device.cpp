@@ -243,10 +243,7 @@ Result<std::vector<uint64_t>> Device::readTimestamps(const Ref<QueryPool>& pool,
 Result<uint64_t> Device::submit(const Ref<CommandList>& list) {
     if (!list) return makeError("submit: command list is null");
     if (&list->device() != this) return makeError("submit: command list belongs to another device");
-    for (const Ref<ParameterBlock>& block : list->blocks())
-        if (!block->committed())
-            return makeError("submit: block '" + block->layout()->name() +
-                             "' was changed after recording and not committed again");
+    FACET_TRY(list->checkBlocksUnchanged());
     uint64_t serial = m_lastSubmittedSerial + 1;
     FACET_TRY(submitImpl(*list, serial));
     m_lastSubmittedSerial = serial;

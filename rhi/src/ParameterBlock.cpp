@@ -178,7 +178,12 @@ Status ParameterBlock::commit() {
     if (m_lastUseSerial > device().completedSerial())
         return makeError("commit: block '" + m_layout->name() + "' is used by submission " +
                          std::to_string(m_lastUseSerial) + ", which has not finished; wait for it first");
+    m_resourcesChanged = m_resourceGeneration == 0 || m_bindings != m_committedBindings;
     FACET_TRY(commitImpl());
+    if (m_resourcesChanged) {
+        m_committedBindings = m_bindings;
+        ++m_resourceGeneration;
+    }
     m_committed = true;
     return {};
 }

@@ -102,6 +102,20 @@ TEST_P(Compute, StorageBuffersAndUniformBlock) {
     FACET_ASSERT_OK(device().submit(list.value()));
     FACET_ASSERT_OK(device().waitIdle());
     EXPECT_EQ(mapped[kCount - 1], float(kCount - 1) * 2.0f + 0.5f);
+
+    // New uniform values, committed once, reach the recorded list on every backend.
+    FACET_ASSERT_OK(block.value()->setUniform(0, 3.0f));
+    FACET_ASSERT_OK(block.value()->commit());
+    FACET_ASSERT_OK(device().submit(list.value()));
+    FACET_ASSERT_OK(device().waitIdle());
+    EXPECT_EQ(mapped[kCount - 1], float(kCount - 1) * 3.0f + 0.5f);
+
+    // A replaced resource is refused, identically on every backend, until the list is recorded again.
+    FACET_ASSERT_OK(block.value()->setStorageBuffer("inputs", out.value()));
+    FACET_ASSERT_OK(block.value()->commit());
+    auto refused = device().submit(list.value());
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.message().find("record the list again"), std::string::npos) << refused.message();
 }
 
 TEST_P(Compute, StorageImageWrite) {

@@ -4,6 +4,8 @@
 // is how the unavailable-backend tests remove a backend.
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 
 namespace {
@@ -13,6 +15,15 @@ void applyTestEnvironment() {
     setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
     setenv("MESA_SHADER_CACHE_DIR", FACET_BUILD_DIR "/mesa-shader-cache", 0);
     setenv("FACET_TEST_OUTPUT", FACET_BUILD_DIR "/test-output", 0);
+}
+
+/// Keeps the drivers the loaders dlopen resident after they dlclose them: LeakSanitizer can then name the
+/// library a leak came from, and the suppressions below match. (A driver unloaded before exit leaves its
+/// leaks as "<unknown module>" frames that nothing can suppress; platform.md pitfall 4.)
+void pinDrivers() {
+    for (const char* library : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so", "libEGL_mesa.so.0",
+                                "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"})
+        dlopen(library, RTLD_NOW | RTLD_NODELETE);  // a missing library is the drivers' business, not ours
 }
 
 }  // namespace
@@ -35,6 +46,7 @@ extern "C" const char* __lsan_default_suppressions() {
 
 int main(int argc, char** argv) {
     applyTestEnvironment();
+    pinDrivers();
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

@@ -115,6 +115,55 @@ TEST(CommandEncoder, CommitRefusesToRaceTheGpu) {
     EXPECT_TRUE(block->commit().ok());
 }
 
+TEST(CommandEncoder, ResubmittingAfterAResourceChangeIsRefused) {
+    Fixture f;
+    auto layout = f.device.createBlockLayout(BlockLayoutBuilder("Material", 16).storageBuffer("data").build()).value();
+    ProgramDesc program;
+    program.label = "prog";
+    ShaderStageDesc vs;
+    vs.spirv = {0x07230203u};
+    program.stages = {vs};
+    program.blocks = {layout};
+    GraphicsPipelineDesc pipelineDesc;
+    pipelineDesc.label = "pipe";
+    pipelineDesc.program = f.device.createProgram(program).value();
+    auto pipeline = f.device.createGraphicsPipeline(pipelineDesc).value();
+    auto bufferA = f.device.createBuffer({64, BufferUsage::Storage, MemoryLocation::DeviceLocal, "a"}).value();
+    auto bufferB = f.device.createBuffer({64, BufferUsage::Storage, MemoryLocation::DeviceLocal, "b"}).value();
+    auto block = f.device.createParameterBlock(layout).value();
+    ASSERT_TRUE(block->setStorageBuffer(0, bufferA).ok());
+    ASSERT_TRUE(block->commit().ok());
+    EXPECT_EQ(block->resourceGeneration(), 1u);
+
+    auto encoder = f.device.createCommandEncoder();
+    encoder->beginRenderPass(f.pass());
+    encoder->setPipeline(pipeline);
+    encoder->setBlock(0, block);
+    encoder->draw(3);
+    encoder->endRenderPass();
+    auto list = encoder->finish().value();
+    ASSERT_TRUE(f.device.submit(list).ok());
+    ASSERT_TRUE(f.device.waitIdle().ok());
+
+    // New uniform values, same resources: the recorded list stays valid.
+    ASSERT_TRUE(block->setUniform(0, 2.0f).ok());
+    ASSERT_TRUE(block->setStorageBuffer(0, bufferA).ok());  // the same buffer again is no change
+    ASSERT_TRUE(block->commit().ok());
+    EXPECT_EQ(block->resourceGeneration(), 1u);
+    ASSERT_TRUE(f.device.submit(list).ok());
+    ASSERT_TRUE(f.device.waitIdle().ok());
+
+    // Another buffer: the list refers to the old descriptors and must be recorded again.
+    ASSERT_TRUE(block->setStorageBuffer(0, bufferB).ok());
+    ASSERT_TRUE(block->commit().ok());
+    EXPECT_EQ(block->resourceGeneration(), 2u);
+    auto refused = f.device.submit(list);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.message().find("had a resource replaced after this command list recorded it"),
+              std::string::npos)
+        << refused.message();
+}
+
 TEST(CommandEncoder, MisuseIsReportedWithTheCall) {
     Fixture f;
     auto expectFailure = [](CommandEncoder& e, const std::string& text) {

@@ -54,12 +54,15 @@ public:
     virtual ~CommandList() = default;
     /// Blocks bound by this list: submit marks them in use so commit() can refuse to race the GPU.
     const std::vector<Ref<ParameterBlock>>& blocks() const { return m_blocks; }
+    /// Fails when a block's resources changed (a commit with another texture, buffer, ...) after recording.
+    Status checkBlocksUnchanged() const;
     uint64_t lastSubmitSerial() const { return m_lastSubmitSerial; }
     void setLastSubmitSerial(uint64_t serial) { m_lastSubmitSerial = serial; }
 
 protected:
     explicit CommandList(Device& device) : DeviceChild(device) {}
     std::vector<Ref<ParameterBlock>> m_blocks;
+    std::vector<uint64_t> m_blockGenerations;  // each block's resourceGeneration() when recorded
     std::vector<std::shared_ptr<const void>> m_keepAlive;  // pipelines, buffers, textures, query pools
     uint64_t m_lastSubmitSerial = 0;
     friend class CommandEncoder;
@@ -149,6 +152,7 @@ private:
     bool m_blocksNeedCheck = true;  // set when the pipeline or a block changes
     uint64_t m_encoderId;
     std::vector<Ref<ParameterBlock>> m_usedBlocks;
+    std::vector<uint64_t> m_usedGenerations;
     std::vector<std::shared_ptr<const void>> m_keepAlive;
 };
 

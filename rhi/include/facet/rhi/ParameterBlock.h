@@ -23,6 +23,7 @@ struct SlotBinding {
     uint64_t size = 0;    // buffer range size (0 = to the end of the buffer)
     uint32_t mipLevel = 0;  // storage images
     bool isSet() const { return texture || sampler || buffer; }
+    bool operator==(const SlotBinding&) const = default;
 };
 
 class ParameterBlock : public DeviceChild {
@@ -57,6 +58,12 @@ public:
     Status commit();
     bool committed() const { return m_committed; }
 
+    /// Incremented by every commit that changed a resource (not only uniform bytes). A command list remembers
+    /// the value it recorded, and submitting it after such a change is refused on every backend: a Vulkan
+    /// command buffer refers to the descriptors it was recorded with. Changing uniform values keeps recorded
+    /// lists valid (they see the new values).
+    uint64_t resourceGeneration() const { return m_resourceGeneration; }
+
     /// The device submission serial of the last command list that bound this block (internal bookkeeping).
     uint64_t lastUseSerial() const { return m_lastUseSerial; }
     void markUsed(uint64_t serial) { m_lastUseSerial = serial; }
@@ -67,8 +74,10 @@ public:
 
 protected:
     ParameterBlock(Device& device, Ref<BlockLayout> layout);
-    /// Backend hook: upload m_uniformData and write every slot's descriptor.
+    /// Backend hook: upload m_uniformData and, when resourcesChanged(), write every slot's descriptor.
     virtual Status commitImpl() = 0;
+    /// During commitImpl: whether any slot holds something other than at the last commit (true the first time).
+    bool resourcesChanged() const { return m_resourcesChanged; }
 
     Ref<BlockLayout> m_layout;
     std::vector<uint8_t> m_uniformData;
@@ -80,6 +89,9 @@ protected:
 private:
     friend class CommandEncoder;
     uint64_t m_recordingEncoderId = 0;  // the encoder that already keeps this block alive
+    std::vector<SlotBinding> m_committedBindings;  // what the last commit wrote (keeps those objects alive)
+    bool m_resourcesChanged = true;
+    uint64_t m_resourceGeneration = 0;
     Status checkSlot(uint32_t slot, uint32_t element, SlotKind expected, const char* call) const;
     Status checkBufferRange(const char* call, uint32_t slot, const Ref<Buffer>& buffer, uint64_t offset,
                             uint64_t size, BufferUsage needed) const;
