@@ -58,3 +58,20 @@ if(NOT FACET_SANITIZE)
   target_link_options(facet_lifetime_test PRIVATE -fsanitize=leak)
 endif()
 facet_add_gtest(facet_lifetime_test)
+
+# The RHI demo as a test: every backend, validation on; it fails on any backend message or image mismatch.
+set(FACET_DRIVER_ENV
+  "LIBGL_ALWAYS_SOFTWARE=1;VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache")
+add_test(NAME RhiDemo.AllBackendsHeadless
+         COMMAND facet-rhi-demo --validation --frames 3 --output-dir ${CMAKE_BINARY_DIR}/test-output/rhi-demo)
+set_tests_properties(RhiDemo.AllBackendsHeadless PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
+# Presentation to a window (Vulkan swapchain, GL through GLFW's EGL context) on a virtual X display.
+find_program(FACET_XVFB_RUN xvfb-run)
+if(FACET_XVFB_RUN)
+  add_test(NAME RhiDemo.WindowUnderXvfb
+           COMMAND ${FACET_XVFB_RUN} -a $<TARGET_FILE:facet-rhi-demo> --window --validation --frames 5
+                   --output-dir ${CMAKE_BINARY_DIR}/test-output/rhi-demo-window)
+  set_tests_properties(RhiDemo.WindowUnderXvfb PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
+else()
+  message(WARNING "xvfb-run not found: the window test is not built (scripts/install-deps.sh installs xvfb)")
+endif()

@@ -18,9 +18,3 @@ add_library(facet_backend_vulkan STATIC
   VkCommon.cpp)
 target_include_directories(facet_backend_vulkan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(facet_backend_vulkan PUBLIC facet_rhi PRIVATE Vulkan::Vulkan facet_glslang glfw)
-
-# A throwaway smoke test of this backend (not part of the product build or the test suite).
-option(FACET_VK_SMOKE "Build the Vulkan backend's smoke program (backends/vulkan/smoke)" OFF)
-if(FACET_VK_SMOKE)
-  add_subdirectory(smoke)
-endif()

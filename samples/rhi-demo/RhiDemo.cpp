@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "DemoScene.h"
+#include "facet/rhi/Window.h"
 
 using namespace facet;
 
@@ -17,16 +19,23 @@ namespace {
 void usage() {
     std::printf(
         "usage: facet-rhi-demo [--backend vulkan|gl-egl|gl-osmesa|all]... [--output-dir DIR]\n"
-        "                      [--width N] [--height N] [--frames N] [--validation]\n"
+        "                      [--width N] [--height N] [--frames N] [--validation] [--window]\n"
         "Renders a grid of lit, textured cubes through parameter blocks on each backend, writes\n"
-        "DIR/rhi-demo-<backend>.png (default DIR: out) and compares the images across backends.\n");
+        "DIR/rhi-demo-<backend>.png (default DIR: out) and compares the images across backends.\n"
+        "--window also shows every frame in a window (needs a display; vulkan and gl-egl only).\n"
+        "--validation turns on the Vulkan validation layer / GL debug output (default in debug builds).\n");
 }
 
 struct Options {
     std::vector<rhi::Backend> backends;
     std::string outputDir = "out";
     uint32_t width = 512, height = 512, frames = 1;
+#ifdef NDEBUG
     bool validation = false;
+#else
+    bool validation = true;  // debug runs check every call with the backend's own validation
+#endif
+    bool window = false;
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -63,12 +72,17 @@ bool parse(int argc, char** argv, Options& o) {
             (arg == "--width" ? o.width : arg == "--height" ? o.height : o.frames) = uint32_t(n);
         } else if (arg == "--validation") {
             o.validation = true;
+        } else if (arg == "--window") {
+            o.window = true;
         } else {
             std::fprintf(stderr, "facet-rhi-demo: unknown option '%s'\n", arg.c_str());
             return false;
         }
     }
-    if (o.backends.empty()) o.backends = {rhi::Backend::Vulkan, rhi::Backend::GlEgl, rhi::Backend::GlOsmesa};
+    if (o.backends.empty()) {
+        o.backends = {rhi::Backend::Vulkan, rhi::Backend::GlEgl};
+        if (!o.window) o.backends.push_back(rhi::Backend::GlOsmesa);  // OSMesa has no on-screen path
+    }
     return true;
 }
 
@@ -88,6 +102,25 @@ int main(int argc, char** argv) {
         rhi::DeviceDesc desc;
         desc.backend = backend;
         desc.validation = options.validation;
+        uint32_t warnings = 0;
+        desc.onMessage = [&warnings, name](rhi::MessageSeverity severity, std::string_view text) {
+            if (severity == rhi::MessageSeverity::Info) return;
+            ++warnings;
+            std::fprintf(stderr, "%s: %s: %.*s\n", name.c_str(),
+                         severity == rhi::MessageSeverity::Error ? "error" : "warning", int(text.size()),
+                         text.data());
+        };
+        std::optional<rhi::Window> window;
+        if (options.window) {
+            auto opened = rhi::Window::open(backend, options.width, options.height, "Facet RHI demo: " + name);
+            if (!opened.ok()) {
+                std::fprintf(stderr, "%s: %s\n", name.c_str(), opened.message().c_str());
+                ++failures;
+                continue;
+            }
+            window.emplace(std::move(opened.value()));
+            desc.window = window->handle();
+        }
         auto device = rhi::createDevice(desc);
         if (!device.ok()) {
             std::fprintf(stderr, "%s: %s\n", name.c_str(), device.message().c_str());
@@ -99,8 +132,14 @@ int main(int argc, char** argv) {
         auto start = std::chrono::steady_clock::now();
         auto scene = demo::DemoScene::create(*device.value(), options.width, options.height);
         Status status = scene.ok() ? Status{} : Status(scene.error());
-        for (uint32_t f = 0; status.ok() && f < options.frames; ++f)
+        for (uint32_t f = 0; status.ok() && f < options.frames; ++f) {
             status = scene.value()->renderFrame(0.6f + 0.05f * float(f));
+            if (status.ok() && window) {
+                status = device.value()->present(scene.value()->colorTarget());
+                window->pollEvents();
+                if (window->shouldClose()) break;
+            }
+        }
         Result<Image> image = status.ok() ? scene.value()->readColor() : Result<Image>(status.error());
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (!image.ok()) {
@@ -119,6 +158,12 @@ int main(int argc, char** argv) {
                     options.frames, scene.value()->drawCount(), ms,
                     std::filesystem::absolute(path).string().c_str());
         images.emplace_back(backend, std::move(image.value()));
+        scene = makeError("done");  // the scene's objects go before the device
+        device.value().reset();
+        if (warnings) {
+            std::fprintf(stderr, "%s: the backend reported %u warning(s) or error(s)\n", name.c_str(), warnings);
+            ++failures;
+        }
     }
     ImageTolerance tolerance{1, 0.001};
     for (size_t i = 0; i < images.size(); ++i)
