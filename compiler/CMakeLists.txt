@@ -1,3 +1,5 @@
-# The compiler. For now only its glslang bridge exists (GLSL -> SPIR-V in process, and spirv-val), which the
-# Vulkan back end of the compiler will also use.
+# The compiler, one library per stage (design.md section 3): core (sources, diagnostics) <- syntax (lexer,
+# preprocessor) <- parser (+ ast) <- sema <- driver. glslang/ is the bridge to glslang and spirv-val.
 add_subdirectory(glslang)
+add_subdirectory(core)
+add_subdirectory(syntax)

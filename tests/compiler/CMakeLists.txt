@@ -1,0 +1,4 @@
+# Compiler tests, one executable per stage; each stage's folder owns its CMakeLists.txt.
+add_subdirectory(core)
+add_subdirectory(preprocessor)
+add_subdirectory(parser)

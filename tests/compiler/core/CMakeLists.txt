@@ -1,0 +1,3 @@
+add_executable(facet_compiler_core_tests LexerTest.cpp DiagnosticsTest.cpp)
+target_link_libraries(facet_compiler_core_tests PRIVATE facet_compiler_syntax facet_test_main)
+facet_add_gtest(facet_compiler_core_tests)

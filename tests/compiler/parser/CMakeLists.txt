@@ -1,0 +1,1 @@
+# The parser's tests (filled in with the parser).
