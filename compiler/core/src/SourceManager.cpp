@@ -70,4 +70,9 @@ std::string_view SourceManager::lineText(SourceLoc loc) const {
     return text;
 }
 
+std::string_view SourceManager::storeText(std::string text) {
+    m_storedTexts.push_back(std::make_unique<std::string>(std::move(text)));
+    return *m_storedTexts.back();
+}
+
 }  // namespace facet::compiler

@@ -66,9 +66,14 @@ public:
     /// The text of the line holding `loc`, without its line break.
     std::string_view lineText(SourceLoc loc) const;
 
+    /// Keeps text that belongs to no file (pasted or stringized tokens) alive as long as the manager;
+    /// the returned view stays valid.
+    std::string_view storeText(std::string text);
+
 private:
     std::vector<std::unique_ptr<SourceFile>> m_files;
     std::unordered_map<std::string, FileId> m_byCanonicalPath;
+    std::vector<std::unique_ptr<std::string>> m_storedTexts;
     uint32_t m_nextBase = 1;  // 0 stays "no location"
 };
 
