@@ -97,10 +97,15 @@ int runBackend(rhi::Backend backend, const Options& options) {
         std::vector<Image> images(modes.size());
         for (uint32_t round = 0; round < options.warmup + options.rounds; ++round) {
             for (size_t m = 0; m < modes.size(); ++m) {  // interleaved, so drift hits every mode alike
-                auto frame = modes[m].frame(draws);
-                if (!frame.ok()) {
-                    std::fprintf(stderr, "%s: %s\n", modes[m].name.c_str(), frame.message().c_str());
-                    return 1;
+                // One unmeasured frame after each switch of mode absorbs what the previous mode left behind
+                // (driver caches, allocator state), so a mode is measured in its own steady state.
+                Result<FrameTime> frame = makeError("not run");
+                for (int repeat = 0; repeat < 2; ++repeat) {
+                    frame = modes[m].frame(draws);
+                    if (!frame.ok()) {
+                        std::fprintf(stderr, "%s: %s\n", modes[m].name.c_str(), frame.message().c_str());
+                        return 1;
+                    }
                 }
                 if (round < options.warmup) continue;
                 encode[m].push_back(frame.value().encodeUs);

@@ -1,11 +1,14 @@
 #include "facet/rhi/CommandEncoder.h"
 
+#include <atomic>
+
 #include "facet/rhi/Device.h"
 
 namespace facet::rhi {
 
+// Encoders of different devices may live on different threads: the id counter is shared, so atomic.
 static uint64_t nextEncoderId() {
-    static uint64_t counter = 0;
+    static std::atomic<uint64_t> counter{0};
     return ++counter;
 }
 
