@@ -3,3 +3,4 @@
 add_subdirectory(glslang)
 add_subdirectory(core)
 add_subdirectory(syntax)
+add_subdirectory(driver)

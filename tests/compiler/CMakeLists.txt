@@ -2,3 +2,4 @@
 add_subdirectory(core)
 add_subdirectory(preprocessor)
 add_subdirectory(parser)
+add_subdirectory(driver)

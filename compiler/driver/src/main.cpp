@@ -1,0 +1,33 @@
+// facetc: the Facet compiler's command line. Reads a .slang file, runs the front end and prints every
+// diagnostic to stderr; the exit code is 0 only when there is no error. Code generation (-target) arrives
+// with the back ends; until then asking for it is an error that says so.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "FrontEnd.h"
+#include "Options.h"
+
+using namespace facet::compiler;
+using namespace facet::compiler::driver;
+
+int main(int argc, char** argv) {
+    std::vector<std::string> arguments(argv + 1, argv + argc);
+    auto options = parseOptions(arguments);
+    if (!options.ok()) {
+        std::fprintf(stderr, "facetc: error: %s\n", options.message().c_str());
+        return 2;
+    }
+    if (options.value().help) {
+        std::fputs(usageText().c_str(), stdout);
+        return 0;
+    }
+    if (options.value().version) {
+        std::puts("facetc 0.1 (Facet shading compiler; Slang-compatible HLSL dialect)");
+        return 0;
+    }
+    FrontEndResult result = runFrontEnd(options.value());
+    std::fputs(result.diagnostics.c_str(), stderr);
+    std::fputs(result.output.c_str(), stdout);
+    return result.succeeded ? 0 : 1;
+}

@@ -1,0 +1,3 @@
+add_executable(facet_compiler_driver_tests OptionsTest.cpp)
+target_link_libraries(facet_compiler_driver_tests PRIVATE facet_compiler_driver facet_test_main)
+facet_add_gtest(facet_compiler_driver_tests)
