@@ -1,0 +1,2 @@
+// A directive name that does not exist.
+#import "lights.slang"

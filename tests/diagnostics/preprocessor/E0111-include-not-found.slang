@@ -1,0 +1,2 @@
+// An #include whose file is in none of the folders searched.
+#include "missing-file.slang"

@@ -1,0 +1,2 @@
+// #include needs "file" or <file>.
+#include lights.slang

@@ -1,0 +1,2 @@
+// A macro name must be an identifier.
+#define 42 answer

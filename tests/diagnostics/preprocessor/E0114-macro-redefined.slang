@@ -1,0 +1,3 @@
+// Redefining a macro with a different body warns; the new body wins.
+#define LIGHT_COUNT 4
+#define LIGHT_COUNT 8

@@ -1,0 +1,2 @@
+// Parameter names must be distinct.
+#define BLEND(a, a) (a + a)

@@ -1,0 +1,2 @@
+// '##' needs an operand on both sides.
+#define JOIN(a) ## a

@@ -1,0 +1,5 @@
+// A second #else in one conditional.
+#if 1
+#else
+#else
+#endif

@@ -1,0 +1,2 @@
+// The #ifdef is never closed.
+#ifdef USE_SHADOWS

@@ -1,0 +1,3 @@
+// The expression ends after an operator.
+#if 1 +
+#endif

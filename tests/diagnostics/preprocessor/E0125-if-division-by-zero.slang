@@ -1,0 +1,3 @@
+// Division by zero in an evaluated operand.
+#if 4 / (2 - 2)
+#endif

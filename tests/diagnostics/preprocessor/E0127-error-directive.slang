@@ -1,0 +1,2 @@
+// #error stops nothing but reports its message.
+#error this configuration is not supported

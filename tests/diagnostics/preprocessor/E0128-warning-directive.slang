@@ -1,0 +1,2 @@
+// #warning reports its message as a warning.
+#warning the fast path is disabled

@@ -1,0 +1,3 @@
+// #endif takes nothing after it (a comment is fine).
+#ifdef FEATURE
+#endif FEATURE

@@ -1,0 +1,2 @@
+// #line needs a decimal line number.
+#line ten

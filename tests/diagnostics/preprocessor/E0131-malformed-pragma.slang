@@ -1,0 +1,2 @@
+// #pragma needs a pragma name.
+#pragma 5

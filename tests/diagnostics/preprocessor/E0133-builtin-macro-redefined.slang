@@ -1,0 +1,2 @@
+// __LINE__ is builtin; redefining it warns.
+#define __LINE__ 7
