@@ -1,6 +1,7 @@
 #include "facet/compiler/Lexer.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cctype>
 
@@ -18,18 +19,26 @@ struct Punctuator {
     TokenKind kind;
 };
 
-/// Punctuators longest first, so the lexer takes ">>=" before ">>" before ">".
-const std::vector<Punctuator>& punctuatorsLongestFirst() {
-    static const std::vector<Punctuator> table = [] {
-        std::vector<Punctuator> t = {
+/// Punctuators grouped by first character, longest first within a group, so the lexer takes ">>=" before
+/// ">>" before ">" after looking at one short list instead of the whole table.
+struct PunctuatorTable {
+    std::array<std::vector<Punctuator>, 128> byFirstChar;
+    PunctuatorTable() {
+        const Punctuator all[] = {
 #define FACET_TOKEN_ROW(name, spelling) {spelling, TokenKind::name},
             FACET_PUNCTUATORS(FACET_TOKEN_ROW)
 #undef FACET_TOKEN_ROW
         };
-        std::stable_sort(t.begin(), t.end(),
-                         [](const Punctuator& a, const Punctuator& b) { return a.spelling.size() > b.spelling.size(); });
-        return t;
-    }();
+        for (const Punctuator& p : all) byFirstChar[static_cast<unsigned char>(p.spelling[0])].push_back(p);
+        for (auto& group : byFirstChar)
+            std::stable_sort(group.begin(), group.end(), [](const Punctuator& a, const Punctuator& b) {
+                return a.spelling.size() > b.spelling.size();
+            });
+    }
+};
+
+const PunctuatorTable& punctuators() {
+    static const PunctuatorTable table;
     return table;
 }
 
@@ -194,7 +203,10 @@ Token Lexer::lexQuoted(uint32_t start, char quote) {
 
 Token Lexer::lexPunctuator(uint32_t start) {
     std::string_view rest = m_text.substr(m_pos);
-    for (const Punctuator& p : punctuatorsLongestFirst()) {
+    unsigned char first = static_cast<unsigned char>(rest[0]);
+    static const std::vector<Punctuator> kNone;
+    const std::vector<Punctuator>& candidates = first < 128 ? punctuators().byFirstChar[first] : kNone;
+    for (const Punctuator& p : candidates) {
         if (rest.substr(0, p.spelling.size()) == p.spelling) {
             m_pos += uint32_t(p.spelling.size());
             return make(p.kind, start, m_pos);
