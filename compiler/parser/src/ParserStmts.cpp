@@ -1,0 +1,339 @@
+// Statements. A statement that starts with a name is a declaration when the tokens read as `Type name`
+// (Slang's rule: speculatively parse a type, then look for a name), otherwise an expression statement.
+#include "ParserImpl.h"
+
+namespace facet::compiler::detail {
+
+namespace {
+
+bool startsLocalDeclarationKeyword(Keyword keyword) {
+    switch (keyword) {
+        case Keyword::Struct:
+        case Keyword::Class:
+        case Keyword::Interface:
+        case Keyword::Extension:
+        case Keyword::Enum:
+        case Keyword::Typedef:
+        case Keyword::Typealias:
+        case Keyword::AssociatedType:
+        case Keyword::Namespace:
+        case Keyword::CBuffer:
+        case Keyword::TBuffer:
+        case Keyword::Import:
+        case Keyword::LegacyImport:
+        case Keyword::Generic:
+        case Keyword::Init:
+        case Keyword::Let:
+        case Keyword::Var:
+            return true;
+        default:
+            return false;
+    }
+}
+
+}  // namespace
+
+Stmt* ParserImpl::parseStatement() {
+    DepthGuard guard(*this);
+    if (!guard.ok) {
+        EmptyStmt* placeholder = make<EmptyStmt>(peek());
+        nestingTooDeep();
+        return placeholder;
+    }
+    ArenaSpan<Attribute*> attributes = parseAttributes();
+    const Token& t = peek();
+    Stmt* stmt = nullptr;
+    switch (t.kind) {
+        case TokenKind::LBrace:
+            stmt = parseBlock();
+            break;
+        case TokenKind::Semicolon:
+            stmt = make<EmptyStmt>(t);
+            advance();
+            finish(stmt);
+            break;
+        case TokenKind::Identifier: {
+            switch (keywordOf(t.text)) {
+                case Keyword::If:
+                    stmt = parseIf();
+                    break;
+                case Keyword::For:
+                    stmt = parseFor();
+                    break;
+                case Keyword::While:
+                    stmt = parseWhile();
+                    break;
+                case Keyword::Do:
+                    stmt = parseDoWhile();
+                    break;
+                case Keyword::Switch:
+                    stmt = parseSwitch();
+                    break;
+                case Keyword::Break:
+                case Keyword::Continue:
+                case Keyword::Discard: {
+                    Keyword keyword = keywordOf(t.text);
+                    stmt = keyword == Keyword::Break      ? static_cast<Stmt*>(make<BreakStmt>(t))
+                           : keyword == Keyword::Continue ? static_cast<Stmt*>(make<ContinueStmt>(t))
+                                                          : static_cast<Stmt*>(make<DiscardStmt>(t));
+                    advance();
+                    expect(TokenKind::Semicolon);
+                    finish(stmt);
+                    break;
+                }
+                case Keyword::Return: {
+                    ReturnStmt* ret = make<ReturnStmt>(t);
+                    advance();
+                    if (!at(TokenKind::Semicolon)) ret->value = parseExpression();
+                    expect(TokenKind::Semicolon);
+                    stmt = finish(ret);
+                    break;
+                }
+                case Keyword::Case:
+                case Keyword::Default: {
+                    Token label = advance();
+                    reportMisuse(DiagCode::LabelOutsideSwitch, label.span(),
+                                 "'" + std::string(label.text) + "' label outside of a switch statement");
+                    if (label.text == "case") parseExpression();
+                    expect(TokenKind::Colon);
+                    stmt = finish(make<EmptyStmt>(label));
+                    break;
+                }
+                case Keyword::Else: {
+                    Token word = advance();
+                    reportMisuse(DiagCode::ElseWithoutIf, word.span(), "'else' without a matching 'if'");
+                    stmt = parseStatement();
+                    break;
+                }
+                default:
+                    stmt = parseDeclOrExpressionStatement();
+                    break;
+            }
+            break;
+        }
+        default:
+            stmt = parseDeclOrExpressionStatement();
+            break;
+    }
+    if (!attributes.empty()) stmt->attributes = attributes;
+    return stmt;
+}
+
+bool ParserImpl::atLocalDeclarationStart() {
+    const Token& t = peek();
+    if (!t.is(TokenKind::Identifier)) return false;
+    if (startsLocalDeclarationKeyword(keywordOf(t.text))) return true;
+    ModifierKind modifier;
+    return modifierFromSpelling(t.text, modifier) && !isParameterOnlyModifier(modifier) &&
+           peekAt(1).is(TokenKind::Identifier);
+}
+
+Stmt* ParserImpl::parseDeclOrExpressionStatement() {
+    const Token& t = peek();
+    SourceLoc begin = t.loc;
+    if (atLocalDeclarationStart()) {
+        DeclStmt* stmt = make<DeclStmt>(t);
+        size_t decls = mark();
+        parseDeclaration(Container{DeclContext::Local, nullptr, {}});
+        stmt->decls = popList<Decl>(decls);
+        return finish(stmt);
+    }
+    if (t.is(TokenKind::Identifier) && (!isReservedWord(t.text) || keywordOf(t.text) == Keyword::ThisType)) {
+        // `T x`, `A<B> c`, `M.Pattern p`, `float3 v[2]`: a type followed by a name. `a < b`, `f(x)`, `v.x = 1`
+        // are not, and parse again as expressions.
+        State state = save();
+        uint32_t failures = beginSpeculation();
+        Expr* type = parseType();
+        bool isDeclaration = endSpeculation(failures) && atName();
+        if (!isDeclaration && takeDepthAbort()) {
+            // Too deep to tell: parse it as the declaration it starts like, which reports the limit.
+            restore(state);
+            type = parseType();
+            isDeclaration = true;
+        }
+        if (isDeclaration) {
+            commitSpeculation();
+            Prefix prefix;
+            prefix.begin = begin;
+            return parseLocalDeclaration(prefix, type, begin);
+        }
+        restore(state);
+    }
+    ExprStmt* stmt = make<ExprStmt>(t);
+    stmt->expr = parseExpression();
+    expect(TokenKind::Semicolon);
+    return finish(stmt);
+}
+
+Stmt* ParserImpl::parseLocalDeclaration(Prefix& prefix, Expr* type, SourceLoc begin) {
+    DeclStmt* stmt = make<DeclStmt>(begin);
+    size_t decls = mark();
+    parseTypedDeclaration(Container{DeclContext::Local, nullptr, {}}, prefix, type);
+    stmt->decls = popList<Decl>(decls);
+    return finish(stmt);
+}
+
+BlockStmt* ParserImpl::parseBlock() {
+    Token open = peek();
+    BlockStmt* block = make<BlockStmt>(open);
+    if (!expect(TokenKind::LBrace)) return finish(block);
+    size_t stmts = mark();
+    while (!at(TokenKind::RBrace) && !atEnd()) {
+        uint32_t before = m_pos;
+        bool splitBefore = m_split;
+        push(parseStatement());
+        if (m_recovering) syncStatement();
+        if (m_pos == before && m_split == splitBefore) advance();
+    }
+    block->stmts = popList<Stmt>(stmts);
+    expectClosing(TokenKind::RBrace, open);
+    return finish(block);
+}
+
+Stmt* ParserImpl::parseIf() {
+    // `else if` chains are parsed in a loop, so a long chain does not count as nesting.
+    IfStmt* head = nullptr;
+    IfStmt* last = nullptr;
+    for (;;) {
+        IfStmt* stmt = make<IfStmt>(advance());  // `if`
+        Token open = peek();
+        if (expect(TokenKind::LParen)) {
+            stmt->condition = parseExpression();
+            expectClosing(TokenKind::RParen, open);
+        } else {
+            stmt->condition = makeError();
+        }
+        stmt->thenStmt = parseStatement();
+        if (last)
+            last->elseStmt = stmt;
+        else
+            head = stmt;
+        last = stmt;
+        if (!atWord("else")) break;
+        advance();
+        if (atWord("if")) continue;
+        stmt->elseStmt = parseStatement();
+        break;
+    }
+    for (IfStmt* s = head; s; s = s->elseStmt ? s->elseStmt->as<IfStmt>() : nullptr) finish(s);
+    return head;
+}
+
+Stmt* ParserImpl::parseFor() {
+    ForStmt* stmt = make<ForStmt>(advance());
+    Token open = peek();
+    if (!expect(TokenKind::LParen)) {
+        stmt->body = parseStatement();
+        return finish(stmt);
+    }
+    if (!accept(TokenKind::Semicolon)) stmt->init = parseDeclOrExpressionStatement();
+    if (!at(TokenKind::Semicolon)) stmt->condition = parseExpression();
+    expect(TokenKind::Semicolon);
+    if (!at(TokenKind::RParen)) stmt->step = parseExpression();
+    expectClosing(TokenKind::RParen, open);
+    stmt->body = parseStatement();
+    return finish(stmt);
+}
+
+Stmt* ParserImpl::parseWhile() {
+    WhileStmt* stmt = make<WhileStmt>(advance());
+    Token open = peek();
+    if (expect(TokenKind::LParen)) {
+        stmt->condition = parseExpression();
+        expectClosing(TokenKind::RParen, open);
+    } else {
+        stmt->condition = makeError();
+    }
+    stmt->body = parseStatement();
+    return finish(stmt);
+}
+
+Stmt* ParserImpl::parseDoWhile() {
+    DoWhileStmt* stmt = make<DoWhileStmt>(advance());
+    stmt->body = parseStatement();
+    if (!atWord("while")) {
+        errorExpected(DiagCode::ExpectedToken, "'while'");
+        stmt->condition = makeError();
+        return finish(stmt);
+    }
+    advance();
+    Token open = peek();
+    if (expect(TokenKind::LParen)) {
+        stmt->condition = parseExpression();
+        expectClosing(TokenKind::RParen, open);
+    } else {
+        stmt->condition = makeError();
+    }
+    expect(TokenKind::Semicolon);
+    return finish(stmt);
+}
+
+Stmt* ParserImpl::parseSwitch() {
+    SwitchStmt* stmt = make<SwitchStmt>(advance());
+    Token open = peek();
+    if (expect(TokenKind::LParen)) {
+        stmt->condition = parseExpression();
+        expectClosing(TokenKind::RParen, open);
+    } else {
+        stmt->condition = makeError();
+    }
+    if (!at(TokenKind::LBrace)) {
+        errorExpected(DiagCode::ExpectedToken, "'{'");
+        return finish(stmt);
+    }
+    Token brace = advance();
+    // The scratch stack holds the cases; the open case's statements sit above it until the next label.
+    size_t cases = mark();
+    CaseStmt* current = nullptr;
+    size_t body = 0;
+    SourceSpan defaultLabel{};
+    bool reportedStray = false;
+    auto closeCase = [&] {
+        if (!current) return;
+        current->body = popList<Stmt>(body);
+        finish(current);
+    };
+    while (!at(TokenKind::RBrace) && !atEnd()) {
+        const Token& t = peek();
+        if (t.isIdentifier("case") || t.isIdentifier("default")) {
+            closeCase();
+            Token label = advance();
+            CaseStmt* c = make<CaseStmt>(label);
+            if (label.text == "case") {
+                c->value = parseExpression();
+            } else {
+                if (defaultLabel.begin.valid()) {
+                    if (Diagnostic* d = reportMisuse(DiagCode::DuplicateDefault, label.span(),
+                                                     "a switch statement has more than one 'default' label"))
+                        d->note(defaultLabel, "the first 'default' label is here");
+                }
+                defaultLabel = label.span();
+            }
+            expect(TokenKind::Colon);
+            if (m_recovering) syncStatement();
+            push(c);
+            body = mark();
+            current = c;
+            continue;
+        }
+        uint32_t before = m_pos;
+        bool splitBefore = m_split;
+        Token first = peek();
+        Stmt* s = parseStatement();
+        if (current) {
+            push(s);
+        } else if (!reportedStray) {
+            reportedStray = true;
+            reportMisuse(DiagCode::StatementBeforeCase, first.span(),
+                         "a statement in a switch must follow a 'case' or 'default' label");
+        }
+        if (m_recovering) syncStatement();
+        if (m_pos == before && m_split == splitBefore) advance();
+    }
+    closeCase();
+    stmt->cases = popList<CaseStmt>(cases);
+    expectClosing(TokenKind::RBrace, brace);
+    return finish(stmt);
+}
+
+}  // namespace facet::compiler::detail

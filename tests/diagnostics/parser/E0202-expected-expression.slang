@@ -1,0 +1,5 @@
+// E0202: an expression was expected.
+float scale(float x)
+{
+    return x * ;
+}

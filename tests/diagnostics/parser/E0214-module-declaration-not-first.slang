@@ -1,0 +1,3 @@
+// E0214: the module declaration must come first.
+import lights;
+module scene;
