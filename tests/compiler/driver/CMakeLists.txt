@@ -1,3 +1,4 @@
-add_executable(facet_compiler_driver_tests OptionsTest.cpp)
+add_executable(facet_compiler_driver_tests OptionsTest.cpp DiagnosticCoverageTest.cpp DriverGoldenTest.cpp)
 target_link_libraries(facet_compiler_driver_tests PRIVATE facet_compiler_driver facet_test_main)
+target_compile_definitions(facet_compiler_driver_tests PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 facet_add_gtest(facet_compiler_driver_tests)

@@ -1,0 +1,3 @@
+float x = 1.0;
+/* this comment never ends
+float y = 2.0;
