@@ -1,0 +1,18 @@
+# facet_compiler_sema: the semantic checker (types, the builtin library, lookup, declarations, expressions,
+# statements, generics and conformance).
+add_library(facet_compiler_sema STATIC
+  src/Type.cpp
+  src/BuiltinTypes.cpp
+  src/Intrinsics.cpp
+  src/Conversions.cpp
+  src/SemanticChecker.cpp
+  src/Lookup.cpp
+  src/ResolveTypes.cpp
+  src/CheckDecls.cpp
+  src/Conformance.cpp
+  src/CheckExprs.cpp
+  src/CheckOperators.cpp
+  src/CheckCalls.cpp
+  src/CheckStmts.cpp)
+target_include_directories(facet_compiler_sema PUBLIC include)
+target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

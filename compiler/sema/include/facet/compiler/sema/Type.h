@@ -1,0 +1,152 @@
+#pragma once
+// The checker's types. Every type is made by a TypeContext, which keeps one object per distinct type
+// (hash-consing), so two types are equal exactly when their pointers are equal. Types never change after
+// they are made. The AST's `Expr::type` slots point at these objects.
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "facet/compiler/ast/Decl.h"
+
+namespace facet::compiler::ast {
+
+enum class TypeKind : uint8_t {
+    Error,         // the type of something already diagnosed: converts to and from anything, silently
+    Void,
+    Scalar,        // bool, int, uint, half, float, double ...
+    Vector,        // vector<T, N>; N is a constant or a generic value parameter
+    Matrix,        // matrix<T, R, C>
+    Array,         // T[N], T[] (unsized)
+    Struct,        // a StructDecl, with its generic arguments
+    Interface,     // an InterfaceDecl (as a bound or as the type of an existential value)
+    Enum,
+    GenericParam,  // a GenericTypeParamDecl seen from inside its generic: only its bounds are known
+    Associated,    // `M.Pattern`: an associated type of a type that is only known through its bounds
+    This,          // `This` inside an interface: the conforming type
+    Resource,      // Texture2D<T>, SamplerState, StructuredBuffer<T>, ParameterBlock<T> ... (opaque builtins)
+    Namespace,     // what a namespace name denotes in an expression (`ns.f`, `ns::T`)
+    Overloads,     // a name denoting functions; the call resolves which
+    TypeOf,        // the type of an expression that denotes a type (`float3` in `float3(1, 2, 3)`)
+};
+
+enum class ScalarKind : uint8_t { Bool, Int, UInt, Int64, UInt64, Half, Float, Double };
+const char* scalarName(ScalarKind kind);
+inline bool isFloatScalar(ScalarKind k) { return k == ScalarKind::Half || k == ScalarKind::Float || k == ScalarKind::Double; }
+inline bool isIntegerScalar(ScalarKind k) { return k != ScalarKind::Bool && !isFloatScalar(k); }
+
+/// The builtin opaque types; the table in Builtins.cpp says their names, element types and methods.
+enum class ResourceKind : uint8_t {
+    Texture1D, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
+    RWTexture1D, RWTexture2D, RWTexture2DArray, RWTexture3D,
+    SamplerState, SamplerComparisonState,
+    StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
+    ConstantBuffer, ParameterBlock,
+};
+
+/// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
+/// generic value parameter (`let N : int`) whose value is only known at specialization.
+struct IntVal {
+    enum class Kind : uint8_t { None, Const, Param };
+    Kind kind = Kind::None;
+    int64_t value = 0;
+    const GenericValueParamDecl* param = nullptr;
+
+    static IntVal constant(int64_t v) { return {Kind::Const, v, nullptr}; }
+    static IntVal ofParam(const GenericValueParamDecl* p) { return {Kind::Param, 0, p}; }
+    bool isConst() const { return kind == Kind::Const; }
+    bool operator==(const IntVal& o) const { return kind == o.kind && value == o.value && param == o.param; }
+};
+
+/// One argument of a generic application: a type, or a value.
+struct GenericArg {
+    Type* type = nullptr;
+    IntVal value;
+    bool operator==(const GenericArg& o) const { return type == o.type && value == o.value; }
+};
+
+class Type {
+public:
+    TypeKind kind = TypeKind::Error;
+    ScalarKind scalar = ScalarKind::Float;  // Scalar; the element of Vector and Matrix
+    ResourceKind resource = ResourceKind::Texture2D;
+    uint32_t rows = 0;       // Matrix rows
+    uint32_t cols = 0;       // Vector size, Matrix columns
+    IntVal count;            // Array size (None when unsized)
+    Type* element = nullptr; // Vector/Matrix: the scalar type; Array: element; Resource: T; TypeOf: the type
+    Type* base = nullptr;    // Associated: the type it belongs to
+    Decl* decl = nullptr;    // Struct, Interface, Enum, GenericParam, Associated, This (its interface), Namespace
+    std::vector<GenericArg> args;  // Struct: its generic arguments, in the order of its parameters
+
+    bool isError() const { return kind == TypeKind::Error; }
+    bool isNumericShape() const { return kind == TypeKind::Scalar || kind == TypeKind::Vector || kind == TypeKind::Matrix; }
+    /// Scalar, vector or matrix: the scalar kind of its elements.
+    ScalarKind elementScalar() const { return scalar; }
+};
+
+/// Maps the parameters of a generic (and `This`) to what they stand for, for member types of an applied
+/// generic (`LightArray<PointLight, 4>.lights`) and interface requirements seen from a conforming type.
+struct Substitution {
+    std::vector<std::pair<const Decl*, GenericArg>> map;
+    Type* thisType = nullptr;
+    const GenericArg* find(const Decl* param) const {
+        for (const auto& entry : map)
+            if (entry.first == param) return &entry.second;
+        return nullptr;
+    }
+    bool empty() const { return map.empty() && thisType == nullptr; }
+};
+
+/// The owner of every type of a compilation. Types are deduplicated: asking twice for float3 gives the same
+/// object, so checking compares pointers.
+class TypeContext {
+public:
+    TypeContext();
+    TypeContext(const TypeContext&) = delete;
+    TypeContext& operator=(const TypeContext&) = delete;
+
+    Type* errorType() { return m_error; }
+    Type* voidType() { return m_void; }
+    Type* scalar(ScalarKind kind) { return m_scalars[unsigned(kind)]; }
+    Type* boolType() { return scalar(ScalarKind::Bool); }
+    Type* intType() { return scalar(ScalarKind::Int); }
+    Type* uintType() { return scalar(ScalarKind::UInt); }
+    Type* floatType() { return scalar(ScalarKind::Float); }
+    Type* vector(ScalarKind element, uint32_t size);
+    Type* matrix(ScalarKind element, uint32_t rows, uint32_t cols);
+    Type* array(Type* element, IntVal count);
+    Type* declType(TypeKind kind, Decl* decl, std::vector<GenericArg> args = {});
+    Type* genericParam(GenericTypeParamDecl* decl) { return declType(TypeKind::GenericParam, decl); }
+    Type* associated(Type* base, AssociatedTypeDecl* decl);
+    Type* thisType(InterfaceDecl* decl) { return declType(TypeKind::This, decl); }
+    Type* resource(ResourceKind kind, Type* element);
+    Type* typeOf(Type* type);
+    Type* overloads() { return m_overloads; }
+    Type* namespaceType(Decl* decl) { return declType(TypeKind::Namespace, decl); }
+    /// A scalar, vector or matrix with `shape`'s shape and `element`'s scalar kind.
+    Type* withElement(Type* shape, ScalarKind element);
+
+    /// `type` with generic parameters and `This` replaced as `subst` says. Associated types of a base that
+    /// becomes concrete stay Associated here; the checker resolves them (it knows the member types).
+    Type* substitute(Type* type, const Substitution& subst);
+
+    size_t typeCount() const { return m_types.size(); }
+
+private:
+    Type* intern(const Type& proto);
+
+    std::deque<Type> m_types;
+    std::unordered_map<std::string, Type*> m_byKey;
+    Type* m_error = nullptr;
+    Type* m_void = nullptr;
+    Type* m_overloads = nullptr;
+    Type* m_scalars[8] = {};
+};
+
+/// How a type is written in messages: `float3`, `vector<half,2>`, `LightArray<PointLight,4>`, `M.Pattern`.
+std::string typeName(const Type* type);
+/// The scalar, vector or matrix type's dimensions as one count (1 for a scalar).
+uint32_t elementCount(const Type* type);
+
+}  // namespace facet::compiler::ast

@@ -1,0 +1,442 @@
+// Calls: what the callee denotes (functions, methods through a value, a bound or an extension, intrinsics,
+// resource methods, a type to construct), overload resolution by total conversion cost, inference of a
+// generic function's type and value arguments from its arguments, and the check of their bounds.
+#include <sstream>
+
+#include "CheckerImpl.h"
+
+namespace facet::compiler::sema {
+
+namespace {
+
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+std::string argList(const std::vector<Type*>& args) {
+    std::string s = "(";
+    for (size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + typeName(args[i]);
+    return s + ")";
+}
+
+bool isTypeDecl(const Decl* d) {
+    return d->is<StructDecl>() || d->is<InterfaceDecl>() || d->is<EnumDecl>() || d->is<TypeAliasDecl>() ||
+           d->is<AssociatedTypeDecl>() || d->is<GenericTypeParamDecl>();
+}
+
+}  // namespace
+
+Type* Checker::checkCall(CallExpr* expr) {
+    // The callee first, so diagnostics come in source order; its resolution needs no argument types.
+    Callee callee = resolveCallee(expr->callee);
+    if (expr->callee->type == nullptr)
+        expr->callee->type = callee.kind == Callee::Kind::Error ? types.errorType() : types.overloads();
+    std::vector<Type*> args;
+    for (Expr* a : expr->args) args.push_back(checkValue(a));
+    switch (callee.kind) {
+        case Callee::Kind::Error: return types.errorType();
+        case Callee::Kind::Functions: return callFunctions(expr, callee, args);
+        case Callee::Kind::Intrinsic: return callIntrinsic(expr, callee, args);
+        case Callee::Kind::Construct: return construct(expr, callee.type, args);
+        case Callee::Kind::ResourceMethod: {
+            for (Type* a : args)
+                if (a->isError()) return types.errorType();
+            std::vector<Type*> params;
+            bool known = false;
+            Type* result = resolveResourceMethod(types, callee.type, callee.name, args, params, known);
+            if (!known) {
+                error(DiagCode::NoSuchMember, *expr->callee, quoted(typeName(callee.type)) + " has no method " + quoted(callee.name));
+                return types.errorType();
+            }
+            bool ok = result != nullptr;
+            for (size_t i = 0; ok && i < params.size(); ++i) ok = convertible(args[i], params[i]);
+            if (!ok) {
+                error(DiagCode::NoMatchingOverload, *expr,
+                      "no overload of " + quoted(typeName(callee.type) + "." + std::string(callee.name)) +
+                          " takes the arguments " + argList(args));
+                return types.errorType();
+            }
+            if (callee.name == "GetDimensions")
+                for (Expr* a : expr->args)
+                    if (!isLValue(a)) error(DiagCode::NotAssignable, *a, "GetDimensions writes its arguments: they must be assignable variables");
+            return result;
+        }
+    }
+    return types.errorType();
+}
+
+Callee Checker::resolveCallee(Expr* expr) {
+    Callee c;
+    auto fromFound = [&](const Found& f, std::string_view name, Type* owner) {
+        c.name = name;
+        if (f.intrinsic && f.decls.empty()) {
+            c.kind = Callee::Kind::Intrinsic;
+            c.intrinsic = f.intrinsic;
+            return;
+        }
+        if (f.builtinType && f.decls.empty()) {
+            c.kind = Callee::Kind::Construct;
+            c.type = f.builtinType;
+            return;
+        }
+        for (Decl* d : f.decls)
+            if (d->is<FuncDecl>() || d->is<ConstructorDecl>()) c.functions.push_back(d);
+        if (!c.functions.empty()) {
+            c.kind = Callee::Kind::Functions;
+            c.subst = f.subst;
+            return;
+        }
+        for (Decl* d : f.decls)
+            if (isTypeDecl(d)) {
+                c.kind = Callee::Kind::Construct;
+                if (auto* assoc = d->as<AssociatedTypeDecl>(); assoc && owner) c.type = normalize(types.associated(owner, assoc));
+                else c.type = typeOfTypeDecl(d, f.subst);
+                return;
+            }
+        error(DiagCode::NotCallable, *expr, quoted(name) + " is not a function");
+    };
+    switch (expr->kind) {
+        case NodeKind::ParenExpr: return resolveCallee(static_cast<ParenExpr*>(expr)->inner);
+        case NodeKind::NameExpr: {
+            auto* n = static_cast<NameExpr*>(expr);
+            Found f = lookupName(n->name.text());
+            expr->type = types.overloads();
+            if (f.empty()) {
+                error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(n->name.text()));
+                expr->type = types.errorType();
+                return c;
+            }
+            if (!f.decls.empty()) resolved[expr] = f.decls[0];
+            fromFound(f, n->name.text(), nullptr);
+            return c;
+        }
+        case NodeKind::GenericAppExpr: {
+            auto* app = static_cast<GenericAppExpr*>(expr);
+            if (Type* t = tryResolveType(expr)) {
+                c.kind = t->isError() ? Callee::Kind::Error : Callee::Kind::Construct;
+                c.type = t;
+                return c;
+            }
+            c = resolveCallee(app->base);
+            if (app->base->type == nullptr) app->base->type = c.kind == Callee::Kind::Error ? types.errorType() : types.overloads();
+            c.hasExplicitArgs = true;
+            for (Expr* a : app->args) {
+                GenericArg arg;
+                if (Type* t = tryResolveType(a)) arg.type = t;
+                else if (!evalInt(a, arg.value, true)) arg.type = types.errorType();
+                c.explicitArgs.push_back(arg);
+            }
+            expr->type = types.overloads();
+            return c;
+        }
+        case NodeKind::MemberExpr:
+        case NodeKind::StaticMemberExpr: {
+            Expr* baseExpr;
+            Identifier member;
+            if (auto* m = expr->as<MemberExpr>()) baseExpr = m->base, member = m->member;
+            else baseExpr = static_cast<StaticMemberExpr*>(expr)->base, member = static_cast<StaticMemberExpr*>(expr)->member;
+            Type* base = checkExpr(baseExpr);
+            if (base->isError()) {
+                expr->type = base;
+                return c;
+            }
+            Type* owner = base->kind == TypeKind::TypeOf ? base->element : base;
+            while (owner->kind == TypeKind::Resource && isBlockResource(owner->resource) && owner->element) owner = owner->element;
+            if (owner->kind == TypeKind::Resource) {
+                c.kind = Callee::Kind::ResourceMethod;
+                c.type = owner;
+                c.name = member.text();
+                expr->type = types.overloads();
+                return c;
+            }
+            Found f = lookupMember(owner, member.text());
+            if (f.decls.empty()) {
+                expr->type = memberType(base, member, *expr);  // diagnoses the missing member
+                return c;
+            }
+            resolved[expr] = f.decls[0];
+            expr->type = types.overloads();
+            fromFound(f, member.text(), owner);
+            // `Type.method()` needs a static method; an instance method needs a value to call it on.
+            if (c.kind == Callee::Kind::Functions && base->kind == TypeKind::TypeOf) {
+                bool anyStatic = false;
+                for (Decl* d : c.functions)
+                    if (d->modifiers.has(ModifierKind::Static) || d->is<ConstructorDecl>()) anyStatic = true;
+                if (!anyStatic) {
+                    error(DiagCode::InstanceMemberWithoutValue, *expr,
+                          quoted(member.text()) + " is not static: call it on a value of type " +
+                              quoted(typeName(owner)) + ", not on the type");
+                    c = Callee{};
+                }
+            }
+            return c;
+        }
+        default: {
+            Type* t = checkExpr(expr);
+            if (t->isError()) return c;
+            if (t->kind == TypeKind::TypeOf) {
+                c.kind = Callee::Kind::Construct;
+                c.type = t->element;
+                return c;
+            }
+            error(DiagCode::NotCallable, *expr, "a value of type " + quoted(typeName(t)) + " cannot be called");
+            return c;
+        }
+    }
+}
+
+bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst) {
+    if (param == nullptr || arg == nullptr) return true;
+    auto owns = [&](const Decl* d) {
+        for (Decl* p : generics->params)
+            if (p == d) return true;
+        return false;
+    };
+    switch (param->kind) {
+        case TypeKind::GenericParam:
+            if (owns(param->decl) && !subst.find(param->decl)) {
+                GenericArg a;
+                a.type = arg;
+                subst.map.push_back({param->decl, a});
+            }
+            return true;
+        case TypeKind::Array:
+            if (arg->kind != TypeKind::Array) return true;
+            if (param->count.kind == IntVal::Kind::Param && owns(param->count.param) && !subst.find(param->count.param)) {
+                GenericArg a;
+                a.value = arg->count;
+                subst.map.push_back({param->count.param, a});
+            }
+            return unify(param->element, arg->element, generics, subst);
+        case TypeKind::Resource:
+            return arg->kind == TypeKind::Resource ? unify(param->element, arg->element, generics, subst) : true;
+        case TypeKind::Struct:
+            if (arg->kind != TypeKind::Struct || arg->decl != param->decl) return true;
+            for (size_t i = 0; i < param->args.size() && i < arg->args.size(); ++i) {
+                const GenericArg& p = param->args[i];
+                if (p.type) unify(p.type, arg->args[i].type, generics, subst);
+                else if (p.value.kind == IntVal::Kind::Param && owns(p.value.param) && !subst.find(p.value.param)) {
+                    GenericArg a;
+                    a.value = arg->args[i].value;
+                    subst.map.push_back({p.value.param, a});
+                }
+            }
+            return true;
+        default: return true;
+    }
+}
+
+Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<Type*>& args) {
+    for (Type* a : args)
+        if (a->isError()) return types.errorType();
+    struct Failure {
+        CallableDecl* fn;
+        enum { Arity, Conversion, Infer, Bound } why;
+    };
+    CallableDecl* best = nullptr;
+    CallableDecl* ambiguous = nullptr;  // a candidate as good as best
+    Substitution bestSubst;
+    int bestCost = kNoConversion;
+    std::vector<Failure> failures;
+    for (Decl* d : callee.functions) {
+        auto* fn = static_cast<CallableDecl*>(d);
+        resolveHeader(fn);
+        const DeclInfo& fi = info(fn);
+        uint32_t required = 0;
+        for (ParamDecl* p : fn->params)
+            if (!p->init) ++required;
+        if (args.size() < required || args.size() > fn->params.size()) {
+            failures.push_back({fn, Failure::Arity});
+            continue;
+        }
+        Substitution s = callee.subst;
+        bool inferFailed = false, boundFailed = false;
+        if (fn->generics && !fn->generics->params.empty()) {
+            for (size_t i = 0; i < callee.explicitArgs.size() && i < fn->generics->params.size(); ++i)
+                s.map.push_back({fn->generics->params[i], callee.explicitArgs[i]});
+            for (size_t i = 0; i < args.size(); ++i) unify(fi.paramTypes[i], args[i], fn->generics, s);
+            for (Decl* p : fn->generics->params)
+                if (!s.find(p)) inferFailed = true;
+            if (!inferFailed)
+                for (Decl* p : fn->generics->params)
+                    if (auto* tp = p->as<GenericTypeParamDecl>()) {
+                        resolveHeader(tp);
+                        for (Type* bound : info(tp).bases)
+                            if (bound->kind == TypeKind::Interface &&
+                                !conformsTo(s.find(tp)->type, static_cast<InterfaceDecl*>(bound->decl)))
+                                boundFailed = true;
+                    }
+        }
+        if (inferFailed || boundFailed) {
+            failures.push_back({fn, inferFailed ? Failure::Infer : Failure::Bound});
+            continue;
+        }
+        int cost = 0;
+        for (size_t i = 0; i < args.size() && cost < kNoConversion; ++i)
+            cost += conversionCost(args[i], substitute(fi.paramTypes[i], s));
+        if (cost >= kNoConversion) {
+            failures.push_back({fn, Failure::Conversion});
+            continue;
+        }
+        // Ties: a non-generic candidate beats a generic one, a definition its own prototype (same parameter
+        // types); any other tie is ambiguous, as in HLSL.
+        bool generic = fn->generics && !fn->generics->params.empty();
+        if (cost < bestCost) {
+            best = fn;
+            bestCost = cost;
+            bestSubst = s;
+            ambiguous = nullptr;
+        } else if (cost == bestCost && best) {
+            bool bestGeneric = best->generics && !best->generics->params.empty();
+            if (bestGeneric && !generic) {
+                best = fn;
+                bestSubst = s;
+                ambiguous = nullptr;
+            } else if (bestGeneric == generic && info(best).paramTypes != fi.paramTypes) {
+                ambiguous = fn;
+            } else if (!best->body && fn->body) {
+                best = fn;
+            }
+        }
+    }
+    if (best && ambiguous) {
+        std::string name(best->name.text());
+        error(DiagCode::AmbiguousCall, *expr, "the call of " + quoted(name) + " with " + argList(args) + " is ambiguous")
+            .note(nameSpan(best), "candidate " + quoted(name) + argList(info(best).paramTypes))
+            .note(nameSpan(ambiguous), "candidate " + quoted(name) + argList(info(ambiguous).paramTypes));
+        return types.errorType();
+    }
+    std::string name = callee.functions.empty() ? "" : std::string(callee.functions[0]->name.text());
+    if (best == nullptr) {
+        if (failures.size() == 1 && failures[0].why == Failure::Infer) {
+            error(DiagCode::CannotInferGeneric, *expr,
+                  "cannot infer the generic arguments of " + quoted(name) + " from the arguments " + argList(args))
+                .note(nameSpan(failures[0].fn), "declared here");
+        } else if (failures.size() == 1 && failures[0].why == Failure::Bound) {
+            Substitution s = callee.subst;
+            CallableDecl* fn = failures[0].fn;
+            for (size_t i = 0; i < callee.explicitArgs.size() && i < fn->generics->params.size(); ++i)
+                s.map.push_back({fn->generics->params[i], callee.explicitArgs[i]});
+            for (size_t i = 0; i < args.size(); ++i) unify(info(fn).paramTypes[i], args[i], fn->generics, s);
+            checkBounds(fn->generics, s, *expr);
+        } else {
+            Diagnostic& d = error(DiagCode::NoMatchingOverload, *expr,
+                                  "no overload of " + quoted(name) + " takes the arguments " + argList(args));
+            for (size_t i = 0; i < failures.size() && i < 4; ++i) {
+                std::vector<Type*> params = info(failures[i].fn).paramTypes;
+                d.note(nameSpan(failures[i].fn), "candidate " + quoted(name) + argList(params));
+            }
+        }
+        return types.errorType();
+    }
+    resolved[expr] = best;
+    if (best->generics && !best->generics->params.empty()) {
+        std::vector<GenericArg>& recorded = callGenericArgs[expr];
+        for (Decl* p : best->generics->params)
+            if (const GenericArg* a = bestSubst.find(p)) recorded.push_back(*a);
+    }
+    checkOutArguments(expr, best);
+    if (best->is<ConstructorDecl>()) return callee.subst.thisType ? callee.subst.thisType : info(best).type;
+    return substitute(info(best).type, bestSubst);
+}
+
+void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {
+    for (uint32_t i = 0; i < expr->args.size() && i < fn->params.size(); ++i) {
+        const ModifierSet& m = fn->params[i]->modifiers;
+        if ((m.has(ModifierKind::Out) || m.has(ModifierKind::InOut)) && !isLValue(expr->args[i]))
+            error(DiagCode::NotAssignable, *expr->args[i],
+                  "argument " + std::to_string(i + 1) + " of " + quoted(fn->name.text()) +
+                      " is an out parameter: it must be an assignable variable");
+    }
+}
+
+Type* Checker::callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args) {
+    std::vector<Type*> params;
+    Type* result = resolveIntrinsic(types, *callee.intrinsic, args, params);
+    bool ok = result != nullptr;
+    for (size_t i = 0; ok && i < params.size(); ++i) ok = convertible(args[i], params[i]);
+    if (!ok) {
+        error(DiagCode::NoMatchingOverload, *expr,
+              "no overload of intrinsic " + quoted(callee.name) + " takes the arguments " + argList(args));
+        return types.errorType();
+    }
+    callIntrinsics[expr] = callee.intrinsic;
+    IntrinsicPattern p = callee.intrinsic->pattern;
+    if (p == IntrinsicPattern::Interlocked || p == IntrinsicPattern::Interlocked3) {
+        if (!isLValue(expr->args[0]))
+            error(DiagCode::NotAssignable, *expr->args[0], "the destination of " + quoted(callee.name) + " must be an assignable variable");
+        if (args.size() == (p == IntrinsicPattern::Interlocked ? 3u : 4u) && !isLValue(expr->args.back()))
+            error(DiagCode::NotAssignable, *expr->args.back(), "the original-value output of " + quoted(callee.name) + " must be an assignable variable");
+    }
+    return result;
+}
+
+Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& args) {
+    for (Type* a : args)
+        if (a->isError()) return type;
+    auto bad = [&](const std::string& why) {
+        error(DiagCode::InvalidConstructor, *expr, "cannot construct " + quoted(typeName(type)) + " from " + argList(args) + ": " + why);
+        return types.errorType();
+    };
+    switch (type->kind) {
+        case TypeKind::Error: return type;
+        case TypeKind::Scalar:
+            if (args.size() != 1 || !(args[0]->isNumericShape() || args[0]->kind == TypeKind::Enum)) return bad("expected one numeric value");
+            return type;
+        case TypeKind::Vector:
+        case TypeKind::Matrix: {
+            uint32_t want = elementCount(type), have = 0;
+            for (Type* a : args) {
+                if (!a->isNumericShape() || (type->kind == TypeKind::Vector && a->kind == TypeKind::Matrix)) return bad("arguments must be scalars or vectors");
+                have += elementCount(a);
+            }
+            if (have == want || (args.size() == 1 && args[0]->kind == TypeKind::Scalar)) return type;
+            return bad("expected " + std::to_string(want) + " elements, got " + std::to_string(have));
+        }
+        case TypeKind::Struct: {
+            Callee ctor;
+            ctor.kind = Callee::Kind::Functions;
+            auto* decl = static_cast<StructDecl*>(type->decl);
+            auto addCtors = [&](ContainerDecl* c) {
+                for (Decl* m : c->members)
+                    if (m->is<ConstructorDecl>()) ctor.functions.push_back(m);
+            };
+            addCtors(decl);
+            for (ExtensionDecl* ext : extensionsOf(decl)) addCtors(ext);
+            if (!ctor.functions.empty()) {
+                ctor.subst = lookupMember(type, "").subst;
+                Type* t = callFunctions(expr, ctor, args);
+                return t->isError() ? t : type;
+            }
+            // No constructor declared: `S()` default-initialises, and `S(a, b)` initialises the fields in order.
+            std::vector<Type*> fields;
+            Substitution s = lookupMember(type, "").subst;
+            for (Decl* m : decl->members)
+                if (auto* v = m->as<VarDecl>(); v && !v->modifiers.has(ModifierKind::Static)) {
+                    resolveHeader(v);
+                    fields.push_back(substitute(info(v).type, s));
+                }
+            if (args.empty()) return type;
+            if (args.size() != fields.size()) return bad("it has " + std::to_string(fields.size()) + " fields and no constructor");
+            for (size_t i = 0; i < args.size(); ++i) requireConvertible(expr->args[i], args[i], fields[i], "field initializer");
+            return type;
+        }
+        case TypeKind::GenericParam:
+        case TypeKind::Associated:
+        case TypeKind::This: {
+            // Constructors a bound requires (`__init` in an interface).
+            Callee ctor;
+            ctor.kind = Callee::Kind::Functions;
+            std::vector<InterfaceDecl*> ifaces;
+            conformances(type, ifaces);
+            for (InterfaceDecl* i : ifaces)
+                for (Decl* m : i->members)
+                    if (m->is<ConstructorDecl>()) ctor.functions.push_back(m);
+            if (ctor.functions.empty()) return args.empty() ? type : bad("its bounds declare no constructor");
+            ctor.subst.thisType = type;
+            Type* t = callFunctions(expr, ctor, args);
+            return t->isError() ? t : type;
+        }
+        default: return bad("it has no constructors");
+    }
+}
+
+}  // namespace facet::compiler::sema

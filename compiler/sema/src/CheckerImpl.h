@@ -1,0 +1,207 @@
+#pragma once
+// The checker's internals, shared by its source files: SemanticChecker.cpp (passes, scopes, diagnostics),
+// Lookup.cpp (name and member lookup, extensions, conformance tests), ResolveTypes.cpp (type expressions,
+// constants, generic application), CheckDecls.cpp, Conformance.cpp, CheckExprs.cpp, CheckCalls.cpp and
+// CheckStmts.cpp.
+#include <deque>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "facet/compiler/sema/Builtins.h"
+#include "facet/compiler/sema/Conversions.h"
+#include "facet/compiler/sema/SemanticChecker.h"
+
+namespace facet::compiler::sema {
+
+using namespace ast;
+
+/// One level of name visibility: a module, namespace, aggregate body, generic parameter list, function or
+/// block. Aggregate scopes (selfType set) find their names through member lookup on that type, so members
+/// added by extensions and requirements inherited from bounds are visible unqualified too.
+struct Scope {
+    Scope* parent = nullptr;
+    std::unordered_multimap<std::string_view, Decl*> names;
+    Type* selfType = nullptr;  // struct, interface, extension body: the type `this` has
+};
+
+/// Declarations a name or member resolved to, with what maps the generic parameters of their declaration
+/// context to the arguments they are seen with (a member of LightArray<PointLight, 4>, or of a bound).
+struct Found {
+    std::vector<Decl*> decls;
+    Substitution subst;
+    Type* builtinType = nullptr;         // `float3`, `Texture2D` ...
+    const Intrinsic* intrinsic = nullptr;
+    bool empty() const { return decls.empty() && builtinType == nullptr && intrinsic == nullptr; }
+};
+
+/// What the callee of a call denotes.
+struct Callee {
+    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct };
+    Kind kind = Kind::Error;
+    std::vector<Decl*> functions;
+    Substitution subst;
+    const Intrinsic* intrinsic = nullptr;
+    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed
+    std::string_view name;
+    std::vector<GenericArg> explicitArgs;
+    bool hasExplicitArgs = false;
+};
+
+class Checker {
+public:
+    Checker(AstContext& context, const SourceManager& sources, DiagnosticSink& diagnostics);
+
+    void checkModule(ModuleDecl& module);
+    ModuleLoader loader;
+    /// Checks the modules `module` imports (each once) and returns a scope holding their declarations.
+    Scope* importScope(ModuleDecl& module);
+
+    TypeContext types;
+    std::unordered_map<const Expr*, Decl*> resolved;
+    std::unordered_map<const CallExpr*, std::vector<GenericArg>> callGenericArgs;
+    std::unordered_map<const CallExpr*, const Intrinsic*> callIntrinsics;
+
+    // ---- SemanticChecker.cpp: passes, scopes, diagnostics ------------------------------------------
+    DeclInfo& info(Decl* decl);
+    Scope* pushScope(Type* selfType = nullptr);
+    void popScope();
+    void declare(Scope* scope, Decl* decl);
+    Diagnostic& error(DiagCode code, const Node& at, std::string message);
+    Diagnostic& error(DiagCode code, SourceSpan span, std::string message);
+    SourceSpan nameSpan(const Decl* decl) const { return {decl->name.loc, uint32_t(decl->name.text().size())}; }
+    void collect(ContainerDecl* container, Scope* scope);
+    /// Resolves the targets of the extensions collected since `first` and attaches each to its target.
+    void attachExtensions(size_t first);
+    void collectGenerics(GenericParamList* generics, Scope* scope);
+    /// Type of `this` inside an aggregate: the struct applied to its own parameters, `This` for an interface.
+    Type* selfTypeOf(AggregateDecl* decl);
+
+    // ---- Lookup.cpp ------------------------------------------------------------------------------
+    Found lookupName(std::string_view name);
+    Found lookupMember(Type* type, std::string_view name);
+    std::vector<ExtensionDecl*>& extensionsOf(const Decl* target) { return m_extensions[target]; }
+    /// Interfaces `type` is known to conform to (declared, from extensions, inherited, from bounds).
+    void conformances(Type* type, std::vector<InterfaceDecl*>& out);
+    bool conformsTo(Type* type, InterfaceDecl* interface);
+    /// True when one of the bounds `type` is known by failed to resolve (it was diagnosed): what the type
+    /// can do is unknown, so nothing more is reported about it.
+    bool hasErrorBound(Type* type);
+    void interfaceClosure(InterfaceDecl* interface, std::vector<InterfaceDecl*>& out);
+    /// `type` after substitution, with associated types of concrete types replaced by their definitions.
+    Type* substitute(Type* type, const Substitution& subst);
+    Type* normalize(Type* type);
+
+    // ---- ResolveTypes.cpp ------------------------------------------------------------------------
+    /// The type a type expression denotes (error type, diagnosed, when it denotes none).
+    Type* resolveType(Expr* expr);
+    /// The type an expression denotes when it is a type, or null (no diagnostic) when it is not.
+    Type* tryResolveType(Expr* expr);
+    Type* tryResolveTypeImpl(Expr* expr);
+    Type* typeOfTypeDecl(Decl* decl, const Substitution& subst);
+    Type* applyGeneric(Decl* decl, const std::vector<GenericArg>& args, const Node& at);
+    bool evalInt(Expr* expr, IntVal& out, bool diagnose);
+    GenericArg resolveGenericArg(Expr* expr, bool wantValue);
+    Substitution genericSubst(GenericParamList* generics, const std::vector<GenericArg>& args);
+    /// True when every argument satisfies its parameter's bounds; diagnoses the first that does not.
+    bool checkBounds(GenericParamList* generics, const Substitution& subst, const Node& at);
+
+    // ---- CheckDecls.cpp --------------------------------------------------------------------------
+    void resolveHeader(Decl* decl);
+    void checkDecl(Decl* decl);
+    /// Attribute arguments are literals or free-standing words (`[domain("tri")]`, `[numthreads(8, 8, 1)]`):
+    /// they are typed, but a word that names nothing is no error.
+    void checkAttributes(ArenaSpan<Attribute*> attributes);
+    void checkVarDecl(VarDeclBase* var);
+    void checkCallableBody(CallableDecl* callable);
+    /// The bodies of a property's or subscript's accessors: `get` returns the value type, `set` sees the
+    /// new value as its parameter (or as the implicit `newValue`), a subscript's indices are in scope.
+    void checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Type* valueType);
+    Scope* scopeOf(const Decl* decl);
+
+    // ---- Conformance.cpp -------------------------------------------------------------------------
+    void checkConformances(AggregateDecl* decl);
+    /// True when `concrete` has a member satisfying `requirement` (`nearMiss`: one with its name only).
+    bool findWitness(Type* concrete, Decl* requirement, const Substitution& subst, Decl*& nearMiss);
+
+    // ---- CheckExprs.cpp --------------------------------------------------------------------------
+    Type* checkExpr(Expr* expr);
+    /// checkExpr, and a diagnostic when the expression denotes a type, a namespace or an unresolved function.
+    Type* checkValue(Expr* expr);
+    Type* checkExprInner(Expr* expr);
+    Type* checkConditional(ConditionalExpr* expr);
+    Type* checkCast(CastExpr* expr);
+    /// The type of member `name` of a value or type of type `base` (diagnosed when there is none).
+    Type* memberType(Type* base, Identifier member, const Expr& at);
+    /// Checks `expr` and that it converts to `to` (diagnosed with `what`, "initializer", "argument" ...).
+    Type* checkExprAs(Expr* expr, Type* to, const char* what);
+    void requireConvertible(Expr* expr, Type* from, Type* to, const char* what);
+    bool isLValue(Expr* expr);
+    Type* checkMember(MemberExpr* expr);
+    Type* checkSwizzle(MemberExpr* expr, Type* base);
+    Type* checkBinary(BinaryExpr* expr);
+    Type* checkUnary(UnaryExpr* expr);
+    Type* checkAssign(AssignExpr* expr);
+    Type* checkIndex(IndexExpr* expr);
+    Type* checkInitList(InitListExpr* expr, Type* target);
+    Type* valueTypeOfDecl(Decl* decl, const Substitution& subst, const Node& at);
+
+    // ---- CheckCalls.cpp --------------------------------------------------------------------------
+    Type* checkCall(CallExpr* expr);
+    Callee resolveCallee(Expr* callee);
+    Type* callFunctions(CallExpr* expr, Callee& callee, const std::vector<Type*>& args);
+    Type* callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args);
+    Type* construct(CallExpr* expr, Type* type, const std::vector<Type*>& args);
+    bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
+    void checkOutArguments(CallExpr* expr, CallableDecl* callee);
+
+    // ---- CheckStmts.cpp --------------------------------------------------------------------------
+    void checkStmt(Stmt* stmt);
+    void checkCondition(Expr* condition);
+
+    // The function being checked and its loop nesting (for return and break).
+    CallableDecl* currentFunction = nullptr;
+    Type* currentReturnType = nullptr;
+    uint32_t loopDepth = 0;
+    uint32_t switchDepth = 0;
+    Scope* scope = nullptr;
+
+private:
+    AstContext& m_context;
+    const SourceManager& m_sources;
+    DiagnosticSink& m_diagnostics;
+    std::deque<DeclInfo> m_infos;
+    std::deque<Scope> m_scopes;
+    std::unordered_map<const Decl*, Scope*> m_declScopes;  // where a declaration's header is resolved
+    std::unordered_map<const Decl*, Scope*> m_bodyScopes;  // the scope of a container's or generic's body
+    std::unordered_map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
+    std::vector<ExtensionDecl*> m_allExtensions;
+    std::unordered_map<const Decl*, GenericParamList*> m_paramLists;  // generic parameter -> its list
+    std::vector<AggregateDecl*> m_aggregates;
+    std::unordered_set<std::string> m_reportedMissing;
+    struct LoadedModule {
+        ModuleDecl* module = nullptr;
+        Scope* root = nullptr;
+        bool checking = false;
+    };
+    std::unordered_map<std::string, LoadedModule> m_modules;  // by import name
+    std::unordered_map<const ModuleDecl*, Scope*> m_moduleRoots;
+    uint32_t m_importDepth = 0;
+    static constexpr uint32_t kMaxBaseDepth = 32;  // struct inheritance chains (a cycle is cut here)
+    uint32_t m_baseDepth = 0;  // (type, requirement) pairs already diagnosed  // every struct and extension, for the conformance pass
+    friend class ScopeGuard;
+};
+
+/// Makes `scope` current for its lifetime (lazy resolution of a declaration happens in its own scope).
+class ScopeGuard {
+public:
+    ScopeGuard(Checker& c, Scope* s) : m_c(c), m_saved(c.scope) { c.scope = s; }
+    ~ScopeGuard() { m_c.scope = m_saved; }
+
+private:
+    Checker& m_c;
+    Scope* m_saved;
+};
+
+}  // namespace facet::compiler::sema

@@ -1,0 +1,119 @@
+// Conformance: a struct (or an extension of one) that claims an interface must have a member for each of its
+// requirements, and for the requirements of every interface that one inherits, including those added later
+// by `extension IFoo : IBar {}`. A missing requirement is reported at the conformance, naming the type, the
+// interface and the requirement, with a note at the requirement.
+#include "CheckerImpl.h"
+
+namespace facet::compiler::sema {
+
+bool Checker::findWitness(Type* concrete, Decl* req, const Substitution& subst, Decl*& nearMiss) {
+    nearMiss = nullptr;
+    Found f = lookupMember(concrete, req->name.text());
+    if (auto* fn = req->as<FuncDecl>()) {
+        resolveHeader(fn);
+        const DeclInfo& ri = info(fn);
+        Type* wantResult = substitute(ri.type, subst);
+        std::vector<Type*> wantParams;
+        for (Type* p : ri.paramTypes) wantParams.push_back(substitute(p, subst));
+        for (Decl* d : f.decls) {
+            auto* cand = d->as<FuncDecl>();
+            if (!cand || cand == fn) continue;
+            resolveHeader(cand);
+            const DeclInfo& ci = info(cand);
+            nearMiss = cand;
+            if (ci.paramTypes.size() != wantParams.size()) continue;
+            // A generic requirement (`illuminate<B : IBxDF>`) is met by a method generic in the same way: the
+            // candidate's parameters are renamed to the requirement's and their bounds must be the same.
+            uint32_t reqGenerics = fn->generics ? fn->generics->params.size() : 0;
+            uint32_t candGenerics = cand->generics ? cand->generics->params.size() : 0;
+            if (reqGenerics != candGenerics) continue;
+            Substitution cs = f.subst;
+            bool boundsMatch = true;
+            for (uint32_t g = 0; g < candGenerics; ++g) {
+                Decl* rp = fn->generics->params[g];
+                Decl* cp = cand->generics->params[g];
+                GenericArg a;
+                if (auto* rt = rp->as<GenericTypeParamDecl>()) {
+                    if (!cp->is<GenericTypeParamDecl>()) boundsMatch = false;
+                    a.type = types.genericParam(rt);
+                    resolveHeader(rp);
+                    resolveHeader(cp);
+                    if (info(rp).bases != info(cp).bases) boundsMatch = false;
+                } else {
+                    if (!cp->is<GenericValueParamDecl>()) boundsMatch = false;
+                    a.value = IntVal::ofParam(rp->as<GenericValueParamDecl>());
+                }
+                cs.map.push_back({cp, a});
+            }
+            if (!boundsMatch) continue;
+            bool same = substitute(ci.type, cs) == wantResult || wantResult->isError();
+            for (size_t i = 0; same && i < wantParams.size(); ++i) {
+                Type* have = substitute(ci.paramTypes[i], cs);
+                same = have == wantParams[i] || wantParams[i]->isError() || have->isError();
+            }
+            if (same) return true;
+        }
+        return false;
+    }
+    if (auto* assoc = req->as<AssociatedTypeDecl>()) {
+        resolveHeader(assoc);
+        for (Decl* d : f.decls) {
+            if (!d->is<TypeAliasDecl>() && !d->is<StructDecl>() && !d->is<EnumDecl>()) continue;
+            Type* witness = typeOfTypeDecl(d, f.subst);
+            for (Type* bound : info(assoc).bases) {
+                if (bound->kind != TypeKind::Interface || conformsTo(witness, static_cast<InterfaceDecl*>(bound->decl))) continue;
+                error(DiagCode::BoundNotSatisfied, nameSpan(d),
+                      "type '" + typeName(witness) + "' does not conform to '" + typeName(bound) +
+                          "', required by associated type '" + std::string(assoc->name.text()) + "'")
+                    .note(nameSpan(assoc), "associated type declared here");
+            }
+            return true;
+        }
+        return false;
+    }
+    if (auto* prop = req->as<PropertyDecl>()) {
+        // A property requirement is met by a property or a field of the same type.
+        resolveHeader(prop);
+        Type* want = substitute(info(prop).type, subst);
+        for (Decl* d : f.decls) {
+            if (!d->is<PropertyDecl>() && !d->is<VarDecl>()) continue;
+            resolveHeader(d);
+            nearMiss = d;
+            Type* have = substitute(info(d).type, f.subst);
+            if (have == want || have->isError() || want->isError()) return true;
+        }
+        return false;
+    }
+    return true;  // other members of an interface (fields, nested declarations) are not requirements
+}
+
+void Checker::checkConformances(AggregateDecl* agg) {
+    resolveHeader(agg);
+    Type* concrete = info(agg).type;
+    if (concrete == nullptr || concrete->kind != TypeKind::Struct) return;
+    for (uint32_t i = 0; i < agg->bases.size(); ++i) {
+        Type* declared = agg->bases[i]->type;
+        if (declared == nullptr || declared->kind != TypeKind::Interface) continue;
+        std::vector<InterfaceDecl*> closure;
+        interfaceClosure(static_cast<InterfaceDecl*>(declared->decl), closure);
+        Substitution subst;
+        subst.thisType = concrete;
+        for (InterfaceDecl* iface : closure) {
+            for (Decl* req : iface->members) {
+                Decl* nearMiss = nullptr;
+                if (findWitness(concrete, req, subst, nearMiss)) continue;
+                std::string key = typeName(concrete) + "|" + std::to_string(reinterpret_cast<uintptr_t>(req));
+                if (!m_reportedMissing.insert(key).second) continue;
+                std::string what = req->is<AssociatedTypeDecl>() ? "associated type" : req->is<PropertyDecl>() ? "property" : "method";
+                Diagnostic& d = error(DiagCode::MissingRequirement, *agg->bases[i],
+                                      "type '" + typeName(concrete) + "' does not conform to interface '" +
+                                          std::string(iface->name.text()) + "': missing " + what + " '" +
+                                          std::string(req->name.text()) + "'");
+                d.note(nameSpan(req), "requirement '" + std::string(req->name.text()) + "' declared here");
+                if (nearMiss) d.note(nameSpan(nearMiss), "'" + std::string(nearMiss->name.text()) + "' here has a different signature");
+            }
+        }
+    }
+}
+
+}  // namespace facet::compiler::sema

@@ -1,0 +1,79 @@
+// Implicit conversions and the common type of binary operators, with HLSL's rules.
+#include "facet/compiler/sema/Conversions.h"
+
+#include <algorithm>
+
+namespace facet::compiler::sema {
+
+using ast::ScalarKind;
+using ast::Type;
+using ast::TypeKind;
+
+namespace {
+
+// Scalar to scalar: widening along bool < int < uint < int64 < uint64 < half < float < double is cheap and
+// ordered so that the nearest wider type wins; narrowing is allowed (HLSL does) but costs more than any
+// widening, so an exact or widening overload is always preferred.
+int scalarCost(ScalarKind from, ScalarKind to) {
+    if (from == to) return 0;
+    int f = int(from), t = int(to);
+    return t > f ? 10 + (t - f) : 100 + (f - t);
+}
+
+}  // namespace
+
+int conversionCost(const Type* from, const Type* to) {
+    if (from == to) return 0;
+    if (from->isError() || to->isError()) return 0;
+    if (from->isNumericShape() && to->isNumericShape()) {
+        int elem = scalarCost(from->scalar, to->scalar);
+        if (from->kind == TypeKind::Scalar) return to->kind == TypeKind::Scalar ? elem : elem + 20;  // splat
+        if (from->kind == TypeKind::Vector && to->kind == TypeKind::Vector) {
+            if (from->cols == to->cols) return elem;
+            return from->cols > to->cols ? elem + 500 : kNoConversion;  // truncation only
+        }
+        if (from->kind == TypeKind::Vector && to->kind == TypeKind::Scalar) return from->cols == 1 ? elem + 1 : elem + 500;
+        if (from->kind == TypeKind::Matrix && to->kind == TypeKind::Matrix) {
+            if (from->rows == to->rows && from->cols == to->cols) return elem;
+            return from->rows >= to->rows && from->cols >= to->cols ? elem + 500 : kNoConversion;
+        }
+        return kNoConversion;
+    }
+    // An enum converts to its integers (HLSL enums are weakly typed).
+    if (from->kind == TypeKind::Enum && to->kind == TypeKind::Scalar && ast::isIntegerScalar(to->scalar)) return 30;
+    if (from->kind == TypeKind::Array && to->kind == TypeKind::Array && from->element == to->element &&
+        to->count.kind == ast::IntVal::Kind::None)
+        return 1;  // a sized array passes to an unsized parameter
+    return kNoConversion;
+}
+
+Type* commonNumericType(ast::TypeContext& types, Type* a, Type* b, bool arithmetic) {
+    if (a->isError() || b->isError()) return types.errorType();
+    if (a->kind == TypeKind::Enum) a = types.intType();
+    if (b->kind == TypeKind::Enum) b = types.intType();
+    if (!a->isNumericShape() || !b->isNumericShape()) return nullptr;
+    ScalarKind ea = a->scalar, eb = b->scalar;
+    if (arithmetic) {
+        if (ea == ScalarKind::Bool) ea = ScalarKind::Int;
+        if (eb == ScalarKind::Bool) eb = ScalarKind::Int;
+    }
+    ScalarKind elem = ScalarKind(std::max(int(ea), int(eb)));
+    // The shape: a scalar takes the other's; two vectors truncate to the smaller; matrices must agree.
+    const Type* shape = a;
+    if (a->kind == TypeKind::Scalar) shape = b;
+    else if (b->kind != TypeKind::Scalar) {
+        if (a->kind != b->kind) {
+            // vector1 mixes with anything like a scalar
+            if (a->kind == TypeKind::Vector && a->cols == 1) shape = b;
+            else if (b->kind == TypeKind::Vector && b->cols == 1) shape = a;
+            else return nullptr;
+        } else if (a->kind == TypeKind::Matrix) {
+            if (a->rows != b->rows || a->cols != b->cols) return nullptr;
+        } else if (b->cols < a->cols) {
+            shape = b;
+        }
+    }
+    return types.withElement(const_cast<Type*>(shape), elem);
+}
+
+}  // namespace facet::compiler::sema

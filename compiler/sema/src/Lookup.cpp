@@ -1,0 +1,215 @@
+// Name lookup through scopes, member lookup (fields, methods, nested types, members added by extensions,
+// requirements seen through interface bounds and associated types), and what a type conforms to.
+#include <algorithm>
+
+#include "CheckerImpl.h"
+
+namespace facet::compiler::sema {
+
+namespace {
+
+void addNamed(const ContainerDecl* container, std::string_view name, std::vector<Decl*>& out) {
+    for (Decl* m : container->members) {
+        if (m->name.text() == name) out.push_back(m);
+        // cbuffer fields are members of the container holding the cbuffer.
+        if (auto* cb = m->as<CBufferDecl>())
+            for (Decl* f : cb->members)
+                if (f->name.text() == name) out.push_back(f);
+    }
+}
+
+}  // namespace
+
+Found Checker::lookupName(std::string_view name) {
+    Found found;
+    for (Scope* s = scope; s; s = s->parent) {
+        if (s->selfType && !s->selfType->isError()) {
+            found = lookupMember(s->selfType, name);
+            if (!found.decls.empty()) return found;
+            found = Found{};
+        }
+        auto range = s->names.equal_range(name);
+        for (auto it = range.first; it != range.second; ++it) found.decls.push_back(it->second);
+        if (!found.decls.empty()) {
+            // equal_range yields no particular order; keep source order so diagnostics are stable.
+            std::sort(found.decls.begin(), found.decls.end(),
+                      [](const Decl* a, const Decl* b) { return a->span.begin.raw < b->span.begin.raw; });
+            // `struct S;` then `struct S { ... }`: the definition stands for both.
+            bool hasDefinition = false;
+            for (Decl* d : found.decls)
+                if (auto* a = d->as<AggregateDecl>(); a && a->hasBody) hasDefinition = true;
+            if (hasDefinition)
+                std::erase_if(found.decls, [](Decl* d) {
+                    auto* a = d->as<AggregateDecl>();
+                    return a && !a->hasBody;
+                });
+            return found;
+        }
+    }
+    found.builtinType = builtinTypeNamed(types, name);
+    if (found.builtinType == nullptr) found.intrinsic = findIntrinsic(name);
+    return found;
+}
+
+void Checker::interfaceClosure(InterfaceDecl* iface, std::vector<InterfaceDecl*>& out) {
+    if (std::find(out.begin(), out.end(), iface) != out.end()) return;
+    out.push_back(iface);
+    resolveHeader(iface);
+    for (Type* base : info(iface).bases)
+        if (base->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(base->decl), out);
+    // `extension IBxDF : IAcceptQuadLight {}` makes IAcceptQuadLight a base of IBxDF for everyone.
+    for (ExtensionDecl* ext : extensionsOf(iface)) {
+        resolveHeader(ext);
+        for (Type* base : info(ext).bases)
+            if (base->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(base->decl), out);
+    }
+}
+
+void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
+    std::vector<Type*> bases;
+    switch (type->kind) {
+        case TypeKind::Struct: {
+            resolveHeader(type->decl);
+            bases = info(type->decl).bases;
+            for (ExtensionDecl* ext : extensionsOf(type->decl)) {
+                resolveHeader(ext);
+                bases.insert(bases.end(), info(ext).bases.begin(), info(ext).bases.end());
+            }
+            // A struct inheriting from a struct conforms to what its base conforms to (a cycle of struct
+            // bases, already an error, stops at a depth limit).
+            if (m_baseDepth < kMaxBaseDepth) {
+                ++m_baseDepth;
+                for (size_t i = 0; i < bases.size(); ++i)
+                    if (bases[i]->kind == TypeKind::Struct && bases[i]->decl != type->decl) conformances(bases[i], out);
+                --m_baseDepth;
+            }
+            break;
+        }
+        case TypeKind::Interface:
+        case TypeKind::This: interfaceClosure(static_cast<InterfaceDecl*>(type->decl), out); return;
+        case TypeKind::GenericParam:
+        case TypeKind::Associated:
+            resolveHeader(type->decl);
+            bases = info(type->decl).bases;
+            break;
+        default: return;
+    }
+    for (Type* b : bases)
+        if (b->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(b->decl), out);
+}
+
+bool Checker::hasErrorBound(Type* type) {
+    std::vector<Type*> bases;
+    if (type->kind == TypeKind::GenericParam || type->kind == TypeKind::Associated) {
+        resolveHeader(type->decl);
+        bases = info(type->decl).bases;
+    } else if (type->kind == TypeKind::Struct) {
+        resolveHeader(type->decl);
+        bases = info(type->decl).bases;
+        for (ExtensionDecl* ext : extensionsOf(type->decl)) {
+            resolveHeader(ext);
+            bases.insert(bases.end(), info(ext).bases.begin(), info(ext).bases.end());
+        }
+    } else if (type->kind == TypeKind::Interface || type->kind == TypeKind::This) {
+        resolveHeader(type->decl);
+        bases = info(type->decl).bases;
+    }
+    for (Type* b : bases)
+        if (b->isError()) return true;
+    return false;
+}
+
+bool Checker::conformsTo(Type* type, InterfaceDecl* iface) {
+    if (type->isError() || hasErrorBound(type)) return true;
+    std::vector<InterfaceDecl*> all;
+    conformances(type, all);
+    return std::find(all.begin(), all.end(), iface) != all.end();
+}
+
+Found Checker::lookupMember(Type* type, std::string_view name) {
+    Found found;
+    switch (type->kind) {
+        case TypeKind::TypeOf: return lookupMember(type->element, name);
+        case TypeKind::Resource:
+            if (isBlockResource(type->resource) && type->element) return lookupMember(type->element, name);
+            return found;
+        case TypeKind::Struct: {
+            auto* decl = static_cast<StructDecl*>(type->decl);
+            addNamed(decl, name, found.decls);
+            for (ExtensionDecl* ext : extensionsOf(decl)) addNamed(ext, name, found.decls);
+            if (decl->generics) {
+                std::vector<GenericArg> args = type->args;
+                found.subst = genericSubst(decl->generics, args);
+            }
+            found.subst.thisType = type;
+            if (found.decls.empty() && m_baseDepth < kMaxBaseDepth) {
+                // Members inherited from a base struct; interface bases add requirements, not members.
+                resolveHeader(decl);
+                ++m_baseDepth;
+                for (Type* base : info(decl).bases)
+                    if (base->kind == TypeKind::Struct && base->decl != decl) {
+                        Found inherited = lookupMember(base, name);
+                        if (!inherited.decls.empty()) {
+                            --m_baseDepth;
+                            return inherited;
+                        }
+                    }
+                --m_baseDepth;
+            }
+            return found;
+        }
+        case TypeKind::Enum:
+            addNamed(static_cast<EnumDecl*>(type->decl), name, found.decls);
+            return found;
+        case TypeKind::Namespace: {
+            // Every `namespace X { }` block with this name in the same scope contributes members.
+            Scope* outer = scopeOf(type->decl);
+            auto range = outer->names.equal_range(type->decl->name.text());
+            for (auto it = range.first; it != range.second; ++it)
+                if (auto* ns = it->second->as<NamespaceDecl>()) addNamed(ns, name, found.decls);
+            return found;
+        }
+        case TypeKind::Interface:
+        case TypeKind::This:
+        case TypeKind::GenericParam:
+        case TypeKind::Associated: {
+            // Requirements of every interface the type is known to conform to, seen with This = the type.
+            std::vector<InterfaceDecl*> ifaces;
+            conformances(type, ifaces);
+            for (InterfaceDecl* i : ifaces) {
+                addNamed(i, name, found.decls);
+                for (ExtensionDecl* ext : extensionsOf(i)) addNamed(ext, name, found.decls);
+            }
+            found.subst.thisType = type;
+            return found;
+        }
+        default: return found;
+    }
+}
+
+Type* Checker::substitute(Type* type, const Substitution& subst) {
+    return normalize(types.substitute(type, subst));
+}
+
+Type* Checker::normalize(Type* type) {
+    if (type == nullptr) return nullptr;
+    switch (type->kind) {
+        case TypeKind::Associated: {
+            Type* base = normalize(type->base);
+            if (base->isError()) return base;
+            if (base->kind != TypeKind::Struct) return types.associated(base, static_cast<AssociatedTypeDecl*>(type->decl));
+            // A concrete type: its member type of that name (a typedef, typealias or nested struct).
+            Found f = lookupMember(base, type->decl->name.text());
+            for (Decl* d : f.decls)
+                if (d->is<TypeAliasDecl>() || d->is<StructDecl>() || d->is<EnumDecl>())
+                    return typeOfTypeDecl(d, f.subst);
+            return types.errorType();  // the missing witness is diagnosed by the conformance check
+        }
+        case TypeKind::Array: return types.array(normalize(type->element), type->count);
+        case TypeKind::Resource:
+            return type->element ? types.resource(type->resource, normalize(type->element)) : type;
+        default: return type;
+    }
+}
+
+}  // namespace facet::compiler::sema

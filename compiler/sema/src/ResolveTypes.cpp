@@ -1,0 +1,385 @@
+// Type expressions to types: names, `M.Pattern`, generic applications (`LightArray<PointLight, 4>`,
+// `vector<float, 3>`, `ParameterBlock<M>`), arrays with constant or generic-value sizes, `This`; and the
+// compile-time integers those need.
+#include "CheckerImpl.h"
+#include "facet/compiler/ast/AstWalk.h"
+
+namespace facet::compiler::sema {
+
+namespace {
+
+bool isTypeDecl(const Decl* d) {
+    return d->is<StructDecl>() || d->is<InterfaceDecl>() || d->is<EnumDecl>() || d->is<TypeAliasDecl>() ||
+           d->is<AssociatedTypeDecl>() || d->is<GenericTypeParamDecl>();
+}
+
+}  // namespace
+
+Type* Checker::typeOfTypeDecl(Decl* decl, const Substitution& subst) {
+    // An interface named as a type is the interface itself; `This` is only what `this` is inside it.
+    if (auto* iface = decl->as<InterfaceDecl>()) return types.declType(TypeKind::Interface, iface);
+    if (auto* agg = decl->as<AggregateDecl>()) return substitute(selfTypeOf(agg), subst);
+    if (auto* alias = decl->as<TypeAliasDecl>()) {
+        resolveHeader(alias);
+        return substitute(info(alias).type, subst);
+    }
+    if (auto* assoc = decl->as<AssociatedTypeDecl>()) {
+        Type* owner = subst.thisType;
+        if (owner == nullptr) owner = scopeOf(assoc)->selfType;  // inside the interface: This.Name
+        if (owner == nullptr) return types.errorType();
+        return normalize(types.associated(owner, assoc));
+    }
+    if (auto* param = decl->as<GenericTypeParamDecl>()) return substitute(types.genericParam(param), subst);
+    return types.errorType();
+}
+
+Type* Checker::resolveType(Expr* expr) {
+    Type* t = tryResolveType(expr);
+    if (t) return t;
+    // Say why it is not a type: an undeclared name, or something else.
+    if (auto* name = expr->as<NameExpr>()) {
+        Found f = lookupName(name->name.text());
+        if (f.empty())
+            error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier '" + std::string(name->name.text()) + "'");
+        else
+            error(DiagCode::NotAType, *expr, "'" + std::string(name->name.text()) + "' is not a type");
+    } else if (auto* app = expr->as<GenericAppExpr>(); app && app->base->is<NameExpr>() &&
+               lookupName(app->base->as<NameExpr>()->name.text()).empty()) {
+        std::string_view n = app->base->as<NameExpr>()->name.text();
+        error(DiagCode::UndeclaredIdentifier, *app->base, "undeclared identifier '" + std::string(n) + "'");
+    } else if (expr->type == nullptr || !expr->type->isError()) {
+        error(DiagCode::NotAType, *expr, "expression is not a type");
+    }
+    // Whatever lies below was not resolved either; it gets the error type so that no expression is untyped.
+    walkPreorder(*expr, [&](const Node& n) {
+        if (auto* e = const_cast<Node&>(n).as<Expr>(); e && e->type == nullptr) e->type = types.errorType();
+    });
+    expr->type = types.errorType();
+    return expr->type;
+}
+
+Type* Checker::tryResolveType(Expr* expr) {
+    Type* result = tryResolveTypeImpl(expr);
+    if (result == nullptr) return nullptr;
+    expr->type = result;
+    // The name of an applied generic denotes the generic; it gets the applied type. Parts left unresolved
+    // after an error (arguments past the count, a failed element) get the error type: no node stays untyped.
+    if (auto* app = expr->as<GenericAppExpr>(); app && app->base->type == nullptr) app->base->type = result;
+    walkPreorder(*expr, [&](const Node& n) {
+        if (auto* e = const_cast<Node&>(n).as<Expr>(); e && e->type == nullptr) e->type = types.errorType();
+    });
+    return result;
+}
+
+Type* Checker::tryResolveTypeImpl(Expr* expr) {
+    Type* result = nullptr;
+    switch (expr->kind) {
+        case NodeKind::NameExpr: {
+            auto* name = static_cast<NameExpr*>(expr);
+            Found f = lookupName(name->name.text());
+            if (f.builtinType) result = f.builtinType;
+            for (Decl* d : f.decls)
+                if (isTypeDecl(d)) {
+                    result = typeOfTypeDecl(d, f.subst);
+                    resolved[expr] = d;
+                    break;
+                }
+            break;
+        }
+        case NodeKind::ThisTypeExpr:
+            for (Scope* s = scope; s && !result; s = s->parent) result = s->selfType;
+            if (!result) result = types.errorType();
+            break;
+        case NodeKind::ErrorExpr: result = types.errorType(); break;
+        case NodeKind::ParenExpr: result = tryResolveType(static_cast<ParenExpr*>(expr)->inner); break;
+        case NodeKind::ArrayTypeExpr: {
+            auto* arr = static_cast<ArrayTypeExpr*>(expr);
+            Type* elem = resolveType(arr->element);
+            IntVal count;
+            if (arr->size && !evalInt(arr->size, count, true)) return expr->type = types.errorType();
+            result = elem->isError() ? elem : types.array(elem, count);
+            break;
+        }
+        case NodeKind::IndexExpr: {
+            auto* idx = static_cast<IndexExpr*>(expr);
+            Type* elem = tryResolveType(idx->base);
+            if (!elem) return nullptr;
+            IntVal count;
+            if (idx->index && !evalInt(idx->index, count, true)) return expr->type = types.errorType();
+            result = elem->isError() ? elem : types.array(elem, count);
+            break;
+        }
+        case NodeKind::MemberExpr:
+        case NodeKind::StaticMemberExpr: {
+            Expr* baseExpr;
+            Identifier member;
+            if (auto* m = expr->as<MemberExpr>()) baseExpr = m->base, member = m->member;
+            else baseExpr = static_cast<StaticMemberExpr*>(expr)->base, member = static_cast<StaticMemberExpr*>(expr)->member;
+            Type* base = tryResolveType(baseExpr);
+            if (!base) {
+                // `ns.T`: a namespace is not a type but has member types.
+                auto* bn = baseExpr->as<NameExpr>();
+                if (!bn) return nullptr;
+                Found nf = lookupName(bn->name.text());
+                if (nf.decls.empty() || !nf.decls[0]->is<NamespaceDecl>()) return nullptr;
+                base = types.namespaceType(nf.decls[0]);
+            }
+            if (base->isError()) return expr->type = base;
+            Found f = lookupMember(base, member.text());
+            for (Decl* d : f.decls) {
+                if (!isTypeDecl(d)) continue;
+                resolved[expr] = d;
+                // Through a bound (M.Pattern, T.Assoc): the associated type of that very type.
+                if (auto* assoc = d->as<AssociatedTypeDecl>()) result = normalize(types.associated(base, assoc));
+                else result = typeOfTypeDecl(d, f.subst);
+                break;
+            }
+            if (!result) {
+                if (!f.decls.empty()) return nullptr;  // a value member: not a type
+                if (base->kind == TypeKind::Namespace || base->kind == TypeKind::TypeOf) return nullptr;
+                if (hasErrorBound(base)) return expr->type = types.errorType();
+                // `T.Name` on a type with no such member type: only report when the base is surely a type.
+                error(base->kind == TypeKind::GenericParam || base->kind == TypeKind::Associated ? DiagCode::MemberNotInBound
+                                                                                               : DiagCode::NoSuchMember,
+                      SourceSpan{member.loc, uint32_t(member.text().size())},
+                      "type '" + typeName(base) + "' has no member type '" + std::string(member.text()) + "'");
+                result = types.errorType();
+            }
+            break;
+        }
+        case NodeKind::GenericAppExpr: {
+            auto* app = static_cast<GenericAppExpr*>(expr);
+            auto* baseName = app->base->as<NameExpr>();
+            if (!baseName) return nullptr;
+            Found f = lookupName(baseName->name.text());
+            Decl* decl = nullptr;
+            for (Decl* d : f.decls)
+                if (isTypeDecl(d)) decl = d;
+            if (decl == nullptr) {
+                if (!f.decls.empty()) return nullptr;  // a generic function: `f<T>` is not a type
+                ResourceKind rk{};
+                BuiltinGeneric g = builtinGenericNamed(baseName->name.text(), rk);
+                if (g == BuiltinGeneric::None) return nullptr;
+                size_t want = g == BuiltinGeneric::Vector ? 2 : g == BuiltinGeneric::Matrix ? 3 : 1;
+                if (app->args.size() != want) {
+                    error(DiagCode::GenericArgumentCount, *expr,
+                          "'" + std::string(baseName->name.text()) + "' takes " + std::to_string(want) +
+                              " generic argument" + (want == 1 ? "" : "s") + ", not " + std::to_string(app->args.size()));
+                    return expr->type = types.errorType();
+                }
+                Type* elem = resolveType(app->args[0]);
+                if (elem->isError()) return expr->type = elem;
+                if (g == BuiltinGeneric::Resource) {
+                    result = types.resource(rk, elem);
+                    break;
+                }
+                if (elem->kind != TypeKind::Scalar) {
+                    error(DiagCode::TypeMismatch, *app->args[0], "the element of a vector or matrix must be a scalar type, not '" + typeName(elem) + "'");
+                    return expr->type = types.errorType();
+                }
+                IntVal dims[2];
+                for (size_t i = 1; i < want; ++i)
+                    if (!evalInt(app->args[i], dims[i - 1], true)) return expr->type = types.errorType();
+                for (size_t i = 0; i + 1 < want; ++i)
+                    if (!dims[i].isConst() || dims[i].value < 1 || dims[i].value > 4) {
+                        error(DiagCode::NotConstant, *app->args[i + 1], "a vector or matrix dimension must be a constant from 1 to 4");
+                        return expr->type = types.errorType();
+                    }
+                result = g == BuiltinGeneric::Vector ? types.vector(elem->scalar, uint32_t(dims[0].value))
+                                                     : types.matrix(elem->scalar, uint32_t(dims[0].value), uint32_t(dims[1].value));
+                break;
+            }
+            resolved[expr] = decl;
+            std::vector<GenericArg> args;
+            GenericParamList* generics = nullptr;
+            if (auto* agg = decl->as<AggregateDecl>()) generics = agg->generics;
+            if (auto* alias = decl->as<TypeAliasDecl>()) generics = alias->generics;
+            for (uint32_t i = 0; i < app->args.size(); ++i) {
+                if (generics && i >= generics->params.size()) {
+                    args.push_back(GenericArg{});  // surplus: applyGeneric reports the count
+                    continue;
+                }
+                bool wantValue = generics && i < generics->params.size() && generics->params[i]->is<GenericValueParamDecl>();
+                args.push_back(resolveGenericArg(app->args[i], wantValue));
+            }
+            result = applyGeneric(decl, args, *expr);
+            break;
+        }
+        default: return nullptr;
+    }
+    return result;
+}
+
+GenericArg Checker::resolveGenericArg(Expr* expr, bool wantValue) {
+    GenericArg arg;
+    if (wantValue) {
+        if (!evalInt(expr, arg.value, true)) arg.type = types.errorType();
+    } else {
+        arg.type = resolveType(expr);
+    }
+    return arg;
+}
+
+Substitution Checker::genericSubst(GenericParamList* generics, const std::vector<GenericArg>& args) {
+    Substitution subst;
+    if (generics == nullptr) return subst;
+    for (uint32_t i = 0; i < generics->params.size() && i < args.size(); ++i) subst.map.push_back({generics->params[i], args[i]});
+    return subst;
+}
+
+Type* Checker::applyGeneric(Decl* decl, const std::vector<GenericArg>& given, const Node& at) {
+    GenericParamList* generics = nullptr;
+    if (auto* agg = decl->as<AggregateDecl>()) generics = agg->generics;
+    if (auto* alias = decl->as<TypeAliasDecl>()) generics = alias->generics;
+    if (generics == nullptr || generics->params.empty()) {
+        error(DiagCode::NotGeneric, at, "'" + std::string(decl->name.text()) + "' is not generic");
+        return types.errorType();
+    }
+    std::vector<GenericArg> args = given;
+    for (const GenericArg& a : args)
+        if (a.type && a.type->isError()) return types.errorType();
+    // Missing trailing arguments take their parameters' defaults.
+    for (uint32_t i = uint32_t(args.size()); i < generics->params.size(); ++i) {
+        Decl* p = generics->params[i];
+        GenericArg def;
+        if (auto* tp = p->as<GenericTypeParamDecl>(); tp && tp->defaultType) {
+            ScopeGuard g(*this, scopeOf(tp));
+            def.type = resolveType(tp->defaultType);
+        } else if (auto* vp = p->as<GenericValueParamDecl>(); vp && vp->defaultValue) {
+            ScopeGuard g(*this, scopeOf(vp));
+            evalInt(vp->defaultValue, def.value, true);
+        } else {
+            break;
+        }
+        args.push_back(def);
+    }
+    if (args.size() != generics->params.size()) {
+        error(DiagCode::GenericArgumentCount, at,
+              "'" + std::string(decl->name.text()) + "' takes " + std::to_string(generics->params.size()) +
+                  " generic arguments, not " + std::to_string(given.size()));
+        return types.errorType();
+    }
+    Substitution subst = genericSubst(generics, args);
+    if (!checkBounds(generics, subst, at)) return types.errorType();
+    if (auto* alias = decl->as<TypeAliasDecl>()) {
+        resolveHeader(alias);
+        return substitute(info(alias).type, subst);
+    }
+    return types.declType(decl->is<InterfaceDecl>() ? TypeKind::Interface : TypeKind::Struct, decl, std::move(args));
+}
+
+bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst, const Node& at) {
+    auto check = [&](Type* arg, Type* bound, Decl* param) {
+        if (bound->kind != TypeKind::Interface || arg == nullptr || arg->isError()) return true;
+        if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl))) return true;
+        error(DiagCode::BoundNotSatisfied, at,
+              "type '" + typeName(arg) + "' does not conform to '" + typeName(bound) + "', required by generic parameter '" +
+                  std::string(param->name.text()) + "'")
+            .note(nameSpan(param), "generic parameter declared here");
+        return false;
+    };
+    for (Decl* p : generics->params) {
+        auto* tp = p->as<GenericTypeParamDecl>();
+        if (!tp) continue;
+        resolveHeader(tp);
+        const GenericArg* arg = subst.find(tp);
+        for (Type* bound : info(tp).bases)
+            if (!check(arg ? arg->type : nullptr, bound, tp)) return false;
+    }
+    for (GenericConstraintDecl* c : generics->constraints) {
+        resolveHeader(c);
+        Type* subject = substitute(info(c).type, subst);
+        for (Type* bound : info(c).bases)
+            if (!check(subject, bound, c)) return false;
+    }
+    return true;
+}
+
+bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
+    auto fail = [&]() {
+        if (expr->type == nullptr) checkExpr(expr);  // not a constant, but still a typed expression
+        if (diagnose) error(DiagCode::NotConstant, *expr, "expression is not a compile-time integer constant");
+        return false;
+    };
+    switch (expr->kind) {
+        case NodeKind::IntLiteralExpr:
+            expr->type = types.intType();
+            out = IntVal::constant(int64_t(static_cast<IntLiteralExpr*>(expr)->value));
+            return true;
+        case NodeKind::ParenExpr: {
+            bool ok = evalInt(static_cast<ParenExpr*>(expr)->inner, out, diagnose);
+            expr->type = static_cast<ParenExpr*>(expr)->inner->type;
+            return ok;
+        }
+        case NodeKind::ErrorExpr: expr->type = types.errorType(); return false;  // already diagnosed
+        case NodeKind::NameExpr: {
+            Found f = lookupName(static_cast<NameExpr*>(expr)->name.text());
+            if (f.decls.empty()) {
+                checkExpr(expr);  // diagnoses the undeclared name
+                return false;
+            }
+            Decl* d = f.decls[0];
+            resolved[expr] = d;
+            if (auto* vp = d->as<GenericValueParamDecl>()) {
+                expr->type = types.intType();
+                out = IntVal::ofParam(vp);
+                return true;
+            }
+            if (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && d->modifiers.has(ModifierKind::Const))) {
+                resolveHeader(d);
+                expr->type = info(d).type;
+                if (info(d).value.kind != IntVal::Kind::None) {
+                    out = info(d).value;
+                    return true;
+                }
+            }
+            return fail();
+        }
+        case NodeKind::UnaryExpr: {
+            auto* u = static_cast<UnaryExpr*>(expr);
+            IntVal v;
+            if (!evalInt(u->operand, v, diagnose)) {
+                if (expr->type == nullptr) checkExpr(expr);
+                return false;
+            }
+            expr->type = types.intType();
+            if (!v.isConst()) return fail();
+            if (u->op == UnaryOp::Minus) out = IntVal::constant(-v.value);
+            else if (u->op == UnaryOp::Plus) out = v;
+            else if (u->op == UnaryOp::BitNot) out = IntVal::constant(~v.value);
+            else return fail();
+            return true;
+        }
+        case NodeKind::BinaryExpr: {
+            auto* b = static_cast<BinaryExpr*>(expr);
+            IntVal l, r;
+            bool okL = evalInt(b->lhs, l, diagnose);
+            bool okR = evalInt(b->rhs, r, diagnose);
+            if (!okL || !okR) {
+                if (expr->type == nullptr) checkExpr(expr);  // typed, though not constant
+                return false;
+            }
+            expr->type = types.intType();
+            if (!l.isConst() || !r.isConst()) return fail();
+            int64_t x = l.value, y = r.value, v = 0;
+            switch (b->op) {
+                case BinaryOp::Add: v = x + y; break;
+                case BinaryOp::Sub: v = x - y; break;
+                case BinaryOp::Mul: v = x * y; break;
+                case BinaryOp::Div: if (y == 0) return fail(); v = x / y; break;
+                case BinaryOp::Mod: if (y == 0) return fail(); v = x % y; break;
+                case BinaryOp::Shl: v = (y < 0 || y > 62) ? 0 : x << y; break;
+                case BinaryOp::Shr: v = (y < 0 || y > 62) ? 0 : x >> y; break;
+                case BinaryOp::BitAnd: v = x & y; break;
+                case BinaryOp::BitOr: v = x | y; break;
+                case BinaryOp::BitXor: v = x ^ y; break;
+                default: return fail();
+            }
+            out = IntVal::constant(v);
+            return true;
+        }
+        default: return fail();
+    }
+}
+
+}  // namespace facet::compiler::sema

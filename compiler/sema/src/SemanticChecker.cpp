@@ -1,0 +1,241 @@
+// The checker's passes over a module, its scopes and diagnostics.
+//   1. collect: every declaration is entered in the scope it is visible in (aggregates, generics and
+//      functions get scopes of their own), so uses may precede declarations (Slang's rule, unlike C's).
+//   2. extensions: each extension's target is resolved and the extension attached to it, so that member
+//      lookup and conformance tests see what extensions add before anything else is checked.
+//   3. check: every declaration's header (types, signatures, bases) is resolved, lazily and in its own scope
+//      where one declaration needs another's, then bodies are checked.
+//   4. conformance: every struct and extension is checked against the interfaces it claims.
+#include "CheckerImpl.h"
+
+namespace facet::compiler {
+
+SemanticChecker::SemanticChecker(ast::AstContext& context, const SourceManager& sources, DiagnosticSink& diagnostics)
+    : m_impl(std::make_unique<sema::Checker>(context, sources, diagnostics)) {}
+SemanticChecker::~SemanticChecker() = default;
+void SemanticChecker::checkModule(ast::ModuleDecl& module) { m_impl->checkModule(module); }
+void SemanticChecker::setModuleLoader(ModuleLoader loader) { m_impl->loader = std::move(loader); }
+ast::TypeContext& SemanticChecker::types() { return m_impl->types; }
+const std::vector<ast::GenericArg>& SemanticChecker::genericArguments(const ast::CallExpr* call) const {
+    static const std::vector<ast::GenericArg> none;
+    auto it = m_impl->callGenericArgs.find(call);
+    return it == m_impl->callGenericArgs.end() ? none : it->second;
+}
+const sema::Intrinsic* SemanticChecker::resolvedIntrinsic(const ast::CallExpr* call) const {
+    auto it = m_impl->callIntrinsics.find(call);
+    return it == m_impl->callIntrinsics.end() ? nullptr : it->second;
+}
+ast::Decl* SemanticChecker::resolvedDecl(const ast::Expr* expr) const {
+    auto it = m_impl->resolved.find(expr);
+    return it == m_impl->resolved.end() ? nullptr : it->second;
+}
+
+}  // namespace facet::compiler
+
+namespace facet::compiler::sema {
+
+Checker::Checker(AstContext& context, const SourceManager& sources, DiagnosticSink& diagnostics)
+    : m_context(context), m_sources(sources), m_diagnostics(diagnostics) {}
+
+DeclInfo& Checker::info(Decl* decl) {
+    if (decl->checked == nullptr) {
+        m_infos.emplace_back();
+        decl->checked = &m_infos.back();
+    }
+    return *decl->checked;
+}
+
+Scope* Checker::pushScope(Type* selfType) {
+    m_scopes.emplace_back();
+    Scope* s = &m_scopes.back();
+    s->parent = scope;
+    s->selfType = selfType;
+    scope = s;
+    return s;
+}
+
+void Checker::popScope() { scope = scope->parent; }
+
+Diagnostic& Checker::error(DiagCode code, SourceSpan span, std::string message) {
+    if (span.length == 0) span.length = 1;
+    return m_diagnostics.report(code, span, std::move(message));
+}
+
+Diagnostic& Checker::error(DiagCode code, const Node& at, std::string message) {
+    return error(code, at.span, std::move(message));
+}
+
+void Checker::declare(Scope* target, Decl* decl) {
+    if (decl->name.empty()) return;
+    // Functions overload, namespaces reopen, and a forward declaration may precede its definition; any other
+    // second declaration of a name in one scope is an error (diagnosed at the second, noting the first).
+    auto range = target->names.equal_range(decl->name.text());
+    for (auto it = range.first; it != range.second; ++it) {
+        Decl* prev = it->second;
+        bool overload = prev->is<CallableDecl>() && decl->is<CallableDecl>();
+        bool reopen = prev->is<NamespaceDecl>() && decl->is<NamespaceDecl>();
+        auto* pa = prev->as<AggregateDecl>();
+        auto* da = decl->as<AggregateDecl>();
+        bool forward = pa && da && pa->kind == da->kind && (!pa->hasBody || !da->hasBody);
+        if (overload || reopen || forward) continue;
+        error(DiagCode::Redefinition, nameSpan(decl), "redefinition of '" + std::string(decl->name.text()) + "'")
+            .note(nameSpan(prev), "previous declaration is here");
+        return;
+    }
+    target->names.emplace(decl->name.text(), decl);
+}
+
+Type* Checker::selfTypeOf(AggregateDecl* decl) {
+    if (auto* iface = decl->as<InterfaceDecl>()) return types.thisType(iface);
+    if (decl->is<EnumDecl>()) return types.declType(TypeKind::Enum, decl);
+    if (decl->is<ExtensionDecl>()) return nullptr;  // known once the target is resolved
+    std::vector<GenericArg> args;
+    if (decl->generics)
+        for (Decl* p : decl->generics->params) {
+            GenericArg a;
+            if (auto* tp = p->as<GenericTypeParamDecl>()) a.type = types.genericParam(tp);
+            else a.value = IntVal::ofParam(p->as<GenericValueParamDecl>());
+            args.push_back(a);
+        }
+    return types.declType(TypeKind::Struct, decl, std::move(args));
+}
+
+void Checker::collectGenerics(GenericParamList* generics, Scope* target) {
+    if (generics == nullptr) return;
+    for (Decl* p : generics->params) {
+        declare(target, p);
+        m_declScopes[p] = target;
+        m_paramLists[p] = generics;
+    }
+    for (GenericConstraintDecl* c : generics->constraints) {
+        m_declScopes[c] = target;
+        m_paramLists[c] = generics;
+    }
+}
+
+void Checker::collect(ContainerDecl* container, Scope* target) {
+    m_bodyScopes[container] = target;
+    for (Decl* m : container->members) {
+        m_declScopes[m] = target;
+        if (auto* cb = m->as<CBufferDecl>()) {
+            // cbuffer fields are globals of the enclosing scope: its members are collected into that scope.
+            collect(cb, target);
+            m_bodyScopes[container] = target;
+            continue;
+        }
+        if (!m->is<ExtensionDecl>() && !m->is<ModuleReferenceDecl>()) declare(target, m);
+        ScopeGuard guard(*this, target);
+        if (auto* agg = m->as<AggregateDecl>()) {
+            if (agg->generics) collectGenerics(agg->generics, pushScope());
+            Scope* body = pushScope(selfTypeOf(agg));
+            if (auto* ext = agg->as<ExtensionDecl>()) m_allExtensions.push_back(ext);
+            if (agg->is<StructDecl>() || agg->is<ExtensionDecl>()) m_aggregates.push_back(agg);
+            collect(agg, body);
+            if (auto* e = agg->as<EnumDecl>(); e && !e->isClass)
+                for (Decl* c : e->members) declare(target, c);  // unscoped cases are visible outside
+        } else if (auto* ns = m->as<NamespaceDecl>()) {
+            collect(ns, pushScope());
+        } else if (auto* fn = m->as<CallableDecl>()) {
+            Scope* s = target;
+            if (fn->generics) collectGenerics(fn->generics, s = pushScope());
+            m_bodyScopes[fn] = s;
+        } else if (auto* alias = m->as<TypeAliasDecl>(); alias && alias->generics) {
+            Scope* s = pushScope();
+            collectGenerics(alias->generics, s);
+            m_bodyScopes[alias] = s;
+        }
+    }
+}
+
+Scope* Checker::scopeOf(const Decl* decl) {
+    auto it = m_declScopes.find(decl);
+    return it == m_declScopes.end() ? scope : it->second;
+}
+
+Scope* Checker::importScope(ModuleDecl& module) {
+    Scope* imports = nullptr;
+    for (Decl* m : module.members) {
+        auto* imp = m->as<ImportDecl>();
+        if (!imp) continue;
+        std::string name(imp->fileName);
+        for (const Identifier& part : imp->path) name += (name.empty() ? "" : ".") + std::string(part.text());
+        SourceSpan at = imp->span;
+        LoadedModule& loaded = m_modules[name];
+        if (loaded.checking) {
+            error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
+            continue;
+        }
+        if (loaded.module == nullptr) {
+            if (m_importDepth >= 64) {
+                error(DiagCode::ImportCycle, at, "imports are nested deeper than 64 modules");
+                continue;
+            }
+            ModuleDecl* imported = loader ? loader(name) : nullptr;
+            if (imported == nullptr) {
+                error(DiagCode::ModuleNotFound, at, "cannot find module '" + name + "'");
+                m_modules.erase(name);
+                continue;
+            }
+            // Each module is checked once, with this checker, so its types are the importer's types.
+            loaded.module = imported;
+            loaded.checking = true;
+            ++m_importDepth;
+            Scope* saved = scope;
+            checkModule(*imported);
+            scope = saved;
+            --m_importDepth;
+            m_modules[name].checking = false;
+            m_modules[name].root = m_moduleRoots[imported];
+        }
+        Scope* root = m_modules[name].root;
+        if (root == nullptr) continue;
+        if (imports == nullptr) {
+            m_scopes.emplace_back();
+            imports = &m_scopes.back();
+        }
+        // The imported module's top-level names become visible (behind the importer's own).
+        for (const auto& entry : root->names) imports->names.insert(entry);
+    }
+    return imports;
+}
+
+void Checker::checkModule(ModuleDecl& module) {
+    if (m_moduleRoots.count(&module)) return;  // already checked (imported twice, or checked directly)
+    // The side tables grow with the AST; sized up front they do not rehash (measurable on large modules).
+    resolved.reserve(resolved.size() + m_context.nodeCount() / 2);
+    m_declScopes.reserve(m_declScopes.size() + m_context.nodeCount() / 4);
+    scope = importScope(module);
+    Scope* root = pushScope();
+    m_moduleRoots[&module] = root;
+    size_t firstExtension = m_allExtensions.size();
+    size_t firstAggregate = m_aggregates.size();
+    collect(&module, root);
+    // Extensions first: later lookups must see what they add.
+    attachExtensions(firstExtension);
+    for (Decl* m : module.members) checkDecl(m);
+    for (size_t a = firstAggregate; a < m_aggregates.size(); ++a) checkConformances(m_aggregates[a]);
+}
+
+void Checker::attachExtensions(size_t first) {
+    for (size_t e = first; e < m_allExtensions.size(); ++e) {
+        ExtensionDecl* ext = m_allExtensions[e];
+        ScopeGuard guard(*this, m_bodyScopes[ext]->parent);
+        Type* target = ext->targetType ? resolveType(ext->targetType) : types.errorType();
+        if (target->kind == TypeKind::Struct || target->kind == TypeKind::Interface || target->kind == TypeKind::This) {
+            m_extensions[target->decl].push_back(ext);
+            // Inside `extension IFoo`, `this` is the conforming type, as inside the interface itself.
+            m_bodyScopes[ext]->selfType = target->kind == TypeKind::Interface
+                                              ? types.thisType(static_cast<InterfaceDecl*>(target->decl))
+                                              : target;
+            info(ext).type = m_bodyScopes[ext]->selfType;
+        } else {
+            if (!target->isError())
+                error(DiagCode::InvalidExtensionTarget, *ext->targetType,
+                      "cannot extend '" + typeName(target) + "': only structs and interfaces can be extended");
+            m_bodyScopes[ext]->selfType = types.errorType();
+            info(ext).type = types.errorType();
+        }
+    }
+}
+
+}  // namespace facet::compiler::sema

@@ -1,0 +1,80 @@
+// The reject corpus: every file in tests/diagnostics/sema is checked and its formatted diagnostics compared
+// with the sibling .expected file. FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead. Every sema
+// code (E03xx, E04xx, E05xx) must have its file, and a file must report its own code (as its first error).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "SemaTestUtil.h"
+
+namespace facet::compiler::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kDir = "tests/diagnostics/sema";
+
+std::string readAll(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<fs::path> corpus() {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(fs::path(FACET_SOURCE_DIR) / kDir))
+        if (entry.path().extension() == ".slang") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// The modules the corpus may import: tests/diagnostics/sema/modules/NAME.slang is module NAME.
+ModuleSources modules() {
+    ModuleSources out;
+    fs::path dir = fs::path(FACET_SOURCE_DIR) / kDir / "modules";
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().extension() == ".slang")
+            out[entry.path().stem().string()] = {std::string(kDir) + "/modules/" + entry.path().filename().string(),
+                                                 readAll(entry.path())};
+    return out;
+}
+
+TEST(SemaDiagnosticFiles, EachMatchesItsExpectedOutput) {
+    bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
+    auto files = corpus();
+    ASSERT_FALSE(files.empty());
+    for (const fs::path& file : files) {
+        std::string shown = std::string(kDir) + "/" + file.filename().string();
+        auto c = checkSource(readAll(file), shown, modules());
+        std::string got = c->diagnostics();
+        fs::path expectedPath = file;
+        expectedPath.replace_extension(".expected");
+        if (update) {
+            std::ofstream(expectedPath, std::ios::binary) << got;
+            continue;
+        }
+        EXPECT_EQ(got, readAll(expectedPath)) << shown;
+        std::string code = file.filename().string().substr(0, 5);
+        ASSERT_FALSE(c->sink.diagnostics().empty()) << shown;
+        EXPECT_EQ(diagCodeName(c->sink.diagnostics()[0].code), code) << shown << " must report its own code first";
+    }
+}
+
+TEST(SemaDiagnosticFiles, EverySemaCodeHasAFile) {
+    std::set<std::string> covered;
+    for (const fs::path& f : corpus()) covered.insert(f.filename().string().substr(0, 5));
+    for (DiagCode code : allDiagCodes()) {
+        unsigned n = unsigned(code);
+        if (n < 300 || n >= 600) continue;
+        EXPECT_TRUE(covered.count(diagCodeName(code))) << diagCodeName(code) << " has no file in " << kDir;
+    }
+}
+
+}  // namespace
+}  // namespace facet::compiler::testing

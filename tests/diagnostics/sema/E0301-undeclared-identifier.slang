@@ -1,0 +1,4 @@
+// A use of a name nothing declares.
+float brighten(float x) {
+    return x * gain;
+}

@@ -1,0 +1,2 @@
+// Bit operators need integers.
+float mask(float a, float b) { return a & b; }

@@ -1,0 +1,3 @@
+// A type name used as a value.
+struct Light { float3 color; };
+float3 f() { return Light + 1; }

@@ -1,0 +1,3 @@
+// Generic arguments given to a struct that takes none.
+struct Light { float3 color; };
+Light<float> gLight;

@@ -1,0 +1,3 @@
+// cycle_a imports cycle_b, which imports cycle_a again.
+import cycle_a;
+float f() { return fromA(); }
