@@ -1,2 +1,2 @@
-float x = 1.0;
-static const string s = "no closing quote;
+#define GREETING "hello, world
+static const float x = 1.0;
