@@ -17,21 +17,26 @@ struct Fixture {
 
     Fixture() {
         layout = device.createBlockLayout(BlockLayoutBuilder("Material", 16).build()).value();
-        ProgramDesc program;
-        program.label = "prog";
-        ShaderStageDesc vs;
-        vs.spirv = {0x07230203u};
-        program.stages = {vs};
-        program.blocks = {layout};
-        GraphicsPipelineDesc desc;
-        desc.label = "pipe";
-        desc.program = device.createProgram(program).value();
-        pipeline = device.createGraphicsPipeline(desc).value();
+        pipeline = pipelineFor(layout);
         TextureDesc t;
         t.usage = TextureUsage::RenderTarget;
         t.width = t.height = 8;
         t.label = "target";
         target = device.createTexture(t).value();
+    }
+
+    /// A graphics pipeline whose program takes one block of `blockLayout` (the null device ignores the code).
+    Ref<Pipeline> pipelineFor(const Ref<BlockLayout>& blockLayout) {
+        ProgramDesc program;
+        program.label = "prog";
+        ShaderStageDesc vs;
+        vs.spirv = {0x07230203u};
+        program.stages = {vs};
+        program.blocks = {blockLayout};
+        GraphicsPipelineDesc desc;
+        desc.label = "pipe";
+        desc.program = device.createProgram(program).value();
+        return device.createGraphicsPipeline(desc).value();
     }
 
     Ref<ParameterBlock> committedBlock() {
@@ -118,16 +123,7 @@ TEST(CommandEncoder, CommitRefusesToRaceTheGpu) {
 TEST(CommandEncoder, ResubmittingAfterAResourceChangeIsRefused) {
     Fixture f;
     auto layout = f.device.createBlockLayout(BlockLayoutBuilder("Material", 16).storageBuffer("data").build()).value();
-    ProgramDesc program;
-    program.label = "prog";
-    ShaderStageDesc vs;
-    vs.spirv = {0x07230203u};
-    program.stages = {vs};
-    program.blocks = {layout};
-    GraphicsPipelineDesc pipelineDesc;
-    pipelineDesc.label = "pipe";
-    pipelineDesc.program = f.device.createProgram(program).value();
-    auto pipeline = f.device.createGraphicsPipeline(pipelineDesc).value();
+    auto pipeline = f.pipelineFor(layout);
     auto bufferA = f.device.createBuffer({64, BufferUsage::Storage, MemoryLocation::DeviceLocal, "a"}).value();
     auto bufferB = f.device.createBuffer({64, BufferUsage::Storage, MemoryLocation::DeviceLocal, "b"}).value();
     auto block = f.device.createParameterBlock(layout).value();
