@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "facet/backends/GlslProgram.h"
 
 namespace facet::test {
 
@@ -47,14 +46,6 @@ Result<TestDevice> createTestDevice(rhi::Backend backend) {
     if (!device.ok()) return device.error();
     test.device = std::move(device.value());
     return test;
-}
-
-Result<rhi::Ref<rhi::ShaderProgram>> makeProgram(rhi::Device& device, const std::vector<StageSource>& stages,
-                                                 std::vector<rhi::Ref<rhi::BlockLayout>> blocks,
-                                                 const std::string& label) {
-    std::vector<rhi::GlslStage> glslStages;
-    for (const StageSource& s : stages) glslStages.push_back({s.stage, s.glsl});
-    return rhi::createGlslProgram(device, glslStages, std::move(blocks), label);
 }
 
 Result<Image> readImage(rhi::Device& device, const rhi::Ref<rhi::Texture>& texture) {

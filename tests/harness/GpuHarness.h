@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "facet/backends/GlslProgram.h"
 #include "facet/common/Image.h"
 #include "facet/rhi/Rhi.h"
 
@@ -29,16 +30,15 @@ struct TestDevice {
 Result<TestDevice> createTestDevice(rhi::Backend backend);
 
 /// One GLSL source for both APIs; see facet/backends/GlslProgram.h for the macros it may use.
-struct StageSource {
-    rhi::ShaderStage stage;
-    std::string glsl;
-};
+using StageSource = rhi::GlslStage;
 
 /// Compiles the sources for the device's backend (glslang -> SPIR-V + spirv-val for Vulkan) and creates the
 /// program.
-Result<rhi::Ref<rhi::ShaderProgram>> makeProgram(rhi::Device& device, const std::vector<StageSource>& stages,
-                                                 std::vector<rhi::Ref<rhi::BlockLayout>> blocks,
-                                                 const std::string& label);
+inline Result<rhi::Ref<rhi::ShaderProgram>> makeProgram(rhi::Device& device, const std::vector<StageSource>& stages,
+                                                        std::vector<rhi::Ref<rhi::BlockLayout>> blocks,
+                                                        const std::string& label) {
+    return rhi::createGlslProgram(device, stages, std::move(blocks), label);
+}
 
 /// Reads an RGBA8 texture into an Image.
 Result<Image> readImage(rhi::Device& device, const rhi::Ref<rhi::Texture>& texture);
