@@ -223,7 +223,9 @@ TEST(Recovery, NestingDeeperThanTheLimitIsDiagnosedAndFast) {
         std::vector<DiagCode> codes = p.codes();
         EXPECT_EQ(std::count(codes.begin(), codes.end(), DiagCode::NestingTooDeep), c.nested ? 1 : 0) << c.name;
         EXPECT_LE(codes.size(), 3u) << c.name;
-        EXPECT_LT(seconds, 2.0) << c.name;  // the parse itself is milliseconds; this only catches quadratic work
+        // A hang guard, not a speed test (bench/ measures speed): the parse takes milliseconds, quadratic work
+        // on this input would take minutes, and sanitizer builds or a loaded machine stay far below the bound.
+        EXPECT_LT(seconds, 20.0) << c.name;
     }
 }
 
