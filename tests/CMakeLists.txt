@@ -60,8 +60,11 @@ endif()
 facet_add_gtest(facet_lifetime_test)
 
 # The RHI demo as a test: every backend, validation on; it fails on any backend message or image mismatch.
+# The demo checks rendering and validation; leaks are the lifetime tests' job (their binaries pin the Mesa
+# drivers so LeakSanitizer can attribute and suppress Mesa's own leaks, which the demo cannot), so a sanitizer
+# build runs the demo without leak detection.
 set(FACET_DRIVER_ENV
-  "LIBGL_ALWAYS_SOFTWARE=1;VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache")
+  "LIBGL_ALWAYS_SOFTWARE=1;VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache;ASAN_OPTIONS=detect_leaks=0")
 add_test(NAME RhiDemo.AllBackendsHeadless
          COMMAND facet-rhi-demo --validation --frames 3 --output-dir ${CMAKE_BINARY_DIR}/test-output/rhi-demo)
 set_tests_properties(RhiDemo.AllBackendsHeadless PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
