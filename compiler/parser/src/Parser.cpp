@@ -17,6 +17,32 @@ ast::Expr* Parser::parseExpression() { return m_impl->parseStandaloneExpression(
 
 namespace detail {
 
+bool startsDeclarationKeyword(Keyword keyword) {
+    switch (keyword) {
+        case Keyword::Struct:
+        case Keyword::Class:
+        case Keyword::Interface:
+        case Keyword::Extension:
+        case Keyword::Enum:
+        case Keyword::Typedef:
+        case Keyword::Typealias:
+        case Keyword::AssociatedType:
+        case Keyword::Namespace:
+        case Keyword::CBuffer:
+        case Keyword::TBuffer:
+        case Keyword::Import:
+        case Keyword::LegacyImport:
+        case Keyword::Generic:
+        case Keyword::Init:
+        case Keyword::Let:
+        case Keyword::Var:
+            return true;
+        default:
+            return false;
+    }
+}
+
+
 namespace {
 
 bool isOpener(TokenKind k) { return k == TokenKind::LParen || k == TokenKind::LBracket || k == TokenKind::LBrace; }
@@ -214,28 +240,8 @@ bool startsDeclarationLine(const ParserImpl& p) {
     if (!t.is(TokenKind::Identifier)) return false;
     ModifierKind modifier;
     if (modifierFromSpelling(t.text, modifier)) return true;
-    switch (keywordOf(t.text)) {
-        case Keyword::Struct:
-        case Keyword::Class:
-        case Keyword::Interface:
-        case Keyword::Extension:
-        case Keyword::Enum:
-        case Keyword::Typedef:
-        case Keyword::Typealias:
-        case Keyword::AssociatedType:
-        case Keyword::Namespace:
-        case Keyword::CBuffer:
-        case Keyword::TBuffer:
-        case Keyword::Import:
-        case Keyword::LegacyImport:
-        case Keyword::Generic:
-        case Keyword::Init:
-        case Keyword::Let:
-        case Keyword::Var:
-            return true;
-        default:
-            return !isReservedWord(t.text) && p.peekAt(1).is(TokenKind::Identifier);  // `Type name`
-    }
+    if (startsDeclarationKeyword(keywordOf(t.text))) return true;
+    return !isReservedWord(t.text) && p.peekAt(1).is(TokenKind::Identifier);  // `Type name`
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ enum class Keyword : uint8_t {
 Keyword keywordOf(std::string_view word);
 /// Keywords (and the storage modifiers static, const, in ...) that cannot be used as names.
 bool isReservedWord(std::string_view word);
+/// Keywords that start a declaration wherever a statement or declaration may start (struct, typedef, let ...).
+bool startsDeclarationKeyword(Keyword keyword);
 
 /// Where a declaration stands; decides what it may be.
 enum class DeclContext : uint8_t { Module, Namespace, Struct, Interface, Extension, CBuffer, Local };

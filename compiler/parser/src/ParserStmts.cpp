@@ -4,35 +4,6 @@
 
 namespace facet::compiler::detail {
 
-namespace {
-
-bool startsLocalDeclarationKeyword(Keyword keyword) {
-    switch (keyword) {
-        case Keyword::Struct:
-        case Keyword::Class:
-        case Keyword::Interface:
-        case Keyword::Extension:
-        case Keyword::Enum:
-        case Keyword::Typedef:
-        case Keyword::Typealias:
-        case Keyword::AssociatedType:
-        case Keyword::Namespace:
-        case Keyword::CBuffer:
-        case Keyword::TBuffer:
-        case Keyword::Import:
-        case Keyword::LegacyImport:
-        case Keyword::Generic:
-        case Keyword::Init:
-        case Keyword::Let:
-        case Keyword::Var:
-            return true;
-        default:
-            return false;
-    }
-}
-
-}  // namespace
-
 Stmt* ParserImpl::parseStatement() {
     DepthGuard guard(*this);
     if (!guard.ok) {
@@ -122,7 +93,7 @@ Stmt* ParserImpl::parseStatement() {
 bool ParserImpl::atLocalDeclarationStart() {
     const Token& t = peek();
     if (!t.is(TokenKind::Identifier)) return false;
-    if (startsLocalDeclarationKeyword(keywordOf(t.text))) return true;
+    if (startsDeclarationKeyword(keywordOf(t.text))) return true;
     ModifierKind modifier;
     return modifierFromSpelling(t.text, modifier) && !isParameterOnlyModifier(modifier) &&
            peekAt(1).is(TokenKind::Identifier);
