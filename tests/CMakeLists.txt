@@ -71,9 +71,11 @@ set_tests_properties(RhiDemo.AllBackendsHeadless PROPERTIES ENVIRONMENT "${FACET
 # Presentation to a window (Vulkan swapchain, GL through GLFW's EGL context) on a virtual X display.
 find_program(FACET_XVFB_RUN xvfb-run)
 if(FACET_XVFB_RUN)
+  # A display number from the shell's pid: two runs started at once (two build trees) would otherwise both
+  # take :99 with -a, and the first to finish would take the X server away from the other.
   add_test(NAME RhiDemo.WindowUnderXvfb
-           COMMAND ${FACET_XVFB_RUN} -a $<TARGET_FILE:facet-rhi-demo> --window --validation --frames 5
-                   --output-dir ${CMAKE_BINARY_DIR}/test-output/rhi-demo-window)
+           COMMAND sh -c "exec ${FACET_XVFB_RUN} -a -n $((100 + $$ % 20000)) \"$0\" --window --validation --frames 5 --output-dir \"$1\""
+                   $<TARGET_FILE:facet-rhi-demo> ${CMAKE_BINARY_DIR}/test-output/rhi-demo-window)
   set_tests_properties(RhiDemo.WindowUnderXvfb PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
 else()
   message(WARNING "xvfb-run not found: the window test is not built (scripts/install-deps.sh installs xvfb)")
