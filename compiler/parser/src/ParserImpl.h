@@ -314,6 +314,8 @@ public:
     Stmt* parseLocalDeclaration(Prefix& prefix, Expr* type, SourceLoc begin);
     Stmt* parseIf();
     Stmt* parseFor();
+    /// `( expression )` after if/while/switch; an ErrorExpr when the `(` is missing.
+    Expr* parseParenthesizedCondition();
     Stmt* parseWhile();
     Stmt* parseDoWhile();
     Stmt* parseSwitch();

@@ -161,19 +161,21 @@ BlockStmt* ParserImpl::parseBlock() {
     return finish(block);
 }
 
+Expr* ParserImpl::parseParenthesizedCondition() {
+    Token open = peek();
+    if (!expect(TokenKind::LParen)) return makeError();
+    Expr* condition = parseExpression();
+    expectClosing(TokenKind::RParen, open);
+    return condition;
+}
+
 Stmt* ParserImpl::parseIf() {
     // `else if` chains are parsed in a loop, so a long chain does not count as nesting.
     IfStmt* head = nullptr;
     IfStmt* last = nullptr;
     for (;;) {
         IfStmt* stmt = make<IfStmt>(advance());  // `if`
-        Token open = peek();
-        if (expect(TokenKind::LParen)) {
-            stmt->condition = parseExpression();
-            expectClosing(TokenKind::RParen, open);
-        } else {
-            stmt->condition = makeError();
-        }
+        stmt->condition = parseParenthesizedCondition();
         stmt->thenStmt = parseStatement();
         if (last)
             last->elseStmt = stmt;
@@ -208,13 +210,7 @@ Stmt* ParserImpl::parseFor() {
 
 Stmt* ParserImpl::parseWhile() {
     WhileStmt* stmt = make<WhileStmt>(advance());
-    Token open = peek();
-    if (expect(TokenKind::LParen)) {
-        stmt->condition = parseExpression();
-        expectClosing(TokenKind::RParen, open);
-    } else {
-        stmt->condition = makeError();
-    }
+    stmt->condition = parseParenthesizedCondition();
     stmt->body = parseStatement();
     return finish(stmt);
 }
@@ -228,26 +224,14 @@ Stmt* ParserImpl::parseDoWhile() {
         return finish(stmt);
     }
     advance();
-    Token open = peek();
-    if (expect(TokenKind::LParen)) {
-        stmt->condition = parseExpression();
-        expectClosing(TokenKind::RParen, open);
-    } else {
-        stmt->condition = makeError();
-    }
+    stmt->condition = parseParenthesizedCondition();
     expect(TokenKind::Semicolon);
     return finish(stmt);
 }
 
 Stmt* ParserImpl::parseSwitch() {
     SwitchStmt* stmt = make<SwitchStmt>(advance());
-    Token open = peek();
-    if (expect(TokenKind::LParen)) {
-        stmt->condition = parseExpression();
-        expectClosing(TokenKind::RParen, open);
-    } else {
-        stmt->condition = makeError();
-    }
+    stmt->condition = parseParenthesizedCondition();
     if (!at(TokenKind::LBrace)) {
         errorExpected(DiagCode::ExpectedToken, "'{'");
         return finish(stmt);
