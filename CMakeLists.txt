@@ -12,9 +12,20 @@ endif()
 option(FACET_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FACET_BUILD_TESTS "Build the test suite" ON)
 option(FACET_BUILD_BENCH "Build the benchmark programs" ON)
+# A fuzzing build (clang): the compiler front end instrumented for libFuzzer with ASan+UBSan, its fuzz target
+# and the fuzz regression test only; no RHI, backends, samples or other tests (docs/fuzzing.md).
+option(FACET_FUZZ "Build only the compiler front end and its libFuzzer target (CC=clang CXX=clang++)" OFF)
 
 include(cmake/Toolchain.cmake)
 include(cmake/Dependencies.cmake)
+
+if(FACET_FUZZ)
+  add_subdirectory(common)
+  add_subdirectory(compiler)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(common)
 add_subdirectory(compiler)

@@ -14,3 +14,14 @@ if(FACET_SANITIZE)
   add_compile_options(${FACET_SANITIZER_FLAGS})
   add_link_options(${FACET_SANITIZER_FLAGS})
 endif()
+
+if(FACET_FUZZ)
+  # Every target gets libFuzzer's coverage instrumentation and ASan+UBSan; the fuzz target alone links
+  # -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FACET_FUZZ=ON needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  set(FACET_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${FACET_SANITIZER_FLAGS} -fsanitize=fuzzer-no-link)
+  add_link_options(${FACET_SANITIZER_FLAGS})
+endif()

@@ -6,6 +6,7 @@ add_library(facet_compiler_sema STATIC
   src/Intrinsics.cpp
   src/Conversions.cpp
   src/SemanticChecker.cpp
+  src/Modules.cpp
   src/Lookup.cpp
   src/ResolveTypes.cpp
   src/CheckDecls.cpp
@@ -13,6 +14,9 @@ add_library(facet_compiler_sema STATIC
   src/CheckExprs.cpp
   src/CheckOperators.cpp
   src/CheckCalls.cpp
-  src/CheckStmts.cpp)
+  src/CheckStmts.cpp
+  src/WitnessQuery.cpp
+  src/FieldQuery.cpp
+  src/ControlFlow.cpp)
 target_include_directories(facet_compiler_sema PUBLIC include)
 target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

@@ -25,7 +25,36 @@ FileId SourceManager::addFile(std::string path, std::string contents) {
     return m_files.back()->id;
 }
 
+namespace {
+std::string normalisedPath(const std::string& path) {
+    return std::filesystem::path(path).lexically_normal().generic_string();
+}
+}  // namespace
+
+void SourceManager::addVirtualFile(const std::string& path, std::string contents) {
+    m_virtualFiles[normalisedPath(path)] = std::move(contents);
+}
+
+bool SourceManager::fileExists(const std::string& path) const {
+    if (!m_virtualFiles.empty() && m_virtualFiles.count(normalisedPath(path))) return true;
+    if (!m_diskAccess) return false;
+    std::error_code error;
+    return std::filesystem::is_regular_file(path, error);
+}
+
 Result<FileId> SourceManager::loadFile(const std::string& path) {
+    if (!m_virtualFiles.empty() || !m_diskAccess) {
+        std::string key = "virtual:" + normalisedPath(path);
+        auto found = m_byCanonicalPath.find(key);
+        if (found != m_byCanonicalPath.end()) return found->second;
+        auto file = m_virtualFiles.find(normalisedPath(path));
+        if (file != m_virtualFiles.end()) {
+            FileId id = addFile(path, file->second);
+            m_byCanonicalPath.emplace(std::move(key), id);
+            return id;
+        }
+        if (!m_diskAccess) return makeError("cannot open '" + path + "'");
+    }
     std::error_code error;
     std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
     std::string key = error ? path : canonical.string();

@@ -47,6 +47,7 @@ constexpr ResourceSpelling kResources[] = {
     {"RWBuffer", ResourceKind::RWBuffer, true},
     {"ConstantBuffer", ResourceKind::ConstantBuffer, true},
     {"ParameterBlock", ResourceKind::ParameterBlock, true},
+    {"string", ResourceKind::String, false},
 };
 
 const ResourceSpelling* findResource(std::string_view name) {

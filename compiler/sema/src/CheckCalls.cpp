@@ -54,9 +54,13 @@ Type* Checker::checkCall(CallExpr* expr) {
                           " takes the arguments " + argList(args));
                 return types.errorType();
             }
+            // The forms with a leading mip level (`GetDimensions(mip, w, h, levels)`, 3 arguments for a 1D
+            // texture, 4 or 5 otherwise) read their first argument.
+            bool mipForm = expr->args.size() >= 4 ||
+                           (expr->args.size() == 3 && callee.type && callee.type->resource == ResourceKind::Texture1D);
             if (callee.name == "GetDimensions")
-                for (Expr* a : expr->args)
-                    if (!isLValue(a)) error(DiagCode::NotAssignable, *a, "GetDimensions writes its arguments: they must be assignable variables");
+                for (size_t i = mipForm ? 1 : 0; i < expr->args.size(); ++i)
+                    if (Expr* a = expr->args[i]; !isLValue(a)) error(DiagCode::NotAssignable, *a, "GetDimensions writes its arguments: they must be assignable variables");
             return result;
         }
     }
@@ -206,6 +210,20 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
                 subst.map.push_back({param->count.param, a});
             }
             return unify(param->element, arg->element, generics, subst);
+        case TypeKind::Vector:
+        case TypeKind::Matrix: {
+            // `vector<float, N>` against float3 infers N = 3 (and R, C from a matrix).
+            if (arg->kind != param->kind || arg->hasSymbolicDims()) return true;
+            auto bind = [&](const IntVal& dim, uint32_t value) {
+                if (dim.kind != IntVal::Kind::Param || !owns(dim.param) || subst.find(dim.param)) return;
+                GenericArg a;
+                a.value = IntVal::constant(value);
+                subst.map.push_back({dim.param, a});
+            };
+            bind(param->symCols, arg->cols);
+            bind(param->symRows, arg->rows);
+            return true;
+        }
         case TypeKind::Resource:
             return arg->kind == TypeKind::Resource ? unify(param->element, arg->element, generics, subst) : true;
         case TypeKind::Struct:

@@ -313,6 +313,7 @@ void Checker::checkCallableBody(CallableDecl* fn) {
         currentReturnType = fn->is<ConstructorDecl>() ? types.voidType() : di.type;
         loopDepth = switchDepth = 0;
         checkStmt(fn->body);
+        checkReachesEnd(fn, currentReturnType);
         currentFunction = savedFn;
         currentReturnType = savedRet;
         loopDepth = savedLoop;

@@ -12,10 +12,32 @@ std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 }  // namespace
 
 Type* Checker::checkExpr(Expr* expr) {
+    if (exprDepth >= kMaxExprDepth) {
+        reportExprDepth(*expr);
+        return expr->type = types.errorType();
+    }
+    if (exprDepth == 0) exprDepthReported = false;
+    ++exprDepth;
     Type* t = checkExprInner(expr);
+    --exprDepth;
+    reportTypeDepth(*expr);
     if (t == nullptr) t = types.errorType();
     expr->type = t;
     return t;
+}
+
+void Checker::reportExprDepth(const Expr& at) {
+    if (!exprDepthReported)
+        error(DiagCode::NestingTooDeep, at,
+              "expression nested too deeply to check (limit of " + std::to_string(kMaxExprDepth) + " levels)");
+    exprDepthReported = true;
+}
+
+void Checker::reportTypeDepth(const Expr& at) {
+    if (types.tooDeepCount() == typeDepthSeen) return;
+    typeDepthSeen = types.tooDeepCount();
+    error(DiagCode::NestingTooDeep, at,
+          "type nested too deeply (limit of " + std::to_string(TypeContext::kMaxTypeDepth) + " levels)");
 }
 
 Type* Checker::checkValue(Expr* expr) {
@@ -67,7 +89,7 @@ Type* Checker::checkExprInner(Expr* expr) {
             return types.scalar(s == 'h' ? ScalarKind::Half : s == 'l' ? ScalarKind::Double : ScalarKind::Float);
         }
         case NodeKind::BoolLiteralExpr: return types.boolType();
-        case NodeKind::StringLiteralExpr: return types.errorType();  // strings appear in attributes only
+        case NodeKind::StringLiteralExpr: return types.resource(ResourceKind::String, nullptr);
         case NodeKind::ErrorExpr: return types.errorType();
         case NodeKind::ParenExpr: return checkExpr(static_cast<ParenExpr*>(expr)->inner);
         case NodeKind::NameExpr: {
@@ -339,8 +361,12 @@ Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
 
 void Checker::requireConvertible(Expr* expr, Type* from, Type* to, const char* what) {
     if (convertible(from, to)) return;
-    error(DiagCode::TypeMismatch, *expr,
-          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
+    Diagnostic& d = error(DiagCode::TypeMismatch, *expr,
+                          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
+    // Slang would box the value in an existential; Facet specializes instead, so say how to write that.
+    if (to->kind == TypeKind::Interface && !from->isError())
+        d.note(nameSpan(to->decl), "values of interface type are not supported; use a generic parameter '<T : " +
+                                       typeName(to) + ">' and a value of type T instead");
 }
 
 }  // namespace facet::compiler::sema

@@ -14,8 +14,20 @@ bool isIntegerElement(const Type* t) { return t->isNumericShape() && (isIntegerS
 }  // namespace
 
 Type* Checker::checkBinary(BinaryExpr* expr) {
-    Type* a = checkValue(expr->lhs);
-    Type* b = checkValue(expr->rhs);
+    // A left-associative chain (`a + b + c + ...`, thousands of terms long in generated code) is a left-deep
+    // tree: its spine is checked bottom-up in a loop, so a chain's length costs no stack.
+    std::vector<BinaryExpr*> spine{expr};
+    while (auto* inner = spine.back()->lhs->as<BinaryExpr>()) spine.push_back(inner);
+    Type* a = checkValue(spine.back()->lhs);
+    for (size_t i = spine.size(); i-- > 0;) {
+        Type* b = checkValue(spine[i]->rhs);
+        a = binaryResultType(spine[i], a, b);
+        if (i > 0) spine[i]->type = a;  // checkExpr sets the outermost one's
+    }
+    return a;
+}
+
+Type* Checker::binaryResultType(BinaryExpr* expr, Type* a, Type* b) {
     if (expr->op == BinaryOp::Comma) return b;
     if (a->isError() || b->isError()) return types.errorType();
     auto invalid = [&]() {

@@ -4,6 +4,7 @@
 // constants, generic application), CheckDecls.cpp, Conformance.cpp, CheckExprs.cpp, CheckCalls.cpp and
 // CheckStmts.cpp.
 #include <deque>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -24,6 +25,7 @@ struct Scope {
     Scope* parent = nullptr;
     std::unordered_multimap<std::string_view, Decl*> names;
     Type* selfType = nullptr;  // struct, interface, extension body: the type `this` has
+    std::vector<UsingDecl*> usings;  // `using namespace ns;` here: ns's members are visible behind the scope's own
 };
 
 /// Declarations a name or member resolved to, with what maps the generic parameters of their declaration
@@ -55,8 +57,14 @@ public:
 
     void checkModule(ModuleDecl& module);
     ModuleLoader loader;
-    /// Checks the modules `module` imports (each once) and returns a scope holding their declarations.
-    Scope* importScope(ModuleDecl& module);
+    IncludeLoader includeLoader;
+    // ---- Modules.cpp -----------------------------------------------------------------------------
+    /// The files of the module whose primary file is `primary`: it and those it `__include`s (transitively,
+    /// each once), in include order; diagnoses missing files and parts that implement another module.
+    std::vector<ModuleDecl*> moduleFiles(ModuleDecl& primary);
+    /// Checks the modules the files of `module` import (each once) and returns a scope holding their
+    /// declarations (null when there are none).
+    Scope* importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files);
 
     TypeContext types;
     std::unordered_map<const Expr*, Decl*> resolved;
@@ -81,6 +89,8 @@ public:
     // ---- Lookup.cpp ------------------------------------------------------------------------------
     Found lookupName(std::string_view name);
     Found lookupMember(Type* type, std::string_view name);
+    /// `name` among the members of the namespaces that the `using`s of scope `at` name.
+    Found lookupThroughUsings(Scope* at, std::string_view name);
     std::vector<ExtensionDecl*>& extensionsOf(const Decl* target) { return m_extensions[target]; }
     /// Interfaces `type` is known to conform to (declared, from extensions, inherited, from bounds).
     void conformances(Type* type, std::vector<InterfaceDecl*>& out);
@@ -89,6 +99,11 @@ public:
     /// can do is unknown, so nothing more is reported about it.
     bool hasErrorBound(Type* type);
     void interfaceClosure(InterfaceDecl* interface, std::vector<InterfaceDecl*>& out);
+    /// For an applied generic interface (`IGen<float>`), maps its parameters to its arguments in `subst`,
+    /// and those of the generic interfaces it inherits, so its requirements are seen substituted.
+    void addInterfaceArgs(Type* interface, Substitution& subst, uint32_t depth = 0);
+    /// addInterfaceArgs for each interface bound or conformance of `type`.
+    void addBoundArgs(Type* type, Substitution& subst);
     /// `type` after substitution, with associated types of concrete types replaced by their definitions.
     Type* substitute(Type* type, const Substitution& subst);
     Type* normalize(Type* type);
@@ -119,6 +134,9 @@ public:
     /// new value as its parameter (or as the implicit `newValue`), a subscript's indices are in scope.
     void checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Type* valueType);
     Scope* scopeOf(const Decl* decl);
+    // ---- ControlFlow.cpp -------------------------------------------------------------------------
+    /// Warns when control may reach the end of `fn`'s body and its result type is not void.
+    void checkReachesEnd(CallableDecl* fn, Type* resultType);
 
     // ---- Conformance.cpp -------------------------------------------------------------------------
     void checkConformances(AggregateDecl* decl);
@@ -141,6 +159,8 @@ public:
     Type* checkMember(MemberExpr* expr);
     Type* checkSwizzle(MemberExpr* expr, Type* base);
     Type* checkBinary(BinaryExpr* expr);
+    /// The type of binary `expr` with operands of types `a` and `b` (diagnosed when they do not fit).
+    Type* binaryResultType(BinaryExpr* expr, Type* a, Type* b);
     Type* checkUnary(UnaryExpr* expr);
     Type* checkAssign(AssignExpr* expr);
     Type* checkIndex(IndexExpr* expr);
@@ -166,6 +186,21 @@ public:
     uint32_t loopDepth = 0;
     uint32_t switchDepth = 0;
     Scope* scope = nullptr;
+    /// checkExpr's recursion: the parser bounds real nesting (256), but postfix chains (`a.b.c...`,
+    /// `f()()...`, `a[0][0]...`) are left-deep trees as tall as they are long. Deeper is E0206, not a stack
+    /// overflow (binary chains, the long ones in real code, are checked in a loop: checkBinary).
+    static constexpr uint32_t kMaxExprDepth = 1024;
+    uint32_t exprDepth = 0;
+    bool exprDepthReported = false;  // once per outermost expression
+    void reportExprDepth(const Expr& at);  // E0206, once per outermost expression
+    /// E0206 at `at` when a type grew past TypeContext::kMaxTypeDepth since the last call (the innermost
+    /// expression or type expression that made one reports it).
+    void reportTypeDepth(const Expr& at);
+    uint64_t typeDepthSeen = 0;
+    /// Gives the error type to every untyped expression under `root`; a subtree walked before is skipped,
+    /// so nested type expressions cost linear time in all.
+    void typeSubtree(Expr* root);
+    std::unordered_set<const Node*> typedSubtrees;
 
 private:
     AstContext& m_context;
@@ -187,6 +222,12 @@ private:
     };
     std::unordered_map<std::string, LoadedModule> m_modules;  // by import name
     std::unordered_map<const ModuleDecl*, Scope*> m_moduleRoots;
+    /// The one scope all blocks of a namespace share, by (enclosing scope, name): a reopened block sees what
+    /// the earlier ones declared.
+    std::map<std::pair<Scope*, std::string_view>, Scope*> m_namespaceScopes;
+    bool m_resolvingUsing = false;  // a `using` resolves its path without the usings (no recursion)
+    /// The roots a module re-exports to its importers (`__exported import`, transitively), by primary file.
+    std::unordered_map<const ModuleDecl*, std::vector<Scope*>> m_exports;
     uint32_t m_importDepth = 0;
     static constexpr uint32_t kMaxBaseDepth = 32;  // struct inheritance chains (a cycle is cut here)
     uint32_t m_baseDepth = 0;  // (type, requirement) pairs already diagnosed  // every struct and extension, for the conformance pass

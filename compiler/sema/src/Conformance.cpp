@@ -98,6 +98,7 @@ void Checker::checkConformances(AggregateDecl* agg) {
         interfaceClosure(static_cast<InterfaceDecl*>(declared->decl), closure);
         Substitution subst;
         subst.thisType = concrete;
+        addInterfaceArgs(declared, subst);  // `G : IGen<float>`: IGen's requirements with T = float
         for (InterfaceDecl* iface : closure) {
             for (Decl* req : iface->members) {
                 Decl* nearMiss = nullptr;

@@ -27,6 +27,9 @@ int conversionCost(const Type* from, const Type* to) {
     if (from->isError() || to->isError()) return 0;
     if (from->isNumericShape() && to->isNumericShape()) {
         int elem = scalarCost(from->scalar, to->scalar);
+        // A dimension known only at specialization (`vector<float, N>`) converts to the same shape only.
+        if ((from->hasSymbolicDims() || to->hasSymbolicDims()) && from->kind != TypeKind::Scalar)
+            return from->sameShape(to) ? elem : kNoConversion;
         if (from->kind == TypeKind::Scalar) return to->kind == TypeKind::Scalar ? elem : elem + 20;  // splat
         if (from->kind == TypeKind::Vector && to->kind == TypeKind::Vector) {
             if (from->cols == to->cols) return elem;
@@ -62,7 +65,9 @@ Type* commonNumericType(ast::TypeContext& types, Type* a, Type* b, bool arithmet
     const Type* shape = a;
     if (a->kind == TypeKind::Scalar) shape = b;
     else if (b->kind != TypeKind::Scalar) {
-        if (a->kind != b->kind) {
+        if (a->hasSymbolicDims() || b->hasSymbolicDims()) {
+            if (!a->sameShape(b)) return nullptr;
+        } else if (a->kind != b->kind) {
             // vector1 mixes with anything like a scalar
             if (a->kind == TypeKind::Vector && a->cols == 1) shape = b;
             else if (b->kind == TypeKind::Vector && b->cols == 1) shape = a;

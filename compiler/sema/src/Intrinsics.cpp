@@ -36,10 +36,13 @@ constexpr Intrinsic kIntrinsics[] = {
     {"asfloat", P::Reinterpret, E::Numeric, ScalarKind::Float},
     {"asint", P::Reinterpret, E::Numeric, ScalarKind::Int},
     {"asuint", P::Reinterpret, E::Numeric, ScalarKind::UInt},
+    // Half-precision packing: the same shape with the other element (f32tof16's result is in the low bits).
+    {"f32tof16", P::Reinterpret, E::Float, ScalarKind::UInt},
+    {"f16tof32", P::Reinterpret, E::Integer, ScalarKind::Float},
     // Geometry and linear algebra.
     {"length", P::VecToScalar, E::Float}, {"dot", P::Vec2ToScalar, E::Numeric},
     {"distance", P::Vec2ToScalar, E::Float}, {"normalize", P::VecToVec, E::Float},
-    {"reflect", P::Vec2ToVec, E::Float}, {"refract", P::Refract, E::Float}, {"cross", P::Cross, E::Float},
+    {"faceforward", P::Map3, E::Float}, {"reflect", P::Vec2ToVec, E::Float}, {"refract", P::Refract, E::Float}, {"cross", P::Cross, E::Float},
     {"transpose", P::Transpose, E::Any}, {"determinant", P::Determinant, E::Float}, {"mul", P::Mul, E::Numeric},
     // Bits.
     {"countbits", P::Map1, E::Integer}, {"reversebits", P::Map1, E::Integer},
@@ -50,7 +53,7 @@ constexpr Intrinsic kIntrinsics[] = {
     {"InterlockedOr", P::Interlocked, E::Integer}, {"InterlockedXor", P::Interlocked, E::Integer},
     {"InterlockedExchange", P::Interlocked, E::Integer},
     {"InterlockedCompareExchange", P::Interlocked3, E::Integer},
-    {"InterlockedCompareStore", P::Interlocked3, E::Integer},
+    {"InterlockedCompareStore", P::Interlocked, E::Integer},  // (dest, compare, value): no original
     // Barriers and pixel shader kills.
     {"GroupMemoryBarrier", P::Barrier, E::Any}, {"GroupMemoryBarrierWithGroupSync", P::Barrier, E::Any},
     {"DeviceMemoryBarrier", P::Barrier, E::Any}, {"DeviceMemoryBarrierWithGroupSync", P::Barrier, E::Any},
@@ -87,6 +90,10 @@ bool unifyShape(const std::vector<Type*>& args, Type*& shape) {
             continue;
         }
         if (a->kind != shape->kind) return false;
+        if (a->hasSymbolicDims() || shape->hasSymbolicDims()) {
+            if (!a->sameShape(shape)) return false;
+            continue;
+        }
         if (a->kind == TypeKind::Matrix && (a->rows != shape->rows || a->cols != shape->cols)) return false;
         if (a->kind == TypeKind::Vector && a->cols < shape->cols) shape = a;
     }
@@ -282,6 +289,13 @@ Type* resolveResourceMethod(TypeContext& types, Type* res, std::string_view m, c
                 if (args.size() != 1) return nullptr;
                 params = {types.uintType()};
                 return coord(types, ScalarKind::UInt, n);
+            }
+            // Atomics at a byte offset: (offset, value) and (offset, value, out original).
+            if (n == 1 && kind == ResourceKind::RWByteAddressBuffer && m.substr(0, 11) == "Interlocked" &&
+                m != "InterlockedCompareExchange" && m != "InterlockedCompareStore") {
+                if (args.size() != 2 && args.size() != 3) return nullptr;
+                params.assign(args.size(), types.uintType());
+                return types.voidType();
             }
             if (m == store && kind == ResourceKind::RWByteAddressBuffer) {
                 if (args.size() != 2) return nullptr;

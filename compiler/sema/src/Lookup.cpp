@@ -45,10 +45,37 @@ Found Checker::lookupName(std::string_view name) {
                 });
             return found;
         }
+        if (!s->usings.empty() && !m_resolvingUsing) {
+            found = lookupThroughUsings(s, name);
+            if (!found.decls.empty()) return found;
+            found = Found{};
+        }
     }
     found.builtinType = builtinTypeNamed(types, name);
     if (found.builtinType == nullptr) found.intrinsic = findIntrinsic(name);
     return found;
+}
+
+Found Checker::lookupThroughUsings(Scope* at, std::string_view name) {
+    Found out;
+    for (UsingDecl* u : at->usings) {
+        // The namespace the path names, looked up from the scope of the `using` (without usings).
+        ScopeGuard guard(*this, at);
+        m_resolvingUsing = true;
+        Type* ns = nullptr;
+        for (const Identifier& part : u->path) {
+            Found f = ns ? lookupMember(ns, part.text()) : lookupName(part.text());
+            ns = nullptr;
+            for (Decl* d : f.decls)
+                if (d->is<NamespaceDecl>()) ns = types.namespaceType(d);
+            if (ns == nullptr) break;
+        }
+        m_resolvingUsing = false;
+        if (ns == nullptr) continue;  // a `using` of something else, or of nothing: ignored
+        Found f = lookupMember(ns, name);
+        out.decls.insert(out.decls.end(), f.decls.begin(), f.decls.end());
+    }
+    return out;
 }
 
 void Checker::interfaceClosure(InterfaceDecl* iface, std::vector<InterfaceDecl*>& out) {
@@ -63,6 +90,30 @@ void Checker::interfaceClosure(InterfaceDecl* iface, std::vector<InterfaceDecl*>
         for (Type* base : info(ext).bases)
             if (base->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(base->decl), out);
     }
+}
+
+void Checker::addInterfaceArgs(Type* iface, Substitution& subst, uint32_t depth) {
+    if (iface == nullptr || iface->kind != TypeKind::Interface || depth > kMaxBaseDepth) return;
+    auto* decl = static_cast<InterfaceDecl*>(iface->decl);
+    if (decl->generics && !iface->args.empty()) {
+        for (uint32_t i = 0; i < decl->generics->params.size() && i < iface->args.size(); ++i)
+            if (!subst.find(decl->generics->params[i])) subst.map.push_back({decl->generics->params[i], iface->args[i]});
+    }
+    resolveHeader(decl);
+    for (Type* base : info(decl).bases)
+        if (base->kind == TypeKind::Interface && !base->args.empty())
+            addInterfaceArgs(types.substitute(base, subst), subst, depth + 1);
+}
+
+void Checker::addBoundArgs(Type* type, Substitution& subst) {
+    std::vector<Type*> bases;
+    if (type->kind == TypeKind::GenericParam || type->kind == TypeKind::Associated) {
+        resolveHeader(type->decl);
+        bases = info(type->decl).bases;
+    } else if (type->kind == TypeKind::Interface) {
+        bases.push_back(type);
+    }
+    for (Type* b : bases) addInterfaceArgs(b, subst);
 }
 
 void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
@@ -181,6 +232,7 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
                 for (ExtensionDecl* ext : extensionsOf(i)) addNamed(ext, name, found.decls);
             }
             found.subst.thisType = type;
+            addBoundArgs(type, found.subst);
             return found;
         }
         default: return found;

@@ -1,6 +1,8 @@
 // Type expressions to types: names, `M.Pattern`, generic applications (`LightArray<PointLight, 4>`,
 // `vector<float, 3>`, `ParameterBlock<M>`), arrays with constant or generic-value sizes, `This`; and the
 // compile-time integers those need.
+#include <limits>
+
 #include "CheckerImpl.h"
 #include "facet/compiler/ast/AstWalk.h"
 
@@ -51,23 +53,41 @@ Type* Checker::resolveType(Expr* expr) {
         error(DiagCode::NotAType, *expr, "expression is not a type");
     }
     // Whatever lies below was not resolved either; it gets the error type so that no expression is untyped.
-    walkPreorder(*expr, [&](const Node& n) {
-        if (auto* e = const_cast<Node&>(n).as<Expr>(); e && e->type == nullptr) e->type = types.errorType();
-    });
+    typeSubtree(expr);
     expr->type = types.errorType();
     return expr->type;
 }
 
+void Checker::typeSubtree(Expr* root) {
+    std::vector<Node*> stack{root};
+    while (!stack.empty()) {
+        Node* node = stack.back();
+        stack.pop_back();
+        if (node != root && typedSubtrees.count(node)) continue;
+        if (auto* e = node->as<Expr>(); e && e->type == nullptr) e->type = types.errorType();
+        forEachChild(*node, [&](Node& child) { stack.push_back(&child); });
+    }
+    typedSubtrees.insert(root);
+}
+
 Type* Checker::tryResolveType(Expr* expr) {
+    // Type expressions nest like expressions (`int[1][1]...`, `a.B.C...` are left-deep) and share their limit.
+    if (exprDepth >= kMaxExprDepth) {
+        reportExprDepth(*expr);
+        typeSubtree(expr);
+        return expr->type = types.errorType();
+    }
+    if (exprDepth == 0) exprDepthReported = false;
+    ++exprDepth;
     Type* result = tryResolveTypeImpl(expr);
+    --exprDepth;
+    reportTypeDepth(*expr);
     if (result == nullptr) return nullptr;
     expr->type = result;
     // The name of an applied generic denotes the generic; it gets the applied type. Parts left unresolved
     // after an error (arguments past the count, a failed element) get the error type: no node stays untyped.
     if (auto* app = expr->as<GenericAppExpr>(); app && app->base->type == nullptr) app->base->type = result;
-    walkPreorder(*expr, [&](const Node& n) {
-        if (auto* e = const_cast<Node&>(n).as<Expr>(); e && e->type == nullptr) e->type = types.errorType();
-    });
+    typeSubtree(expr);
     return result;
 }
 
@@ -180,13 +200,15 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                 IntVal dims[2];
                 for (size_t i = 1; i < want; ++i)
                     if (!evalInt(app->args[i], dims[i - 1], true)) return expr->type = types.errorType();
+                // A generic value parameter (`vector<float, N>`) stays symbolic until specialization.
                 for (size_t i = 0; i + 1 < want; ++i)
-                    if (!dims[i].isConst() || dims[i].value < 1 || dims[i].value > 4) {
-                        error(DiagCode::NotConstant, *app->args[i + 1], "a vector or matrix dimension must be a constant from 1 to 4");
+                    if (dims[i].kind != IntVal::Kind::Param && (!dims[i].isConst() || dims[i].value < 1 || dims[i].value > 4)) {
+                        error(DiagCode::NotConstant, *app->args[i + 1],
+                              "a vector or matrix dimension must be a constant from 1 to 4 or a generic value parameter");
                         return expr->type = types.errorType();
                     }
-                result = g == BuiltinGeneric::Vector ? types.vector(elem->scalar, uint32_t(dims[0].value))
-                                                     : types.matrix(elem->scalar, uint32_t(dims[0].value), uint32_t(dims[1].value));
+                result = g == BuiltinGeneric::Vector ? types.vectorOf(elem->scalar, dims[0])
+                                                     : types.matrixOf(elem->scalar, dims[0], dims[1]);
                 break;
             }
             resolved[expr] = decl;
@@ -344,39 +366,83 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
             }
             expr->type = types.intType();
             if (!v.isConst()) return fail();
-            if (u->op == UnaryOp::Minus) out = IntVal::constant(-v.value);
+            if (u->op == UnaryOp::Minus) out = IntVal::constant(int64_t(0 - uint64_t(v.value)));  // wraps
             else if (u->op == UnaryOp::Plus) out = v;
             else if (u->op == UnaryOp::BitNot) out = IntVal::constant(~v.value);
             else return fail();
             return true;
         }
         case NodeKind::BinaryExpr: {
-            auto* b = static_cast<BinaryExpr*>(expr);
-            IntVal l, r;
-            bool okL = evalInt(b->lhs, l, diagnose);
-            bool okR = evalInt(b->rhs, r, diagnose);
-            if (!okL || !okR) {
+            // A left-deep chain (`1 + 2 + 3 + ...`) is evaluated along its spine in a loop, as checkBinary
+            // checks it, so its length costs no stack. Arithmetic wraps (64-bit two's complement).
+            std::vector<BinaryExpr*> spine{static_cast<BinaryExpr*>(expr)};
+            while (auto* inner = spine.back()->lhs->as<BinaryExpr>()) spine.push_back(inner);
+            IntVal l;
+            bool ok = evalInt(spine.back()->lhs, l, diagnose);
+            for (size_t i = spine.size(); i-- > 0;) {
+                BinaryExpr* b = spine[i];
+                IntVal r;
+                bool okR = evalInt(b->rhs, r, diagnose);
+                if (!ok || !okR) {
+                    ok = false;  // typed below, by checkExpr of the whole chain
+                    continue;
+                }
+                b->type = types.intType();
+                auto failHere = [&]() {
+                    if (diagnose) error(DiagCode::NotConstant, *b, "expression is not a compile-time integer constant");
+                    ok = false;
+                };
+                if (!l.isConst() || !r.isConst()) {
+                    failHere();
+                    continue;
+                }
+                const int64_t x = l.value, y = r.value;
+                const uint64_t ux = uint64_t(x), uy = uint64_t(y);
+                const bool overflowingDivision = y == -1 && x == std::numeric_limits<int64_t>::min();
+                int64_t v = 0;
+                switch (b->op) {
+                    case BinaryOp::Add: v = int64_t(ux + uy); break;
+                    case BinaryOp::Sub: v = int64_t(ux - uy); break;
+                    case BinaryOp::Mul: v = int64_t(ux * uy); break;
+                    case BinaryOp::Div:
+                        if (y == 0) { failHere(); continue; }
+                        v = overflowingDivision ? x : x / y;
+                        break;
+                    case BinaryOp::Mod:
+                        if (y == 0) { failHere(); continue; }
+                        v = overflowingDivision ? 0 : x % y;
+                        break;
+                    case BinaryOp::Shl: v = (y < 0 || y > 62) ? 0 : int64_t(ux << y); break;
+                    case BinaryOp::Shr: v = (y < 0 || y > 62) ? 0 : x >> y; break;
+                    case BinaryOp::BitAnd: v = x & y; break;
+                    case BinaryOp::BitOr: v = x | y; break;
+                    case BinaryOp::BitXor: v = x ^ y; break;
+                    default: failHere(); continue;
+                }
+                l = IntVal::constant(v);
+            }
+            if (!ok) {
                 if (expr->type == nullptr) checkExpr(expr);  // typed, though not constant
                 return false;
             }
-            expr->type = types.intType();
-            if (!l.isConst() || !r.isConst()) return fail();
-            int64_t x = l.value, y = r.value, v = 0;
-            switch (b->op) {
-                case BinaryOp::Add: v = x + y; break;
-                case BinaryOp::Sub: v = x - y; break;
-                case BinaryOp::Mul: v = x * y; break;
-                case BinaryOp::Div: if (y == 0) return fail(); v = x / y; break;
-                case BinaryOp::Mod: if (y == 0) return fail(); v = x % y; break;
-                case BinaryOp::Shl: v = (y < 0 || y > 62) ? 0 : x << y; break;
-                case BinaryOp::Shr: v = (y < 0 || y > 62) ? 0 : x >> y; break;
-                case BinaryOp::BitAnd: v = x & y; break;
-                case BinaryOp::BitOr: v = x | y; break;
-                case BinaryOp::BitXor: v = x ^ y; break;
-                default: return fail();
-            }
-            out = IntVal::constant(v);
+            out = l;
             return true;
+        }
+        case NodeKind::MemberExpr:
+        case NodeKind::StaticMemberExpr: {
+            // `TileConfig::kHistory`, `Quality.High`: a static const member or an enum case, by member lookup.
+            checkExpr(expr);
+            auto it = resolved.find(expr);
+            Decl* d = it == resolved.end() ? nullptr : it->second;
+            if (d && (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && d->modifiers.has(ModifierKind::Const)))) {
+                resolveHeader(d);
+                if (info(d).value.kind != IntVal::Kind::None) {
+                    out = info(d).value;
+                    return true;
+                }
+            }
+            if (expr->type && expr->type->isError()) return false;  // already diagnosed
+            return fail();
         }
         default: return fail();
     }

@@ -6,6 +6,7 @@
 //   3. check: every declaration's header (types, signatures, bases) is resolved, lazily and in its own scope
 //      where one declaration needs another's, then bodies are checked.
 //   4. conformance: every struct and extension is checked against the interfaces it claims.
+// A module's files (`__include`) and its imports are in Modules.cpp.
 #include "CheckerImpl.h"
 
 namespace facet::compiler {
@@ -15,6 +16,7 @@ SemanticChecker::SemanticChecker(ast::AstContext& context, const SourceManager& 
 SemanticChecker::~SemanticChecker() = default;
 void SemanticChecker::checkModule(ast::ModuleDecl& module) { m_impl->checkModule(module); }
 void SemanticChecker::setModuleLoader(ModuleLoader loader) { m_impl->loader = std::move(loader); }
+void SemanticChecker::setIncludeLoader(IncludeLoader loader) { m_impl->includeLoader = std::move(loader); }
 ast::TypeContext& SemanticChecker::types() { return m_impl->types; }
 const std::vector<ast::GenericArg>& SemanticChecker::genericArguments(const ast::CallExpr* call) const {
     static const std::vector<ast::GenericArg> none;
@@ -134,7 +136,11 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
             if (auto* e = agg->as<EnumDecl>(); e && !e->isClass)
                 for (Decl* c : e->members) declare(target, c);  // unscoped cases are visible outside
         } else if (auto* ns = m->as<NamespaceDecl>()) {
-            collect(ns, pushScope());
+            Scope*& shared = m_namespaceScopes[{target, ns->name.text()}];
+            if (shared == nullptr) shared = pushScope();
+            collect(ns, shared);
+        } else if (auto* u = m->as<UsingDecl>()) {
+            target->usings.push_back(u);
         } else if (auto* fn = m->as<CallableDecl>()) {
             Scope* s = target;
             if (fn->generics) collectGenerics(fn->generics, s = pushScope());
@@ -152,67 +158,26 @@ Scope* Checker::scopeOf(const Decl* decl) {
     return it == m_declScopes.end() ? scope : it->second;
 }
 
-Scope* Checker::importScope(ModuleDecl& module) {
-    Scope* imports = nullptr;
-    for (Decl* m : module.members) {
-        auto* imp = m->as<ImportDecl>();
-        if (!imp) continue;
-        std::string name(imp->fileName);
-        for (const Identifier& part : imp->path) name += (name.empty() ? "" : ".") + std::string(part.text());
-        SourceSpan at = imp->span;
-        LoadedModule& loaded = m_modules[name];
-        if (loaded.checking) {
-            error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
-            continue;
-        }
-        if (loaded.module == nullptr) {
-            if (m_importDepth >= 64) {
-                error(DiagCode::ImportCycle, at, "imports are nested deeper than 64 modules");
-                continue;
-            }
-            ModuleDecl* imported = loader ? loader(name) : nullptr;
-            if (imported == nullptr) {
-                error(DiagCode::ModuleNotFound, at, "cannot find module '" + name + "'");
-                m_modules.erase(name);
-                continue;
-            }
-            // Each module is checked once, with this checker, so its types are the importer's types.
-            loaded.module = imported;
-            loaded.checking = true;
-            ++m_importDepth;
-            Scope* saved = scope;
-            checkModule(*imported);
-            scope = saved;
-            --m_importDepth;
-            m_modules[name].checking = false;
-            m_modules[name].root = m_moduleRoots[imported];
-        }
-        Scope* root = m_modules[name].root;
-        if (root == nullptr) continue;
-        if (imports == nullptr) {
-            m_scopes.emplace_back();
-            imports = &m_scopes.back();
-        }
-        // The imported module's top-level names become visible (behind the importer's own).
-        for (const auto& entry : root->names) imports->names.insert(entry);
-    }
-    return imports;
-}
-
 void Checker::checkModule(ModuleDecl& module) {
     if (m_moduleRoots.count(&module)) return;  // already checked (imported twice, or checked directly)
     // The side tables grow with the AST; sized up front they do not rehash (measurable on large modules).
     resolved.reserve(resolved.size() + m_context.nodeCount() / 2);
     m_declScopes.reserve(m_declScopes.size() + m_context.nodeCount() / 4);
-    scope = importScope(module);
+    m_moduleRoots[&module] = nullptr;  // an include cycle back to this file is not checked again
+    std::vector<ModuleDecl*> files = moduleFiles(module);
+    scope = importScope(module, files);
     Scope* root = pushScope();
-    m_moduleRoots[&module] = root;
     size_t firstExtension = m_allExtensions.size();
     size_t firstAggregate = m_aggregates.size();
-    collect(&module, root);
+    // The files of one module share one scope: a part sees the primary file's declarations and vice versa.
+    for (ModuleDecl* file : files) {
+        m_moduleRoots[file] = root;
+        collect(file, root);
+    }
     // Extensions first: later lookups must see what they add.
     attachExtensions(firstExtension);
-    for (Decl* m : module.members) checkDecl(m);
+    for (ModuleDecl* file : files)
+        for (Decl* m : file->members) checkDecl(m);
     for (size_t a = firstAggregate; a < m_aggregates.size(); ++a) checkConformances(m_aggregates[a]);
 }
 

@@ -1,6 +1,7 @@
 // TypeContext: hash-consed construction of types, substitution, and how types are named in messages.
 #include "facet/compiler/sema/Type.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace facet::compiler::ast {
@@ -32,6 +33,8 @@ std::string keyOf(const Type& t) {
     put(key, t.rows);
     put(key, t.cols);
     putIntVal(key, t.count);
+    putIntVal(key, t.symRows);
+    putIntVal(key, t.symCols);
     put(key, t.element);
     put(key, t.base);
     put(key, t.decl);
@@ -61,11 +64,21 @@ TypeContext::TypeContext() {
 }
 
 Type* TypeContext::intern(const Type& proto) {
+    uint32_t depth = 1;
+    for (const Type* child : {proto.element, proto.base})
+        if (child) depth = std::max(depth, child->depth + 1);
+    for (const GenericArg& a : proto.args)
+        if (a.type) depth = std::max(depth, a.type->depth + 1);
+    if (depth > kMaxTypeDepth) {
+        ++m_tooDeep;
+        return m_error;
+    }
     std::string key = keyOf(proto);
     auto it = m_byKey.find(key);
     if (it != m_byKey.end()) return it->second;
     m_types.push_back(proto);
     Type* made = &m_types.back();
+    made->depth = depth;
     m_byKey.emplace(std::move(key), made);
     return made;
 }
@@ -88,6 +101,40 @@ Type* TypeContext::matrix(ScalarKind element, uint32_t rows, uint32_t cols) {
     t.element = scalar(element);
     return intern(t);
 }
+
+Type* TypeContext::vectorOf(ScalarKind element, IntVal size) {
+    if (size.kind != IntVal::Kind::Param) return vector(element, uint32_t(size.value));
+    Type t;
+    t.kind = TypeKind::Vector;
+    t.scalar = element;
+    t.symCols = size;
+    t.element = scalar(element);
+    return intern(t);
+}
+
+Type* TypeContext::matrixOf(ScalarKind element, IntVal rows, IntVal cols) {
+    if (rows.kind != IntVal::Kind::Param && cols.kind != IntVal::Kind::Param)
+        return matrix(element, uint32_t(rows.value), uint32_t(cols.value));
+    Type t;
+    t.kind = TypeKind::Matrix;
+    t.scalar = element;
+    if (rows.kind == IntVal::Kind::Param) t.symRows = rows;
+    else t.rows = uint32_t(rows.value);
+    if (cols.kind == IntVal::Kind::Param) t.symCols = cols;
+    else t.cols = uint32_t(cols.value);
+    t.element = scalar(element);
+    return intern(t);
+}
+
+namespace {
+IntVal rowsOf(const Type* t) { return t->symRows.kind == IntVal::Kind::Param ? t->symRows : IntVal::constant(t->rows); }
+IntVal colsOf(const Type* t) { return t->symCols.kind == IntVal::Kind::Param ? t->symCols : IntVal::constant(t->cols); }
+IntVal substituteVal(IntVal v, const Substitution& subst) {
+    if (v.kind == IntVal::Kind::Param)
+        if (const GenericArg* arg = subst.find(v.param); arg && arg->value.kind != IntVal::Kind::None) return arg->value;
+    return v;
+}
+}  // namespace
 
 Type* TypeContext::array(Type* element, IntVal count) {
     Type t;
@@ -130,8 +177,8 @@ Type* TypeContext::typeOf(Type* type) {
 
 Type* TypeContext::withElement(Type* shape, ScalarKind element) {
     switch (shape->kind) {
-        case TypeKind::Vector: return vector(element, shape->cols);
-        case TypeKind::Matrix: return matrix(element, shape->rows, shape->cols);
+        case TypeKind::Vector: return vectorOf(element, colsOf(shape));
+        case TypeKind::Matrix: return matrixOf(element, rowsOf(shape), colsOf(shape));
         default: return scalar(element);
     }
 }
@@ -144,6 +191,12 @@ Type* TypeContext::substitute(Type* type, const Substitution& subst) {
             return arg && arg->type ? arg->type : type;
         }
         case TypeKind::This: return subst.thisType ? subst.thisType : type;
+        case TypeKind::Vector:
+            if (!type->hasSymbolicDims()) return type;
+            return vectorOf(type->scalar, substituteVal(type->symCols, subst));
+        case TypeKind::Matrix:
+            if (!type->hasSymbolicDims()) return type;
+            return matrixOf(type->scalar, substituteVal(rowsOf(type), subst), substituteVal(colsOf(type), subst));
         case TypeKind::Array: {
             IntVal count = type->count;
             if (count.kind == IntVal::Kind::Param)
@@ -183,52 +236,95 @@ const char* resourceName(ResourceKind kind) {
         "Texture1D",   "Texture2D",         "Texture2DArray",  "Texture3D",          "TextureCube",
         "TextureCubeArray", "RWTexture1D",  "RWTexture2D",     "RWTexture2DArray",   "RWTexture3D",
         "SamplerState", "SamplerComparisonState", "StructuredBuffer", "RWStructuredBuffer", "ByteAddressBuffer",
-        "RWByteAddressBuffer", "Buffer",    "RWBuffer",        "ConstantBuffer",     "ParameterBlock"};
+        "RWByteAddressBuffer", "Buffer",    "RWBuffer",        "ConstantBuffer",     "ParameterBlock",
+        "string"};
     return names[unsigned(kind)];
 }
 
 }  // namespace
 
-std::string typeName(const Type* type) {
-    if (type == nullptr) return "<null>";
+namespace {
+
+/// Names longer than this (a type built by doubling typedefs, `P<T9,T9>`, has a name exponential in its
+/// size) or nested deeper are cut short with "...": a message stays readable and costs linear time.
+constexpr size_t kMaxTypeNameLength = 2000;
+constexpr uint32_t kMaxTypeNameDepth = 64;
+
+void appendTypeName(const Type* type, std::string& out, uint32_t depth) {
+    if (out.size() > kMaxTypeNameLength || depth > kMaxTypeNameDepth) {
+        if (!out.ends_with("...")) out += "...";
+        return;
+    }
+    if (type == nullptr) {
+        out += "<null>";
+        return;
+    }
     switch (type->kind) {
-        case TypeKind::Error: return "<error>";
-        case TypeKind::Void: return "void";
-        case TypeKind::Scalar: return scalarName(type->scalar);
+        case TypeKind::Error: out += "<error>"; return;
+        case TypeKind::Void: out += "void"; return;
+        case TypeKind::Scalar: out += scalarName(type->scalar); return;
         case TypeKind::Vector:
-            if (type->scalar != ScalarKind::Int64 && type->scalar != ScalarKind::UInt64)
-                return std::string(scalarName(type->scalar)) + std::to_string(type->cols);
-            return "vector<" + std::string(scalarName(type->scalar)) + "," + std::to_string(type->cols) + ">";
+            if (type->hasSymbolicDims())
+                out += "vector<" + std::string(scalarName(type->scalar)) + "," + intValName(type->symCols) + ">";
+            else if (type->scalar != ScalarKind::Int64 && type->scalar != ScalarKind::UInt64)
+                out += std::string(scalarName(type->scalar)) + std::to_string(type->cols);
+            else
+                out += "vector<" + std::string(scalarName(type->scalar)) + "," + std::to_string(type->cols) + ">";
+            return;
         case TypeKind::Matrix:
-            return std::string(scalarName(type->scalar)) + std::to_string(type->rows) + "x" + std::to_string(type->cols);
-        case TypeKind::Array: return typeName(type->element) + "[" + intValName(type->count) + "]";
+            if (type->hasSymbolicDims())
+                out += "matrix<" + std::string(scalarName(type->scalar)) + "," + intValName(rowsOf(type)) + "," +
+                       intValName(colsOf(type)) + ">";
+            else
+                out += std::string(scalarName(type->scalar)) + std::to_string(type->rows) + "x" +
+                       std::to_string(type->cols);
+            return;
+        case TypeKind::Array:
+            appendTypeName(type->element, out, depth + 1);
+            out += "[" + intValName(type->count) + "]";
+            return;
         case TypeKind::Struct:
         case TypeKind::Interface:
         case TypeKind::Enum:
         case TypeKind::GenericParam:
         case TypeKind::Namespace: {
-            std::string out(type->decl->name.text());
+            out += type->decl->name.text();
             if (!type->args.empty()) {
                 out += "<";
                 for (size_t i = 0; i < type->args.size(); ++i) {
                     if (i) out += ",";
-                    out += type->args[i].type ? typeName(type->args[i].type) : intValName(type->args[i].value);
+                    if (type->args[i].type) appendTypeName(type->args[i].type, out, depth + 1);
+                    else out += intValName(type->args[i].value);
                 }
                 out += ">";
             }
-            return out;
+            return;
         }
-        case TypeKind::Associated: return typeName(type->base) + "." + std::string(type->decl->name.text());
-        case TypeKind::This: return "This";
-        case TypeKind::Resource: {
-            std::string out = resourceName(type->resource);
-            if (type->element) out += "<" + typeName(type->element) + ">";
-            return out;
-        }
-        case TypeKind::Overloads: return "<function>";
-        case TypeKind::TypeOf: return typeName(type->element);
+        case TypeKind::Associated:
+            appendTypeName(type->base, out, depth + 1);
+            out += "." + std::string(type->decl->name.text());
+            return;
+        case TypeKind::This: out += "This"; return;
+        case TypeKind::Resource:
+            out += resourceName(type->resource);
+            if (type->element) {
+                out += "<";
+                appendTypeName(type->element, out, depth + 1);
+                out += ">";
+            }
+            return;
+        case TypeKind::Overloads: out += "<function>"; return;
+        case TypeKind::TypeOf: appendTypeName(type->element, out, depth + 1); return;
     }
-    return "<?>";
+    out += "<?>";
+}
+
+}  // namespace
+
+std::string typeName(const Type* type) {
+    std::string out;
+    appendTypeName(type, out, 0);
+    return out;
 }
 
 uint32_t elementCount(const Type* type) {

@@ -122,8 +122,7 @@ std::optional<FileId> Preprocessor::Impl::tryLoad(const std::string& path, Sourc
     auto found = loadedPaths.find(path);
     if (found != loadedPaths.end()) return found->second;
     std::optional<FileId> result;
-    std::error_code error;
-    if (std::filesystem::is_regular_file(path, error)) {
+    if (sources.fileExists(path)) {
         Result<FileId> loaded = sources.loadFile(path);
         if (loaded.ok()) result = loaded.value();
         else diagnostics.report(DiagCode::CannotOpenFile, at, loaded.message());

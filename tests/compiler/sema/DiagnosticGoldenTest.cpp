@@ -34,14 +34,18 @@ std::vector<fs::path> corpus() {
     return files;
 }
 
-// The modules the corpus may import: tests/diagnostics/sema/modules/NAME.slang is module NAME.
+// The modules the corpus may import: tests/diagnostics/sema/modules/NAME.slang is module NAME, and the
+// file `__include "NAME.slang";` finds.
 ModuleSources modules() {
     ModuleSources out;
     fs::path dir = fs::path(FACET_SOURCE_DIR) / kDir / "modules";
     for (const auto& entry : fs::directory_iterator(dir))
-        if (entry.path().extension() == ".slang")
-            out[entry.path().stem().string()] = {std::string(kDir) + "/modules/" + entry.path().filename().string(),
-                                                 readAll(entry.path())};
+        if (entry.path().extension() == ".slang") {
+            std::pair<std::string, std::string> file = {std::string(kDir) + "/modules/" + entry.path().filename().string(),
+                                                        readAll(entry.path())};
+            out[entry.path().stem().string()] = file;
+            out[entry.path().filename().string()] = file;
+        }
     return out;
 }
 

@@ -57,6 +57,43 @@ TEST(Generics, PaperListingTypesAreTheSymbolicOnes) {
     EXPECT_EQ(declType(*c, "lights"), "ParameterBlock<L>");
 }
 
+TEST(Generics, GenericInterfacesSubstituteTheirArguments) {
+    auto c = checkSource("interface IGen<T> { T get(); }\n"
+                         "struct G : IGen<float> { float get() { return 1; } }\n"
+                         "float h<U : IGen<float> >(U u) { return u.get(); }\n"
+                         "T k<T, U : IGen<T> >(U u) { return u.get(); }\n"
+                         "float use() { G g; return h(g) + k<float, G>(g); }\n");
+    EXPECT_EQ(c->diagnostics(), "");
+    // A witness with the unsubstituted signature does not conform.
+    EXPECT_EQ(checkSource("interface IGen<T> { T get(); }\nstruct G : IGen<float> { int get() { return 1; } }\n")->codes(), "E0401");
+}
+
+TEST(Generics, VectorDimensionsFromValueParameters) {
+    auto c = checkSource("float m<let N : int>(vector<float, N> v) { return dot(v, v); }\n"
+                         "vector<float, N> s<let N : int>(vector<float, N> v) { return v * 2; }\n"
+                         "float use() { float3 a = s(float3(1, 2, 3)); return m(a) + m<4>(float4(0, 0, 0, 1)); }\n");
+    EXPECT_EQ(c->diagnostics(), "");
+    EXPECT_EQ(initType(*c, "a"), "float3");  // N inferred as 3, substituted in the result
+    EXPECT_EQ(checkSource("float m<let N : int>(vector<float, N> v, float3 w) { return dot(v, w); }\n")->codes(), "E0306");
+    EXPECT_EQ(checkSource("int n = 2;\nvector<float, n> v;\n")->codes(), "E0313");
+    EXPECT_EQ(checkSource("vector<float, 5> v;\n")->codes(), "E0313");
+}
+
+TEST(Generics, StringLiteralsAreStrings) {
+    auto c = checkSource("string name() { string s = \"probe\"; return s; }\n");
+    EXPECT_EQ(c->diagnostics(), "");
+    EXPECT_EQ(initType(*c, "s"), "string");
+}
+
+TEST(Generics, MissingReturnIsAWarning) {
+    auto c = checkSource("float f(int x) { if (x > 0) return 1; }\n"
+                         "float g(int x) { while (true) { if (x > 0) return 1; } }\n"
+                         "float h(int x) { switch (x) { case 0: return 1; default: discard; } }\n"
+                         "float k(int x) { for (;;) { if (x > 0) break; } }\n");
+    EXPECT_EQ(c->codes(), "E0319 E0319");  // f and k; g loops until it returns, h discards otherwise
+    EXPECT_FALSE(c->sink.hasErrors());
+}
+
 const char* kBxdf = R"(
 struct SurfaceGeometry { float3 n; };
 interface IBxDF { float3 eval(float3 wo, float3 wi); };

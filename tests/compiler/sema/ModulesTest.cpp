@@ -40,5 +40,32 @@ TEST(Modules, MissingModuleAndCycle) {
     EXPECT_EQ(checkSource("import a;\n", "main.slang", cyc)->codes(), "E0502");
 }
 
+TEST(Modules, PlainImportDoesNotReexportButExportedImportDoes) {
+    ModuleSources m = {
+        {"base", {"base.slang", "float baseFn() { return 1; }\n"}},
+        {"plain", {"plain.slang", "import base;\nfloat plainFn() { return baseFn(); }\n"}},
+        {"reexp", {"reexp.slang", "__exported import base;\nfloat reexpFn() { return baseFn(); }\n"}},
+    };
+    // plain's own declarations are visible; what it imported is not.
+    EXPECT_EQ(checkSource("import plain;\nfloat f() { return plainFn() + baseFn(); }\n", "main.slang", m)->codes(), "E0301");
+    auto c = checkSource("import reexp;\nimport plain;\nfloat f() { return reexpFn() + baseFn() + plainFn(); }\n", "main.slang", m);
+    EXPECT_EQ(c->diagnostics(), "");
+    EXPECT_EQ(c->loads, 3);  // base is reached twice, loaded and checked once
+}
+
+TEST(Modules, IncludedFilesShareTheModulesScope) {
+    ModuleSources m = {
+        {"part.slang", {"part.slang", "implementing mat;\nfloat partFn() { return topFn() * 2; }\n"}},
+        {"other.slang", {"other.slang", "implementing lights;\nfloat o() { return 1; }\n"}},
+        {"bare.slang", {"bare.slang", "float b() { return 1; }\n"}},
+    };
+    auto c = checkSource("module mat;\n__include \"part.slang\";\n__include part;\nfloat topFn() { return 1; }\n"
+                         "float g() { return partFn(); }\n", "mat.slang", m);
+    EXPECT_EQ(c->diagnostics(), "");  // the same part twice (two spellings) is collected once
+    EXPECT_EQ(checkSource("module mat;\n__include \"missing.slang\";\n", "mat.slang", m)->codes(), "E0503");
+    EXPECT_EQ(checkSource("module mat;\n__include \"other.slang\";\n", "mat.slang", m)->codes(), "E0504");
+    EXPECT_EQ(checkSource("module mat;\n__include \"bare.slang\";\n", "mat.slang", m)->codes(), "E0504");
+}
+
 }  // namespace
 }  // namespace facet::compiler::testing

@@ -48,7 +48,8 @@ struct Checked {
     }
 };
 
-/// Importable modules for a test: import name -> (path shown in messages, source text).
+/// Importable modules for a test: import name (or, for `__include`, the path as written) -> (path shown in
+/// messages, source text).
 using ModuleSources = std::map<std::string, std::pair<std::string, std::string>>;
 
 inline std::unique_ptr<Checked> checkSource(const std::string& source, const std::string& path = "test.slang",
@@ -61,6 +62,15 @@ inline std::unique_ptr<Checked> checkSource(const std::string& source, const std
     Checked* raw = c.get();
     c->checker->setModuleLoader([raw, modules](std::string_view name) -> ast::ModuleDecl* {
         auto it = modules.find(std::string(name));
+        if (it == modules.end()) return nullptr;
+        ++raw->loads;
+        FileId id = raw->sources.addFile(it->second.first, it->second.second);
+        raw->moduleTokens.push_back(Lexer(raw->sources, id, raw->sink).lexAll());
+        return Parser(raw->moduleTokens.back(), raw->sources, raw->sink, raw->context).parseModule();
+    });
+    // `__include "part.slang";` finds the entry whose key is the path as written.
+    c->checker->setIncludeLoader([raw, modules](std::string_view path, SourceLoc) -> ast::ModuleDecl* {
+        auto it = modules.find(std::string(path));
         if (it == modules.end()) return nullptr;
         ++raw->loads;
         FileId id = raw->sources.addFile(it->second.first, it->second.second);

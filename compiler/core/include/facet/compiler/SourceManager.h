@@ -54,8 +54,16 @@ public:
 
     /// Adds an in-memory file (tests, command-line snippets). The path is used in messages only.
     FileId addFile(std::string path, std::string contents);
-    /// Reads a file from disk once; later calls with the same canonical path return the same id.
+    /// Reads a file from disk once; later calls with the same canonical path return the same id. A file
+    /// registered with addVirtualFile under this path is served from memory instead.
     Result<FileId> loadFile(const std::string& path);
+    /// An in-memory file system in front of the disk (tests, the fuzzer): `path` (lexically normalised) is
+    /// found by fileExists and loadFile with these contents, read once like a file on disk.
+    void addVirtualFile(const std::string& path, std::string contents);
+    /// Off: only virtual files exist; loadFile and fileExists never touch the disk.
+    void setDiskAccess(bool allowed) { m_diskAccess = allowed; }
+    /// Whether loadFile would find a regular file at `path` (virtual or, with disk access, on disk).
+    bool fileExists(const std::string& path) const;
     const SourceFile& file(FileId id) const { return *m_files[id]; }
     size_t fileCount() const { return m_files.size(); }
 
@@ -74,6 +82,8 @@ private:
     std::vector<std::unique_ptr<SourceFile>> m_files;
     std::unordered_map<std::string, FileId> m_byCanonicalPath;
     std::vector<std::unique_ptr<std::string>> m_storedTexts;
+    std::unordered_map<std::string, std::string> m_virtualFiles;  // normalised path -> contents
+    bool m_diskAccess = true;
     uint32_t m_nextBase = 1;  // 0 stays "no location"
 };
 

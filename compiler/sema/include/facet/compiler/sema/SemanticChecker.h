@@ -44,6 +44,19 @@ struct Intrinsic;
 /// null when there is none. The driver supplies one that searches its module path; a loader may return the
 /// same ModuleDecl for the same name, and the checker checks each module once.
 using ModuleLoader = std::function<ast::ModuleDecl*(std::string_view name)>;
+/// Finds and parses a file of the current module that `__include "path";` names (`__include a.b;` asks for
+/// "a/b.slang"); `from` is the include's location, for a path relative to the including file. Returns null
+/// when there is none. A loader may return the same ModuleDecl for the same file; each is collected once.
+using IncludeLoader = std::function<ast::ModuleDecl*(std::string_view path, SourceLoc from)>;
+
+/// One data member of a concrete struct type, as the layout stage needs it: its type with the struct's generic
+/// arguments substituted and associated types normalised. The declaration belongs to the AST.
+struct FieldInfo {
+    std::string_view name;
+    ast::VarDecl* decl = nullptr;
+    ast::Type* type = nullptr;
+    ast::ModifierSet modifiers;  // row_major / column_major among them
+};
 
 class SemanticChecker {
 public:
@@ -57,6 +70,8 @@ public:
     void checkModule(ast::ModuleDecl& module);
     /// How `import` finds modules; without one, every import is diagnosed as not found.
     void setModuleLoader(ModuleLoader loader);
+    /// How `__include` finds the other files of a module; without one, every include is diagnosed.
+    void setIncludeLoader(IncludeLoader loader);
 
     /// The declaration a name, member or call expression was resolved to (null when none, or a builtin).
     ast::Decl* resolvedDecl(const ast::Expr* expr) const;
@@ -66,6 +81,21 @@ public:
     /// The intrinsic a call resolved to (`dot`, `mul` ...), or null when it called something else.
     const sema::Intrinsic* resolvedIntrinsic(const ast::CallExpr* call) const;
     ast::TypeContext& types();
+
+    // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
+    /// The member of `conformer` (a concrete or generic struct type) that satisfies `requirement` of
+    /// interface `iface` (an Interface type, with its generic arguments); null when none does.
+    ast::Decl* witnessFor(ast::Type* conformer, ast::Type* iface, ast::Decl* requirement);
+    /// The type an associated type or alias stands for once its base is known (`M.Pattern` with M =
+    /// TexturedLambertian is Lambertian); other types unchanged.
+    ast::Type* normalize(ast::Type* type);
+    /// `type` with generic parameters replaced, then normalized.
+    ast::Type* substitute(ast::Type* type, const ast::Substitution& subst);
+    /// The interfaces `iface` inherits, itself first (extensions of interfaces included).
+    std::vector<ast::InterfaceDecl*> interfaceClosure(ast::InterfaceDecl* iface);
+    /// The non-static fields of a struct type (its base struct's first), in declaration order; empty for a
+    /// type that is not a struct. The types are as concrete as `concreteStruct`'s arguments make them.
+    std::vector<FieldInfo> fieldsOf(ast::Type* concreteStruct);
 
 private:
     std::unique_ptr<sema::Checker> m_impl;

@@ -43,6 +43,7 @@ enum class ResourceKind : uint8_t {
     SamplerState, SamplerComparisonState,
     StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
     ConstantBuffer, ParameterBlock,
+    String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
 };
 
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
@@ -74,13 +75,24 @@ public:
     uint32_t rows = 0;       // Matrix rows
     uint32_t cols = 0;       // Vector size, Matrix columns
     IntVal count;            // Array size (None when unsized)
+    /// Vector/Matrix dimensions given by a generic value parameter (`vector<float, N>`): Param here, and
+    /// rows/cols 0; None when the dimension is the constant in rows/cols.
+    IntVal symRows, symCols;
     Type* element = nullptr; // Vector/Matrix: the scalar type; Array: element; Resource: T; TypeOf: the type
     Type* base = nullptr;    // Associated: the type it belongs to
     Decl* decl = nullptr;    // Struct, Interface, Enum, GenericParam, Associated, This (its interface), Namespace
     std::vector<GenericArg> args;  // Struct: its generic arguments, in the order of its parameters
+    /// 1 + the deepest of element, base and the type arguments (set by TypeContext; at most kMaxTypeDepth).
+    uint32_t depth = 1;
 
     bool isError() const { return kind == TypeKind::Error; }
     bool isNumericShape() const { return kind == TypeKind::Scalar || kind == TypeKind::Vector || kind == TypeKind::Matrix; }
+    /// A vector or matrix with a dimension only known at specialization.
+    bool hasSymbolicDims() const { return symRows.kind == IntVal::Kind::Param || symCols.kind == IntVal::Kind::Param; }
+    /// Same vector/matrix shape (kind and dimensions, symbolic ones included), whatever the element.
+    bool sameShape(const Type* o) const {
+        return kind == o->kind && rows == o->rows && cols == o->cols && symRows == o->symRows && symCols == o->symCols;
+    }
     /// Scalar, vector or matrix: the scalar kind of its elements.
     ScalarKind elementScalar() const { return scalar; }
 };
@@ -115,6 +127,10 @@ public:
     Type* floatType() { return scalar(ScalarKind::Float); }
     Type* vector(ScalarKind element, uint32_t size);
     Type* matrix(ScalarKind element, uint32_t rows, uint32_t cols);
+    /// `vector<T, N>` / `matrix<T, R, C>` whose dimensions are constants or generic value parameters; a
+    /// constant dimension gives the ordinary vector or matrix type.
+    Type* vectorOf(ScalarKind element, IntVal size);
+    Type* matrixOf(ScalarKind element, IntVal rows, IntVal cols);
     Type* array(Type* element, IntVal count);
     Type* declType(TypeKind kind, Decl* decl, std::vector<GenericArg> args = {});
     Type* genericParam(GenericTypeParamDecl* decl) { return declType(TypeKind::GenericParam, decl); }
@@ -133,6 +149,13 @@ public:
 
     size_t typeCount() const { return m_types.size(); }
 
+    /// How deep a type may nest (`A<A<A<...>>>`, arrays of arrays, through typedef chains or generic
+    /// recursion): a type deeper than this is the error type instead, so no type costs unbounded recursion
+    /// (names, substitution, normalisation) and chains of typedefs cost linear time. tooDeepCount() counts
+    /// those refusals, for the checker to diagnose (E0206) where one happened.
+    static constexpr uint32_t kMaxTypeDepth = 256;
+    uint64_t tooDeepCount() const { return m_tooDeep; }
+
 private:
     Type* intern(const Type& proto);
 
@@ -142,6 +165,7 @@ private:
     Type* m_void = nullptr;
     Type* m_overloads = nullptr;
     Type* m_scalars[8] = {};
+    uint64_t m_tooDeep = 0;
 };
 
 /// How a type is written in messages: `float3`, `vector<half,2>`, `LightArray<PointLight,4>`, `M.Pattern`.
