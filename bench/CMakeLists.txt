@@ -1,2 +1,3 @@
 # Benchmark programs: each prints its figures. None of them is a test.
 add_subdirectory(rhi-draws)
+add_subdirectory(frontend)
