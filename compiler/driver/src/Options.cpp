@@ -29,7 +29,8 @@ Result<EmitKind> parseEmit(const std::string& text) {
     if (text == "tokens") return EmitKind::Tokens;
     if (text == "preprocessed") return EmitKind::Preprocessed;
     if (text == "ast") return EmitKind::Ast;
-    return makeError("unknown --emit kind '" + text + "' (expected tokens, preprocessed or ast)");
+    if (text == "ir") return EmitKind::Ir;
+    return makeError("unknown --emit kind '" + text + "' (expected tokens, preprocessed, ast or ir)");
 }
 
 }  // namespace
@@ -146,7 +147,7 @@ std::string usageText() {
            "  -o FILE                 output file\n"
            "  -specialize ARGS        the entry point's generic arguments, comma-separated\n"
            "  -reflection-json FILE   write reflection as JSON\n"
-           "  --emit=KIND             print tokens, preprocessed source or the checked ast\n"
+           "  --emit=KIND             print tokens, preprocessed source, the checked ast or the ir\n"
            "  --help, --version\n"
            "Diagnostics go to stderr as file:line:col: error ECODE: message; the exit code is 0 only\n"
            "when there is no error.\n";

@@ -2,7 +2,7 @@
 // facetc's command line, in the style slangc users know:
 //   facetc FILE.slang [-I DIR] [-D NAME[=VALUE]] [-target spirv|spirv-asm|glsl-vk|glsl-gl]
 //          [-entry NAME -stage vertex|fragment|compute]... [-o OUT] [-specialize ARGS]
-//          [-reflection-json FILE] [--emit=tokens|preprocessed|ast]
+//          [-reflection-json FILE] [--emit=tokens|preprocessed|ast|ir]
 // Every option may also be written with two dashes and with "=VALUE" ("--target=glsl-gl").
 #include <optional>
 #include <string>
@@ -14,7 +14,7 @@
 namespace facet::compiler::driver {
 
 enum class Target { Spirv, SpirvAsm, GlslVulkan, GlslGl };
-enum class EmitKind { None, Tokens, Preprocessed, Ast };
+enum class EmitKind { None, Tokens, Preprocessed, Ast, Ir };
 
 struct EntryPointRequest {
     std::string name;

@@ -1,0 +1,175 @@
+// Lowering of calls: intrinsics, resource methods, constructions, direct calls (member functions with their
+// `this` first and the owner's generic arguments before the callee's own) and calls through an interface
+// bound (WitnessCall, resolved by specialization).
+#include "LowererImpl.h"
+
+namespace facet::compiler::lower {
+
+namespace {
+
+Expr* stripParens(Expr* e) {
+    while (auto* p = e->as<ParenExpr>()) e = p->inner;
+    return e;
+}
+
+Type* stripTypeOf(Type* t) { return t && t->kind == TypeKind::TypeOf ? t->element : t; }
+
+bool isBlock(const Type* t) { return t && t->kind == TypeKind::Resource && sema::isBlockResource(t->resource) && t->element; }
+
+bool isByReference(const ir::Param& p) { return p.direction != ir::ParamDirection::In; }
+
+}  // namespace
+
+ir::Expr* Lowerer::lowerCall(CallExpr* call) {
+    std::vector<ir::Expr*> args;
+    for (Expr* a : call->args) args.push_back(lowerExpr(a));
+    std::vector<Type*> argTypes;
+    for (ir::Expr* a : args) argTypes.push_back(a->type);
+    Expr* callee = stripParens(call->callee);
+
+    if (const sema::Intrinsic* intrinsic = m_checker.resolvedIntrinsic(call)) {
+        std::vector<Type*> paramTypes;
+        sema::resolveIntrinsic(m_types, *intrinsic, argTypes, paramTypes);
+        ir::Expr* e = newExpr(ExprOp::Intrinsic, call->type, *call);
+        e->name = intrinsic->name;
+        for (size_t i = 0; i < args.size(); ++i) {
+            // Atomics' destination and `out original` are references: never converted.
+            const bool reference = (intrinsic->pattern == sema::IntrinsicPattern::Interlocked ||
+                                    intrinsic->pattern == sema::IntrinsicPattern::Interlocked3) &&
+                                   (i == 0 || (i + 1 == args.size() && args.size() > (intrinsic->pattern == sema::IntrinsicPattern::Interlocked ? 2u : 3u)));
+            e->operands.push_back(reference || i >= paramTypes.size() ? args[i] : coerce(args[i], paramTypes[i]));
+        }
+        return e;
+    }
+
+    Decl* decl = m_checker.resolvedDecl(call);
+    auto* memberCallee = callee->as<MemberExpr>();
+    auto* staticCallee = callee->as<StaticMemberExpr>();
+    Expr* baseExpr = memberCallee ? memberCallee->base : staticCallee ? staticCallee->base : nullptr;
+
+    // Resource methods: `tex.Sample(s, uv)`, `buffer.Load(i)`, `tex.GetDimensions(w, h)`.
+    if (!decl && baseExpr && baseExpr->type && baseExpr->type->kind == TypeKind::Resource && !isBlock(baseExpr->type)) {
+        ir::Expr* resource = lowerExpr(baseExpr);
+        std::vector<Type*> paramTypes;
+        bool known = false;
+        std::string_view method = memberCallee ? memberCallee->member.text() : staticCallee->member.text();
+        sema::resolveResourceMethod(m_types, resource->type, method, argTypes, paramTypes, known);
+        ir::Expr* e = newExpr(ExprOp::ResourceCall, call->type, *call);
+        e->name = method;
+        e->operands.push_back(resource);
+        for (size_t i = 0; i < args.size(); ++i)
+            e->operands.push_back(i < paramTypes.size() && method != "GetDimensions" ? coerce(args[i], paramTypes[i]) : args[i]);
+        return e;
+    }
+
+    // Construction of a builtin type: `float3(v.xy, 1)`, `float4(0)`, `int(x)`.
+    if (!decl || (!decl->is<FuncDecl>() && !decl->is<ConstructorDecl>())) {
+        Type* type = call->type;
+        // The checker leaves the callee of a construction typed as the type itself (or its TypeOf).
+        const bool namesType = !callee->type || stripTypeOf(callee->type) == type || callee->type->kind == TypeKind::TypeOf ||
+                               callee->type->kind == TypeKind::Overloads;
+        if (!type || !namesType || !type->isNumericShape())
+            return unsupported(*call, "this call", call->type);
+        if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);
+        ir::Expr* e = newExpr(ExprOp::Construct, type, *call);
+        for (ir::Expr* a : args)
+            e->operands.push_back(a->type->isNumericShape() ? coerce(a, m_types.withElement(a->type, type->scalar)) : a);
+        return e;
+    }
+
+    auto* callable = static_cast<CallableDecl*>(decl);
+    const std::vector<GenericArg>& ownArgs = m_checker.genericArguments(call);
+
+    // A requirement called through a bound: `bxdf.eval(wo, wi)`, `T.zero()`.
+    if (callable->parent && callable->parent->is<InterfaceDecl>()) {
+        ir::Expr* e = newExpr(ExprOp::WitnessCall, call->type, *call);
+        e->decl = callable;
+        e->iface = static_cast<InterfaceDecl*>(callable->parent);
+        e->genericArgs = ownArgs;
+        const bool isStatic = callable->modifiers.has(ModifierKind::Static);
+        if (baseExpr) {
+            Type* baseType = baseExpr->type;
+            if (baseType && baseType->kind == TypeKind::TypeOf) {
+                e->subject = baseType->element;
+            } else {
+                ir::Expr* self = lowerExpr(baseExpr);
+                while (isBlock(self->type)) {
+                    ir::Expr* d = newExpr(ExprOp::Deref, self->type->element, *baseExpr);
+                    d->operands.push_back(self);
+                    self = d;
+                }
+                e->subject = self->type;
+                if (!isStatic) e->operands.push_back(self);
+            }
+        } else {
+            return unsupported(*call, "calling a requirement without a value or type", call->type);
+        }
+        Substitution subst;
+        subst.thisType = e->subject;
+        for (size_t i = 0; callable->generics && i < callable->generics->params.size() && i < ownArgs.size(); ++i)
+            subst.map.push_back({callable->generics->params[i], ownArgs[i]});
+        const std::vector<Type*>& params = callable->checked->paramTypes;
+        for (size_t i = 0; i < args.size(); ++i) {
+            const bool byRef = i < callable->params.size() &&
+                               (callable->params[i]->modifiers.has(ModifierKind::Out) || callable->params[i]->modifiers.has(ModifierKind::InOut));
+            e->operands.push_back(byRef || i >= params.size() ? args[i] : coerce(args[i], m_checker.substitute(params[i], subst)));
+        }
+        return e;
+    }
+
+    auto it = m_module->functionOf.find(callable);
+    if (it == m_module->functionOf.end()) return unsupported(*call, "calling '" + nameOf(callable) + "', which has no body", call->type);
+    ir::Function* fn = it->second;
+    ir::Expr* e = newExpr(ExprOp::Call, call->type, *call);
+    e->callee = fn;
+    std::vector<ir::Expr*> operands;
+    Type* ownerType = nullptr;
+    if (!fn->isStatic) {
+        ir::Expr* self = nullptr;
+        if (baseExpr && !(baseExpr->type && baseExpr->type->kind == TypeKind::TypeOf)) {
+            self = lowerExpr(baseExpr);
+            while (isBlock(self->type)) {
+                ir::Expr* d = newExpr(ExprOp::Deref, self->type->element, *baseExpr);
+                d->operands.push_back(self);
+                self = d;
+            }
+        } else {
+            self = thisRef(call->span.begin);  // `eval(x)` inside another method of the same struct
+        }
+        if (!self) return unsupported(*call, "calling an instance method without a value", call->type);
+        ownerType = self->type;
+        operands.push_back(self);
+    } else if (baseExpr && baseExpr->type && baseExpr->type->kind == TypeKind::TypeOf) {
+        ownerType = baseExpr->type->element;
+    } else if (fn->owner && m_function && !m_function->params.empty() && m_function->params[0].isThis) {
+        ownerType = m_function->params[0].type;  // a static method called from inside its struct
+    } else if (fn->owner && fn->result && callable->is<ConstructorDecl>()) {
+        ownerType = call->type;
+    }
+    // The owner's generic arguments come first (they are the callee's first generic parameters).
+    const size_t ownerGenerics = fn->generics.size() - (callable->generics ? callable->generics->params.size() : 0);
+    if (ownerGenerics > 0) {
+        if (!ownerType || ownerType->args.size() != ownerGenerics)
+            return unsupported(*call, "this call of a method of a generic type", call->type);
+        e->genericArgs = ownerType->args;
+    }
+    e->genericArgs.insert(e->genericArgs.end(), ownArgs.begin(), ownArgs.end());
+    Substitution subst;
+    for (size_t i = 0; i < fn->generics.size() && i < e->genericArgs.size(); ++i)
+        subst.map.push_back({fn->generics[i].decl, e->genericArgs[i]});
+    const size_t first = operands.size();
+    for (size_t i = 0; i < args.size(); ++i) {
+        const ir::Param* p = first + i < fn->params.size() ? &fn->params[first + i] : nullptr;
+        operands.push_back(!p || isByReference(*p) ? args[i] : coerce(args[i], m_checker.substitute(p->type, subst)));
+    }
+    // Default arguments fill the missing trailing parameters.
+    for (size_t i = args.size(); i < callable->params.size(); ++i) {
+        ParamDecl* p = callable->params[i];
+        if (!p->init) return unsupported(*call, "a call with too few arguments", call->type);
+        operands.push_back(lowerInit(p->init, m_checker.substitute(fn->params[first + i].type, subst)));
+    }
+    e->operands = std::move(operands);
+    return e;
+}
+
+}  // namespace facet::compiler::lower

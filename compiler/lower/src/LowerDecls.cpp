@@ -1,0 +1,336 @@
+// Lowering of the module structure: structs and their fields, globals and cbuffers, functions (member
+// functions get an explicit `this`), entry-point attributes, and one witness table per conformance.
+#include <algorithm>
+
+#include "LowererImpl.h"
+
+namespace facet::compiler::lower {
+
+namespace {
+
+bool hasAttribute(const Decl& decl, std::string_view name) {
+    for (const Attribute* a : decl.attributes)
+        if (a->name.text() == name) return true;
+    return false;
+}
+
+const Attribute* findAttribute(const Decl& decl, std::string_view name) {
+    for (const Attribute* a : decl.attributes)
+        if (a->name.text() == name) return a;
+    return nullptr;
+}
+
+std::string stringArgument(const Attribute& attribute) {
+    if (attribute.args.size() != 1) return "";
+    auto* s = attribute.args[0]->as<StringLiteralExpr>();
+    if (!s || s->pieces.size() != 1 || s->pieces[0].size() < 2) return "";
+    return std::string(s->pieces[0].substr(1, s->pieces[0].size() - 2));
+}
+
+ir::Semantic semanticOf(const ArenaSpan<Semantic*>& semantics) {
+    for (const Semantic* s : semantics)
+        if (s->semanticKind == SemanticKind::Semantic) return ir::Semantic{std::string(s->name.text())};
+    return {};
+}
+
+ir::Interpolation interpolationOf(const ModifierSet& m) {
+    if (m.has(ModifierKind::NoInterpolation)) return ir::Interpolation::Flat;
+    if (m.has(ModifierKind::NoPerspective)) return ir::Interpolation::NoPerspective;
+    if (m.has(ModifierKind::Centroid)) return ir::Interpolation::Centroid;
+    if (m.has(ModifierKind::Sample)) return ir::Interpolation::Sample;
+    return ir::Interpolation::Default;
+}
+
+}  // namespace
+
+std::vector<ir::GenericParam> Lowerer::genericsOf(GenericParamList* list) {
+    std::vector<ir::GenericParam> out;
+    if (!list) return out;
+    for (Decl* p : list->params) {
+        ir::GenericParam g;
+        g.decl = p;
+        g.isValue = p->is<GenericValueParamDecl>();
+        if (p->checked)
+            for (Type* bound : p->checked->bases)
+                if (bound->kind == TypeKind::Interface) g.bounds.push_back(static_cast<InterfaceDecl*>(bound->decl));
+        out.push_back(std::move(g));
+    }
+    // `where T : IFoo` adds to the bounds of the parameter it names.
+    for (GenericConstraintDecl* c : list->constraints) {
+        if (!c->subject || !c->subject->type || !c->bound || !c->bound->type) continue;
+        Type* subject = c->subject->type;
+        Type* bound = c->bound->type;
+        if (bound->kind == TypeKind::TypeOf) bound = bound->element;
+        if (subject->kind == TypeKind::TypeOf) subject = subject->element;
+        if (!bound || bound->kind != TypeKind::Interface || !subject) continue;
+        for (ir::GenericParam& g : out)
+            if (g.decl == subject->decl) g.bounds.push_back(static_cast<InterfaceDecl*>(bound->decl));
+    }
+    return out;
+}
+
+int Lowerer::fieldIndex(StructDecl* decl, const Decl* field) {
+    auto it = m_module->structOf.find(decl);
+    if (it == m_module->structOf.end()) return -1;
+    const std::vector<ir::Field>& fields = it->second->fields;
+    for (size_t i = 0; i < fields.size(); ++i)
+        if (fields[i].decl == field) return int(i);
+    return -1;
+}
+
+void Lowerer::declareStruct(StructDecl& decl, const std::string& prefix) {
+    ir::StructDef* def = m_module->newStruct();
+    def->name = prefix + nameOf(&decl);
+    def->decl = &decl;
+    def->generics = genericsOf(decl.generics);
+    m_module->structs.push_back(def);
+    m_module->structOf[&decl] = def;
+    m_structDecls.push_back(&decl);
+    const std::string memberPrefix = def->name + "_";
+    for (Decl* member : decl.members) {
+        if (auto* var = member->as<VarDecl>()) {
+            if (var->modifiers.has(ModifierKind::Static)) {
+                declareGlobal(*var, memberPrefix, nullptr);
+                continue;
+            }
+            ir::Field field;
+            field.name = nameOf(var);
+            field.type = typeOf(var);
+            field.semantic = semanticOf(var->semantics);
+            field.interpolation = interpolationOf(var->modifiers);
+            field.rowMajor = var->modifiers.has(ModifierKind::RowMajor);
+            field.columnMajor = var->modifiers.has(ModifierKind::ColumnMajor);
+            field.decl = var;
+            def->fields.push_back(std::move(field));
+        } else if (auto* nested = member->as<StructDecl>()) {
+            declareStruct(*nested, memberPrefix);
+        }
+    }
+    for (Decl* member : decl.members)
+        if (auto* callable = member->as<CallableDecl>(); callable && (member->is<FuncDecl>() || member->is<ConstructorDecl>()))
+            declareFunction(*callable, &decl, memberPrefix);
+}
+
+void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string& prefix) {
+    if (!decl.body || !decl.checked) return;
+    ir::Function* f = m_module->newFunction();
+    f->name = nameOf(&decl);
+    if (decl.is<ConstructorDecl>()) f->name = "__init";
+    f->qualifiedName = (owner ? prefix.substr(0, prefix.size() - 1) + "." : prefix) + f->name;
+    // Overloads share a source name; the qualified name stays unique so that printed IR is unambiguous.
+    size_t same = 0;
+    for (const ir::Function* other : m_module->functions)
+        if (other->qualifiedName == f->qualifiedName || other->qualifiedName.rfind(f->qualifiedName + "#", 0) == 0) ++same;
+    if (same) f->qualifiedName += "#" + std::to_string(same + 1);
+    f->decl = &decl;
+    f->owner = owner;
+    Type* ownerType = nullptr;
+    if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
+        ownerType = ext->targetType ? ext->targetType->type : nullptr;
+        if (ownerType && ownerType->kind == TypeKind::TypeOf) ownerType = ownerType->element;
+        if (StructDecl* target = structOf(ownerType)) f->generics = genericsOf(target->generics);
+    } else if (auto* s = owner ? owner->as<StructDecl>() : nullptr) {
+        f->generics = genericsOf(s->generics);
+        std::vector<GenericArg> args;
+        for (const ir::GenericParam& g : f->generics) {
+            GenericArg a;
+            if (g.isValue) a.value = IntVal::ofParam(static_cast<const GenericValueParamDecl*>(g.decl));
+            else a.type = m_types.genericParam(const_cast<GenericTypeParamDecl*>(static_cast<const GenericTypeParamDecl*>(g.decl)));
+            args.push_back(a);
+        }
+        ownerType = m_types.declType(TypeKind::Struct, s, std::move(args));
+    }
+    for (ir::GenericParam& g : genericsOf(decl.generics)) f->generics.push_back(std::move(g));
+    const bool isConstructor = decl.is<ConstructorDecl>();
+    f->isStatic = !owner || isConstructor || decl.modifiers.has(ModifierKind::Static);
+    f->isMutating = hasAttribute(decl, "mutating");
+    if (!f->isStatic) {
+        ir::Param self;
+        self.name = "this";
+        self.type = ownerType;
+        self.isThis = true;
+        self.direction = f->isMutating ? ir::ParamDirection::InOut : ir::ParamDirection::In;
+        f->params.push_back(self);
+    }
+    const std::vector<Type*>& paramTypes = decl.checked->paramTypes;
+    for (size_t i = 0; i < decl.params.size(); ++i) {
+        ParamDecl* p = decl.params[i];
+        ir::Param param;
+        param.name = p->name.empty() ? "_" + std::to_string(i) : nameOf(p);
+        param.type = i < paramTypes.size() ? paramTypes[i] : typeOf(p);
+        if (p->modifiers.has(ModifierKind::InOut) || (p->modifiers.has(ModifierKind::In) && p->modifiers.has(ModifierKind::Out)))
+            param.direction = ir::ParamDirection::InOut;
+        else if (p->modifiers.has(ModifierKind::Out))
+            param.direction = ir::ParamDirection::Out;
+        param.semantic = semanticOf(p->semantics);
+        param.interpolation = interpolationOf(p->modifiers);
+        param.isUniform = p->modifiers.has(ModifierKind::Uniform) ||
+                          (param.type && param.type->kind == TypeKind::Resource);
+        param.decl = p;
+        f->params.push_back(std::move(param));
+    }
+    f->result = isConstructor ? ownerType : decl.checked->type;
+    f->resultSemantic = semanticOf(decl.semantics);
+    if (const Attribute* shader = findAttribute(decl, "shader")) {
+        std::string stage = stringArgument(*shader);
+        if (stage == "vertex") f->stage = ir::Stage::Vertex;
+        else if (stage == "fragment" || stage == "pixel") f->stage = ir::Stage::Fragment;
+        else if (stage == "compute") f->stage = ir::Stage::Compute;
+        else unsupported(*shader, "the shader stage '" + stage + "'", nullptr);
+    }
+    if (const Attribute* threads = findAttribute(decl, "numthreads")) {
+        if (f->stage == ir::Stage::None) f->stage = ir::Stage::Compute;
+        for (size_t i = 0; i < threads->args.size() && i < 3; ++i) {
+            int64_t v = 1;
+            if (constantValue(threads->args[i], v) && v > 0) f->numThreads[i] = uint32_t(v);
+            else unsupported(*threads->args[i], "a [numthreads] size that is not a positive constant", nullptr);
+        }
+    }
+    m_module->functions.push_back(f);
+    m_module->functionOf[&decl] = f;
+}
+
+void Lowerer::declareGlobal(VarDecl& decl, const std::string& prefix, ir::UniformGroup* group) {
+    ir::Global* g = m_module->newGlobal();
+    g->name = prefix + nameOf(&decl);
+    g->type = typeOf(&decl);
+    g->decl = &decl;
+    g->group = group;
+    g->rowMajor = decl.modifiers.has(ModifierKind::RowMajor);
+    g->columnMajor = decl.modifiers.has(ModifierKind::ColumnMajor);
+    const ModifierSet& m = decl.modifiers;
+    if (group) g->kind = ir::GlobalKind::CBufferMember;
+    else if (m.has(ModifierKind::Groupshared)) g->kind = ir::GlobalKind::Groupshared;
+    else if (m.has(ModifierKind::Static) && m.has(ModifierKind::Const)) g->kind = ir::GlobalKind::StaticConst;
+    else if (m.has(ModifierKind::Static)) g->kind = ir::GlobalKind::Static;
+    else g->kind = ir::GlobalKind::Uniform;
+    m_module->globals.push_back(g);
+    m_module->globalOf[&decl] = g;
+    if (group) group->members.push_back(g);
+    if (decl.init && (g->kind == ir::GlobalKind::StaticConst || g->kind == ir::GlobalKind::Static))
+        g->init = lowerInit(decl.init, g->type);
+}
+
+void Lowerer::collect(ContainerDecl& container, std::string prefix) {
+    for (Decl* member : container.members) {
+        if (auto* ns = member->as<NamespaceDecl>()) {
+            collect(*ns, prefix + nameOf(ns) + "_");
+        } else if (auto* s = member->as<StructDecl>()) {
+            if (s->hasBody) declareStruct(*s, prefix);
+        } else if (auto* ext = member->as<ExtensionDecl>()) {
+            Type* target = ext->targetType ? ext->targetType->type : nullptr;
+            if (target && target->kind == TypeKind::TypeOf) target = target->element;
+            StructDecl* targetStruct = structOf(target);
+            if (!targetStruct) continue;  // interface extensions add conformances, their methods are not lowered
+            m_extensions[targetStruct].push_back(ext);
+            const std::string memberPrefix = prefix + nameOf(targetStruct) + "_";
+            for (Decl* d : ext->members)
+                if (auto* callable = d->as<CallableDecl>(); callable && (d->is<FuncDecl>() || d->is<ConstructorDecl>()))
+                    declareFunction(*callable, ext, memberPrefix);
+        } else if (auto* fn = member->as<FuncDecl>()) {
+            declareFunction(*fn, nullptr, prefix);
+        } else if (auto* var = member->as<VarDecl>()) {
+            declareGlobal(*var, prefix, nullptr);
+        } else if (auto* cb = member->as<CBufferDecl>()) {
+            ir::UniformGroup* group = m_module->newGroup();
+            group->name = cb->name.empty() ? "$cbuffer" + std::to_string(m_module->groups.size()) : prefix + nameOf(cb);
+            group->decl = cb;
+            m_module->groups.push_back(group);
+            for (Decl* d : cb->members)
+                if (auto* v = d->as<VarDecl>()) declareGlobal(*v, prefix, group);
+        }
+    }
+}
+
+void Lowerer::buildWitnessTables() {
+    for (StructDecl* s : m_structDecls) {
+        if (!s->checked) continue;
+        std::vector<Type*> bases = s->checked->bases;
+        for (ExtensionDecl* ext : m_extensions[s])
+            if (ext->checked) bases.insert(bases.end(), ext->checked->bases.begin(), ext->checked->bases.end());
+        // The conformer seen from inside its own generic parameters (`LightArray<L, N>`).
+        Type* conformer = nullptr;
+        if (ir::StructDef* def = m_module->structOf[s]) {
+            std::vector<GenericArg> args;
+            for (const ir::GenericParam& g : def->generics) {
+                GenericArg a;
+                if (g.isValue) a.value = IntVal::ofParam(static_cast<const GenericValueParamDecl*>(g.decl));
+                else a.type = m_types.genericParam(const_cast<GenericTypeParamDecl*>(static_cast<const GenericTypeParamDecl*>(g.decl)));
+                args.push_back(a);
+            }
+            conformer = m_types.declType(TypeKind::Struct, s, std::move(args));
+        }
+        for (Type* base : bases) {
+            if (!base || base->kind != TypeKind::Interface) continue;
+            for (InterfaceDecl* iface : m_checker.interfaceClosure(static_cast<InterfaceDecl*>(base->decl))) {
+                if (m_module->findWitnessTable(s, iface)) continue;
+                ir::WitnessTable* table = m_module->newWitnessTable();
+                table->conformer = s;
+                table->iface = iface;
+                Type* ifaceType = iface == base->decl ? base : m_types.declType(TypeKind::Interface, iface);
+                for (Decl* req : iface->members) {
+                    if (!req->is<FuncDecl>() && !req->is<AssociatedTypeDecl>()) continue;
+                    Decl* witness = m_checker.witnessFor(conformer, ifaceType, req);
+                    if (!witness) continue;  // already diagnosed by the checker
+                    ir::Witness w;
+                    if (req->is<FuncDecl>()) {
+                        auto it = m_module->functionOf.find(witness);
+                        if (it == m_module->functionOf.end()) continue;
+                        w.function = it->second;
+                    } else {
+                        w.type = typeOf(witness);
+                        if (w.type && w.type->kind == TypeKind::TypeOf) w.type = w.type->element;
+                    }
+                    table->entries[req] = w;
+                }
+                m_module->witnessTables.push_back(table);
+            }
+        }
+    }
+}
+
+void Lowerer::lowerBody(ir::Function& f) {
+    m_function = &f;
+    m_params.clear();
+    m_locals.clear();
+    m_constructed = nullptr;
+    const CallableDecl& decl = *f.decl;
+    const uint32_t first = f.isStatic ? 0 : 1;
+    for (uint32_t i = 0; i < decl.params.size(); ++i) m_params[decl.params[i]] = first + i;
+    // A constructor builds its result in a local `this` (zero-initialised) and returns it.
+    if (decl.is<ConstructorDecl>()) m_constructed = m_module->newLocal(f, "this", f.result, nullptr);
+    ir::Stmt* body = lowerStmt(decl.body);
+    if (decl.is<ConstructorDecl>()) {
+        ir::Stmt* block = m_module->newStmt(StmtOp::Block, decl.span.begin);
+        ir::Stmt* var = m_module->newStmt(StmtOp::Var, decl.span.begin);
+        var->local = m_constructed;
+        var->expr = zeroValue(f.result, decl.span.begin);
+        block->children.push_back(var);
+        block->children.push_back(body);
+        ir::Stmt* ret = m_module->newStmt(StmtOp::Return, decl.span.begin);
+        ret->expr = m_module->newExpr(ExprOp::LocalRef, f.result, decl.span.begin);
+        ret->expr->local = var->local;
+        block->children.push_back(ret);
+        body = block;
+    }
+    f.body = body;
+    m_function = nullptr;
+}
+
+std::unique_ptr<ir::Module> Lowerer::run(const std::vector<ModuleDecl*>& modules) {
+    for (ModuleDecl* module : modules) collect(*module, "");
+    buildWitnessTables();
+    for (ir::Function* f : m_module->functions) lowerBody(*f);
+    return std::move(m_module);
+}
+
+}  // namespace facet::compiler::lower
+
+namespace facet::compiler {
+
+std::unique_ptr<ir::Module> lowerToIr(const std::vector<ast::ModuleDecl*>& modules, SemanticChecker& checker,
+                                      DiagnosticSink& diagnostics) {
+    return lower::Lowerer(checker, diagnostics).run(modules);
+}
+
+}  // namespace facet::compiler

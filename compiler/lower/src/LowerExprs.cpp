@@ -1,0 +1,395 @@
+// Lowering of expressions: names to IR entities, implicit conversions made explicit, calls split into direct
+// calls, witness calls, intrinsics, resource methods and constructions.
+#include <algorithm>
+#include <functional>
+
+#include "LowererImpl.h"
+#include "facet/compiler/sema/Conversions.h"
+
+namespace facet::compiler::lower {
+
+namespace {
+
+bool isSymbolicType(const Type* t) {
+    return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This ||
+                 t->hasSymbolicDims());
+}
+
+bool isBlock(const Type* t) { return t && t->kind == TypeKind::Resource && sema::isBlockResource(t->resource) && t->element; }
+
+Expr* stripParens(Expr* e) {
+    while (auto* p = e->as<ParenExpr>()) e = p->inner;
+    return e;
+}
+
+int swizzleComponent(char c) {
+    switch (c) {
+        case 'x': case 'r': return 0;
+        case 'y': case 'g': return 1;
+        case 'z': case 'b': return 2;
+        case 'w': case 'a': return 3;
+        default: return -1;
+    }
+}
+
+}  // namespace
+
+ir::Expr* Lowerer::newExpr(ExprOp op, Type* type, const Node& at) { return m_module->newExpr(op, type, at.span.begin); }
+
+ir::Expr* Lowerer::unsupported(const Node& at, const std::string& what, Type* type) {
+    m_diagnostics.report(DiagCode::NotAvailableYet, at.span, "code generation does not support " + what + " yet");
+    return type ? m_module->newExpr(ExprOp::ConstInt, type, at.span.begin) : nullptr;
+}
+
+ir::Expr* Lowerer::constInt(int64_t value, Type* type, SourceLoc loc) {
+    ir::Expr* e = m_module->newExpr(ExprOp::ConstInt, type, loc);
+    e->intValue = value;
+    return e;
+}
+
+ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
+    if (!e || !to || e->type == to || to->isError() || !e->type || e->type->isError()) return e;
+    if (isSymbolicType(e->type) || isSymbolicType(to)) return e;
+    Type* from = e->type;
+    auto wrap = [&](ExprOp op, ir::Expr* operand, Type* type) {
+        ir::Expr* w = m_module->newExpr(op, type, operand->loc);
+        w->operands.push_back(operand);
+        return w;
+    };
+    if (to->isNumericShape() && from->isNumericShape()) {
+        if (from->kind == TypeKind::Scalar && to->kind != TypeKind::Scalar)
+            return wrap(ExprOp::Splat, coerce(e, m_types.scalar(to->scalar)), to);
+        if (from->kind == TypeKind::Vector && (to->kind == TypeKind::Scalar || (to->kind == TypeKind::Vector && to->cols < from->cols))) {
+            // HLSL truncates vectors implicitly (with a warning): keep the leading components.
+            const uint32_t n = to->kind == TypeKind::Scalar ? 1 : to->cols;
+            ir::Expr* s = wrap(ExprOp::Swizzle, e, n == 1 ? m_types.scalar(from->scalar) : m_types.vector(from->scalar, n));
+            s->index = n;
+            for (uint32_t i = 0; i < n; ++i) s->swizzle[i] = uint8_t(i);
+            return coerce(s, to);
+        }
+    }
+    return wrap(ExprOp::Convert, e, to);
+}
+
+ir::Expr* Lowerer::thisRef(SourceLoc loc) {
+    if (m_constructed) {
+        ir::Expr* e = m_module->newExpr(ExprOp::LocalRef, m_constructed->type, loc);
+        e->local = m_constructed;
+        return e;
+    }
+    if (!m_function || m_function->params.empty() || !m_function->params[0].isThis) return nullptr;
+    ir::Expr* e = m_module->newExpr(ExprOp::ParamRef, m_function->params[0].type, loc);
+    e->index = 0;
+    return e;
+}
+
+bool Lowerer::constantValue(Expr* expr, int64_t& value) {
+    expr = stripParens(expr);
+    if (auto* i = expr->as<IntLiteralExpr>()) return value = int64_t(i->value), true;
+    if (auto* b = expr->as<BoolLiteralExpr>()) return value = b->value, true;
+    if (auto* u = expr->as<UnaryExpr>(); u && u->op == UnaryOp::Minus && constantValue(u->operand, value))
+        return value = -value, true;
+    if (Decl* d = m_checker.resolvedDecl(expr); d && d->checked && d->checked->value.isConst())
+        return value = d->checked->value.value, true;
+    return false;
+}
+
+ir::Expr* Lowerer::zeroValue(Type* type, SourceLoc loc) {
+    if (!type) return nullptr;
+    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) {
+        if (type->kind == TypeKind::Scalar && ast::isFloatScalar(type->scalar)) return m_module->newExpr(ExprOp::ConstFloat, type, loc);
+        return constInt(0, type, loc);
+    }
+    if (type->kind == TypeKind::Vector || type->kind == TypeKind::Matrix) {
+        ir::Expr* s = m_module->newExpr(ExprOp::Splat, type, loc);
+        s->operands.push_back(zeroValue(m_types.scalar(type->scalar), loc));
+        return s;
+    }
+    ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
+    if (type->kind == TypeKind::Array && type->count.isConst()) {
+        for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(zeroValue(type->element, loc));
+        return c;
+    }
+    if (StructDecl* s = structOf(type)) {
+        ir::StructDef* def = m_module->structOf[s];
+        Substitution subst;
+        for (size_t i = 0; def && i < def->generics.size() && i < type->args.size(); ++i)
+            subst.map.push_back({def->generics[i].decl, type->args[i]});
+        if (def)
+            for (const ir::Field& f : def->fields) c->operands.push_back(zeroValue(m_checker.substitute(f.type, subst), loc));
+        return c;
+    }
+    return c;  // a type without a zero value (a resource): an empty construct the validator reports
+}
+
+ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
+    if (!decl) return unsupported(*expr, "this name", expr->type);
+    if (auto it = m_params.find(decl); it != m_params.end()) {
+        ir::Expr* e = newExpr(ExprOp::ParamRef, m_function->params[it->second].type, *expr);
+        e->index = it->second;
+        return e;
+    }
+    if (auto it = m_locals.find(decl); it != m_locals.end()) {
+        ir::Expr* e = newExpr(ExprOp::LocalRef, it->second->type, *expr);
+        e->local = it->second;
+        return e;
+    }
+    if (auto it = m_module->globalOf.find(decl); it != m_module->globalOf.end()) {
+        ir::Expr* e = newExpr(ExprOp::GlobalRef, it->second->type, *expr);
+        e->global = it->second;
+        return e;
+    }
+    if (decl->is<EnumCaseDecl>() && decl->checked) return constInt(decl->checked->value.value, expr->type, expr->span.begin);
+    if (auto* value = decl->as<GenericValueParamDecl>()) {
+        if (decl->checked && decl->checked->value.isConst()) return constInt(decl->checked->value.value, expr->type, expr->span.begin);
+        ir::Expr* e = newExpr(ExprOp::GenericValue, expr->type, *expr);
+        e->decl = value;
+        return e;
+    }
+    if (auto* var = decl->as<VarDecl>(); var && var->parent && (var->parent->is<StructDecl>() || var->parent->is<ExtensionDecl>())) {
+        // A field named without `this.` inside a member function.
+        ir::Expr* self = thisRef(expr->span.begin);
+        int index = self ? fieldIndex(structOf(self->type), var) : -1;
+        if (index < 0) return unsupported(*expr, "this field access", expr->type);
+        ir::Expr* e = newExpr(ExprOp::Field, expr->type, *expr);
+        e->index = uint32_t(index);
+        e->name = var->name.text();
+        e->operands.push_back(self);
+        return e;
+    }
+    return unsupported(*expr, "a reference to '" + nameOf(decl) + "'", expr->type);
+}
+
+ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
+    Decl* decl = m_checker.resolvedDecl(expr);
+    if (decl && (decl->is<EnumCaseDecl>() || decl->is<GenericValueParamDecl>() ||
+                 (decl->is<VarDecl>() && m_module->globalOf.count(decl))))
+        return lowerName(expr, decl);
+    if (base->type && (base->type->kind == TypeKind::TypeOf || base->type->kind == TypeKind::Namespace))
+        return decl ? lowerName(expr, decl) : unsupported(*expr, "this static member", expr->type);
+    ir::Expr* b = lowerExpr(base);
+    if (isBlock(b->type)) {
+        ir::Expr* d = newExpr(ExprOp::Deref, b->type->element, *expr);
+        d->operands.push_back(b);
+        b = d;
+    }
+    if (auto* var = decl ? decl->as<VarDecl>() : nullptr) {
+        int index = fieldIndex(structOf(b->type), var);
+        if (index < 0) return unsupported(*expr, "the field '" + nameOf(var) + "' here", expr->type);
+        ir::Expr* e = newExpr(ExprOp::Field, expr->type, *expr);
+        e->index = uint32_t(index);
+        e->name = var->name.text();
+        e->operands.push_back(b);
+        return e;
+    }
+    if (b->type && (b->type->kind == TypeKind::Vector || b->type->kind == TypeKind::Scalar)) {
+        std::string_view letters = member.text();
+        ir::Expr* e = newExpr(ExprOp::Swizzle, expr->type, *expr);
+        e->index = uint32_t(letters.size());
+        for (size_t i = 0; i < letters.size() && i < 4; ++i) e->swizzle[i] = uint8_t(std::max(0, swizzleComponent(letters[i])));
+        e->operands.push_back(b);
+        return e;
+    }
+    if (decl && decl->is<PropertyDecl>()) return unsupported(*expr, "properties", expr->type);
+    return unsupported(*expr, "the member '" + std::string(member.text()) + "'", expr->type);
+}
+
+ir::Expr* Lowerer::lowerBinary(BinaryExpr* expr) {
+    ir::Expr* a = lowerExpr(expr->lhs);
+    ir::Expr* b = lowerExpr(expr->rhs);
+    ir::Expr* e = newExpr(ExprOp::Binary, expr->type, *expr);
+    e->binaryOp = expr->op;
+    switch (expr->op) {
+        case BinaryOp::Comma:
+            e->op = ExprOp::Comma;
+            break;
+        case BinaryOp::LogicalAnd:
+        case BinaryOp::LogicalOr:
+            a = coerce(a, m_types.withElement(a->type->isNumericShape() ? a->type : m_types.boolType(), ScalarKind::Bool));
+            b = coerce(b, m_types.withElement(b->type->isNumericShape() ? b->type : m_types.boolType(), ScalarKind::Bool));
+            break;
+        case BinaryOp::Less:
+        case BinaryOp::Greater:
+        case BinaryOp::LessEqual:
+        case BinaryOp::GreaterEqual:
+        case BinaryOp::Equal:
+        case BinaryOp::NotEqual: {
+            Type* common = (a->type->isNumericShape() && b->type->isNumericShape())
+                               ? sema::commonNumericType(m_types, a->type, b->type, false)
+                               : a->type;
+            if (common) {
+                a = coerce(a, common);
+                b = coerce(b, common);
+            }
+            break;
+        }
+        default:
+            a = coerce(a, expr->type);
+            b = coerce(b, expr->type);
+            break;
+    }
+    e->operands = {a, b};
+    return e;
+}
+
+ir::Expr* Lowerer::lowerUnary(UnaryExpr* expr) {
+    ir::Expr* operand = lowerExpr(expr->operand);
+    switch (expr->op) {
+        case UnaryOp::PreIncrement:
+        case UnaryOp::PreDecrement:
+        case UnaryOp::PostIncrement:
+        case UnaryOp::PostDecrement: {
+            ir::Expr* e = newExpr(ExprOp::IncDec, operand->type, *expr);
+            e->unaryOp = expr->op;
+            e->operands.push_back(operand);
+            return e;
+        }
+        case UnaryOp::Plus: return coerce(operand, expr->type);
+        default: {
+            ir::Expr* e = newExpr(ExprOp::Unary, expr->type, *expr);
+            e->unaryOp = expr->op;
+            e->operands.push_back(coerce(operand, expr->type));
+            return e;
+        }
+    }
+}
+
+ir::Expr* Lowerer::lowerAssign(AssignExpr* expr) {
+    ir::Expr* lhs = lowerExpr(expr->lhs);
+    ir::Expr* e = newExpr(ExprOp::Assign, lhs->type, *expr);
+    e->assignOp = expr->op;
+    e->operands = {lhs, lowerAs(expr->rhs, lhs->type)};
+    return e;
+}
+
+ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
+    auto* list = stripParens(init)->as<InitListExpr>();
+    if (!list) return lowerAs(init, to);
+    // Initializer lists are matched structurally when the element count fits the type, and otherwise
+    // flattened (HLSL's `float4x4 m = {1, 0, 0, 0, ...}`); missing trailing elements are zero.
+    std::vector<ir::Expr*> leaves;
+    for (Expr* element : list->elements) leaves.push_back(lowerExpr(element));
+    size_t next = 0;
+    std::function<ir::Expr*(Type*, bool)> build = [&](Type* type, bool structured) -> ir::Expr* {
+        SourceLoc loc = init->span.begin;
+        auto take = [&](Type* want) -> ir::Expr* {
+            if (next < leaves.size()) return coerce(leaves[next++], want);
+            return zeroValue(want, loc);
+        };
+        if (structured) {
+            // One list element per member.
+            ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
+            std::vector<Type*> members;
+            if (type->kind == TypeKind::Array && type->count.isConst()) members.assign(size_t(type->count.value), type->element);
+            else if (StructDecl* s = structOf(type); s && m_module->structOf[s])
+                for (const ir::Field& f : m_module->structOf[s]->fields) {
+                    Substitution subst;
+                    for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < type->args.size(); ++i)
+                        subst.map.push_back({m_module->structOf[s]->generics[i].decl, type->args[i]});
+                    members.push_back(m_checker.substitute(f.type, subst));
+                }
+            for (size_t i = 0; i < members.size(); ++i) {
+                auto* nested = i < list->elements.size() ? stripParens(list->elements[i])->as<InitListExpr>() : nullptr;
+                if (nested) {
+                    ++next;
+                    c->operands.push_back(lowerInit(list->elements[i], members[i]));
+                } else {
+                    c->operands.push_back(take(members[i]));
+                }
+            }
+            return c;
+        }
+        if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) return take(type);
+        if (type->kind == TypeKind::Vector || type->kind == TypeKind::Matrix) {
+            if (next < leaves.size() && leaves[next]->type == type) return leaves[next++];
+            ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
+            const uint32_t n = ast::elementCount(type);
+            for (uint32_t i = 0; i < n; ++i) c->operands.push_back(take(m_types.scalar(type->scalar)));
+            return c;
+        }
+        ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
+        if (type->kind == TypeKind::Array && type->count.isConst()) {
+            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element, false));
+        } else if (StructDecl* s = structOf(type); s && m_module->structOf[s]) {
+            Substitution subst;
+            for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < type->args.size(); ++i)
+                subst.map.push_back({m_module->structOf[s]->generics[i].decl, type->args[i]});
+            for (const ir::Field& f : m_module->structOf[s]->fields)
+                c->operands.push_back(build(m_checker.substitute(f.type, subst), false));
+        }
+        return c;
+    };
+    size_t members = 0;
+    if (to->kind == TypeKind::Array && to->count.isConst()) members = size_t(to->count.value);
+    else if (StructDecl* s = structOf(to); s && m_module->structOf[s]) members = m_module->structOf[s]->fields.size();
+    const bool structured = members > 0 && list->elements.size() <= members &&
+                            (list->elements.size() == members || to->kind == TypeKind::Array);
+    bool fitsLeaves = true;
+    if (structured && to->kind == TypeKind::Array)
+        for (ir::Expr* leaf : leaves)
+            if (leaf->type != to->element && !(leaf->type->isNumericShape() && to->element->isNumericShape())) fitsLeaves = false;
+    ir::Expr* result = build(to, structured && fitsLeaves);
+    if (next < leaves.size() && !structured) unsupported(*init, "an initializer list with more elements than its type", nullptr);
+    return result;
+}
+
+ir::Expr* Lowerer::lowerExpr(Expr* expr) {
+    switch (expr->kind) {
+        case NodeKind::ParenExpr: return lowerExpr(static_cast<ParenExpr*>(expr)->inner);
+        case NodeKind::IntLiteralExpr: return constInt(int64_t(static_cast<IntLiteralExpr*>(expr)->value), expr->type, expr->span.begin);
+        case NodeKind::BoolLiteralExpr: return constInt(static_cast<BoolLiteralExpr*>(expr)->value, expr->type, expr->span.begin);
+        case NodeKind::FloatLiteralExpr: {
+            ir::Expr* e = newExpr(ExprOp::ConstFloat, expr->type, *expr);
+            e->floatValue = static_cast<FloatLiteralExpr*>(expr)->value;
+            return e;
+        }
+        case NodeKind::NameExpr: return lowerName(expr, m_checker.resolvedDecl(expr));
+        case NodeKind::ThisExpr: {
+            ir::Expr* self = thisRef(expr->span.begin);
+            return self ? self : unsupported(*expr, "`this` here", expr->type);
+        }
+        case NodeKind::MemberExpr: {
+            auto* m = static_cast<MemberExpr*>(expr);
+            return lowerMember(expr, m->base, m->member);
+        }
+        case NodeKind::StaticMemberExpr: {
+            auto* m = static_cast<StaticMemberExpr*>(expr);
+            return lowerMember(expr, m->base, m->member);
+        }
+        case NodeKind::IndexExpr: {
+            auto* ix = static_cast<IndexExpr*>(expr);
+            ir::Expr* e = newExpr(ExprOp::Index, expr->type, *expr);
+            ir::Expr* base = lowerExpr(ix->base);
+            ir::Expr* index = ix->index ? lowerExpr(ix->index) : nullptr;
+            if (!index) return unsupported(*expr, "an index expression without an index", expr->type);
+            if (!(index->type->kind == TypeKind::Scalar && ast::isIntegerScalar(index->type->scalar)))
+                index = coerce(index, m_types.intType());
+            e->operands = {base, index};
+            return e;
+        }
+        case NodeKind::CallExpr: return lowerCall(static_cast<CallExpr*>(expr));
+        case NodeKind::UnaryExpr: return lowerUnary(static_cast<UnaryExpr*>(expr));
+        case NodeKind::BinaryExpr: return lowerBinary(static_cast<BinaryExpr*>(expr));
+        case NodeKind::AssignExpr: return lowerAssign(static_cast<AssignExpr*>(expr));
+        case NodeKind::ConditionalExpr: {
+            auto* c = static_cast<ConditionalExpr*>(expr);
+            ir::Expr* e = newExpr(ExprOp::Select, expr->type, *expr);
+            ir::Expr* condition = lowerExpr(c->condition);
+            condition = coerce(condition, m_types.withElement(condition->type->isNumericShape() ? condition->type : m_types.boolType(), ScalarKind::Bool));
+            e->operands = {condition, lowerAs(c->thenExpr, expr->type), lowerAs(c->elseExpr, expr->type)};
+            return e;
+        }
+        case NodeKind::CastExpr: {
+            auto* c = static_cast<CastExpr*>(expr);
+            int64_t value = 1;
+            if (structOf(expr->type) && constantValue(c->operand, value) && value == 0) return zeroValue(expr->type, expr->span.begin);
+            return lowerAs(c->operand, expr->type);
+        }
+        case NodeKind::InitListExpr: return unsupported(*expr, "an initializer list outside a declaration", expr->type);
+        case NodeKind::StringLiteralExpr: return unsupported(*expr, "strings", expr->type);
+        case NodeKind::TypeTestExpr: return unsupported(*expr, "`is` and `as`", expr->type);
+        default: return unsupported(*expr, std::string("the expression ") + std::string(nodeKindName(expr->kind)), expr->type);
+    }
+}
+
+}  // namespace facet::compiler::lower

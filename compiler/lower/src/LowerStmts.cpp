@@ -1,0 +1,140 @@
+// Lowering of statements and local declarations.
+#include "LowererImpl.h"
+
+namespace facet::compiler::lower {
+
+namespace {
+
+ir::LoopHint loopHintOf(const Stmt& s) {
+    for (const Attribute* a : s.attributes) {
+        if (a->name.text() == "unroll") return ir::LoopHint::Unroll;
+        if (a->name.text() == "loop") return ir::LoopHint::Loop;
+    }
+    return ir::LoopHint::None;
+}
+
+}  // namespace
+
+void Lowerer::lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out) {
+    auto* var = decl->as<VarDecl>();
+    if (!var) return;  // local structs and typedefs need no code
+    Type* type = typeOf(var);
+    if (var->modifiers.has(ModifierKind::Static) && !var->modifiers.has(ModifierKind::Const)) {
+        unsupported(*var, "function-local `static` variables", nullptr);
+        return;
+    }
+    ir::Local* local = m_module->newLocal(*m_function, nameOf(var), type, var);
+    m_locals[var] = local;
+    ir::Stmt* s = m_module->newStmt(StmtOp::Var, var->span.begin);
+    s->local = local;
+    if (var->init) s->expr = lowerInit(var->init, type);
+    out.push_back(s);
+}
+
+ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
+    SourceLoc loc = stmt->span.begin;
+    auto condition = [&](Expr* e) {
+        ir::Expr* c = lowerExpr(e);
+        return coerce(c, c->type && c->type->isNumericShape() ? m_types.withElement(c->type, ScalarKind::Bool) : m_types.boolType());
+    };
+    switch (stmt->kind) {
+        case NodeKind::BlockStmt: {
+            ir::Stmt* block = m_module->newStmt(StmtOp::Block, loc);
+            for (Stmt* child : static_cast<BlockStmt*>(stmt)->stmts) {
+                if (auto* d = child->as<DeclStmt>()) {
+                    for (Decl* decl : d->decls) lowerLocalDecl(decl, block->children);
+                    continue;
+                }
+                if (child->is<EmptyStmt>()) continue;
+                block->children.push_back(lowerStmt(child));
+            }
+            return block;
+        }
+        case NodeKind::DeclStmt: {
+            ir::Stmt* block = m_module->newStmt(StmtOp::Block, loc);
+            for (Decl* decl : static_cast<DeclStmt*>(stmt)->decls) lowerLocalDecl(decl, block->children);
+            return block;
+        }
+        case NodeKind::ExprStmt: {
+            ir::Stmt* s = m_module->newStmt(StmtOp::Eval, loc);
+            s->expr = lowerExpr(static_cast<ExprStmt*>(stmt)->expr);
+            return s;
+        }
+        case NodeKind::IfStmt: {
+            auto* i = static_cast<IfStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::If, loc);
+            s->expr = condition(i->condition);
+            s->body = lowerStmt(i->thenStmt);
+            if (i->elseStmt) s->elseBody = lowerStmt(i->elseStmt);
+            return s;
+        }
+        case NodeKind::ForStmt: {
+            auto* f = static_cast<ForStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::For, loc);
+            s->loopHint = loopHintOf(*stmt);
+            if (f->init) s->init = lowerStmt(f->init);
+            if (f->condition) s->expr = condition(f->condition);
+            if (f->step) s->step = lowerExpr(f->step);
+            s->body = lowerStmt(f->body);
+            return s;
+        }
+        case NodeKind::WhileStmt: {
+            auto* w = static_cast<WhileStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::While, loc);
+            s->loopHint = loopHintOf(*stmt);
+            s->expr = condition(w->condition);
+            s->body = lowerStmt(w->body);
+            return s;
+        }
+        case NodeKind::DoWhileStmt: {
+            auto* d = static_cast<DoWhileStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::DoWhile, loc);
+            s->loopHint = loopHintOf(*stmt);
+            s->body = lowerStmt(d->body);
+            s->expr = condition(d->condition);
+            return s;
+        }
+        case NodeKind::SwitchStmt: {
+            auto* sw = static_cast<SwitchStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::Switch, loc);
+            ir::Expr* value = lowerExpr(sw->condition);
+            if (value->type && value->type->kind == TypeKind::Enum) value = coerce(value, m_types.intType());
+            s->expr = value;
+            for (CaseStmt* c : sw->cases) {
+                ir::Stmt* label = m_module->newStmt(StmtOp::Case, c->span.begin);
+                label->isDefault = c->isDefault();
+                if (!label->isDefault && !constantValue(c->value, label->caseValue))
+                    unsupported(*c->value, "a case label that is not an integer constant", nullptr);
+                s->children.push_back(label);
+                for (Stmt* child : c->body) {
+                    if (auto* d = child->as<DeclStmt>()) {
+                        for (Decl* decl : d->decls) lowerLocalDecl(decl, s->children);
+                        continue;
+                    }
+                    s->children.push_back(lowerStmt(child));
+                }
+            }
+            return s;
+        }
+        case NodeKind::BreakStmt: return m_module->newStmt(StmtOp::Break, loc);
+        case NodeKind::ContinueStmt: return m_module->newStmt(StmtOp::Continue, loc);
+        case NodeKind::DiscardStmt: return m_module->newStmt(StmtOp::Discard, loc);
+        case NodeKind::ReturnStmt: {
+            auto* r = static_cast<ReturnStmt*>(stmt);
+            ir::Stmt* s = m_module->newStmt(StmtOp::Return, loc);
+            if (m_constructed) {
+                s->expr = thisRef(loc);
+            } else if (r->value) {
+                s->expr = lowerInit(r->value, m_function->result);
+            }
+            return s;
+        }
+        case NodeKind::EmptyStmt: return m_module->newStmt(StmtOp::Block, loc);
+        default: {
+            unsupported(*stmt, std::string("the statement ") + std::string(nodeKindName(stmt->kind)), nullptr);
+            return m_module->newStmt(StmtOp::Block, loc);
+        }
+    }
+}
+
+}  // namespace facet::compiler::lower

@@ -1,0 +1,78 @@
+#pragma once
+// The lowering pass's shared state, split over LowerDecls.cpp (module structure), LowerExprs.cpp and
+// LowerStmts.cpp.
+#include <map>
+
+#include "facet/compiler/lower/LowerToIr.h"
+#include "facet/compiler/sema/Builtins.h"
+
+namespace facet::compiler::lower {
+
+using namespace facet::compiler::ast;
+using ir::ExprOp;
+using ir::StmtOp;
+
+class Lowerer {
+public:
+    Lowerer(SemanticChecker& checker, DiagnosticSink& diagnostics)
+        : m_checker(checker), m_types(checker.types()), m_diagnostics(diagnostics), m_module(std::make_unique<ir::Module>()) {}
+
+    std::unique_ptr<ir::Module> run(const std::vector<ModuleDecl*>& modules);
+
+    // ---- LowerDecls.cpp ---------------------------------------------------------------------------
+    void collect(ContainerDecl& container, std::string prefix);
+    void declareStruct(StructDecl& decl, const std::string& prefix);
+    void declareFunction(CallableDecl& decl, Decl* owner, const std::string& prefix);
+    void declareGlobal(VarDecl& decl, const std::string& prefix, ir::UniformGroup* group);
+    void buildWitnessTables();
+    void lowerBody(ir::Function& function);
+    std::vector<ir::GenericParam> genericsOf(GenericParamList* list);
+
+    // ---- LowerExprs.cpp ---------------------------------------------------------------------------
+    ir::Expr* lowerExpr(Expr* expr);
+    /// `expr` converted to `to` (explicit Convert/Splat); unchanged when it already has that type.
+    ir::Expr* coerce(ir::Expr* expr, Type* to);
+    ir::Expr* lowerAs(Expr* expr, Type* to) { return coerce(lowerExpr(expr), to); }
+    ir::Expr* lowerInit(Expr* init, Type* to);
+    ir::Expr* zeroValue(Type* type, SourceLoc loc);
+    ir::Expr* lowerName(Expr* expr, Decl* decl);
+    ir::Expr* lowerMember(Expr* expr, Expr* base, Identifier member);
+    ir::Expr* lowerCall(CallExpr* call);
+    ir::Expr* lowerBinary(BinaryExpr* expr);
+    ir::Expr* lowerUnary(UnaryExpr* expr);
+    ir::Expr* lowerAssign(AssignExpr* expr);
+    ir::Expr* thisRef(SourceLoc loc);
+    ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
+    bool constantValue(Expr* expr, int64_t& value);
+
+    // ---- LowerStmts.cpp ---------------------------------------------------------------------------
+    ir::Stmt* lowerStmt(Stmt* stmt);
+    void lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out);
+
+    // ---- shared -----------------------------------------------------------------------------------
+    ir::Expr* newExpr(ExprOp op, Type* type, const Node& at);
+    /// Reports a construct code generation cannot handle yet (E0002) and returns a placeholder of `type`.
+    ir::Expr* unsupported(const Node& at, const std::string& what, Type* type);
+    Type* typeOf(Decl* decl) { return decl->checked ? decl->checked->type : m_types.errorType(); }
+    static std::string nameOf(const Decl* decl) { return std::string(decl->name.text()); }
+    /// The struct declaration a (possibly generic) struct type or extension of one belongs to.
+    StructDecl* structOf(Type* type) { return type && type->kind == TypeKind::Struct ? static_cast<StructDecl*>(type->decl) : nullptr; }
+    int fieldIndex(StructDecl* decl, const Decl* field);
+
+    SemanticChecker& m_checker;
+    TypeContext& m_types;
+    DiagnosticSink& m_diagnostics;
+    std::unique_ptr<ir::Module> m_module;
+
+    /// Structs and the extensions of each.
+    std::vector<StructDecl*> m_structDecls;
+    std::map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
+
+    // Per function being lowered.
+    ir::Function* m_function = nullptr;
+    std::map<const Decl*, uint32_t> m_params;
+    std::map<const Decl*, ir::Local*> m_locals;
+    ir::Local* m_constructed = nullptr;  // a constructor's result (its `this`)
+};
+
+}  // namespace facet::compiler::lower

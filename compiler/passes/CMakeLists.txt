@@ -1,0 +1,4 @@
+# facet_compiler_passes: the IR passes (specialization first; one file per pass, each saying what holds after it).
+add_library(facet_compiler_passes STATIC src/Specialize.cpp)
+target_include_directories(facet_compiler_passes PUBLIC include)
+target_link_libraries(facet_compiler_passes PUBLIC facet_compiler_ir facet_compiler_sema facet_common)

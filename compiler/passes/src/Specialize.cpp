@@ -1,0 +1,294 @@
+#include "facet/compiler/passes/Specialize.h"
+
+#include <functional>
+#include <map>
+
+namespace facet::compiler {
+
+namespace {
+
+using namespace facet::compiler::ast;
+using ir::ExprOp;
+using ir::StmtOp;
+
+std::string argText(const GenericArg& a) {
+    if (a.type) return typeName(a.type);
+    return a.value.isConst() ? std::to_string(a.value.value) : "?";
+}
+
+class Specializer {
+public:
+    Specializer(const ir::Module& source, SemanticChecker& checker, DiagnosticSink& diagnostics, SourceSpan at)
+        : m_source(source), m_checker(checker), m_types(checker.types()), m_diagnostics(diagnostics), m_at(at),
+          m_out(std::make_unique<ir::Module>()) {}
+
+    bool run(const ir::Function& entry, const std::vector<GenericArg>& args) {
+        if (args.size() != entry.generics.size()) {
+            return fail("entry point '" + entry.name + "' takes " + std::to_string(entry.generics.size()) +
+                        " generic arguments, " + std::to_string(args.size()) + " given");
+        }
+        for (size_t i = 0; i < args.size(); ++i)
+            if (!checkArgument(entry.generics[i], args[i])) return false;
+        ir::Function* f = specialize(entry, args, 0);
+        if (!f || m_failed) return false;
+        f->name = entry.name;  // the kernel keeps its entry point's name
+        return true;
+    }
+
+    std::unique_ptr<ir::Module> take() { return std::move(m_out); }
+
+private:
+    bool fail(const std::string& message) {
+        if (!m_failed) m_diagnostics.report(DiagCode::InternalError, m_at, message);
+        m_failed = true;
+        return false;
+    }
+
+    bool checkArgument(const ir::GenericParam& param, const GenericArg& arg) {
+        const std::string name(param.decl->name.text());
+        if (param.isValue) {
+            if (arg.type || !arg.value.isConst()) return fail("generic parameter '" + name + "' needs an integer constant");
+            return true;
+        }
+        if (!arg.type || arg.type->isError()) return fail("generic parameter '" + name + "' needs a type");
+        for (const InterfaceDecl* bound : param.bounds)
+            if (!conforms(arg.type, bound))
+                return fail("type '" + typeName(arg.type) + "' does not conform to '" + std::string(bound->name.text()) +
+                            "', the bound of generic parameter '" + name + "'");
+        return true;
+    }
+
+    bool conforms(Type* type, const InterfaceDecl* iface) {
+        return type->kind == TypeKind::Struct && m_source.findWitnessTable(type->decl, iface) != nullptr;
+    }
+
+    /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
+    using Key = std::pair<const ir::Function*, std::vector<std::pair<const void*, int64_t>>>;
+
+    ir::Function* specialize(const ir::Function& f, const std::vector<GenericArg>& args, uint32_t depth) {
+        Key key{&f, {}};
+        for (const GenericArg& a : args) key.second.push_back({a.type, a.type ? 0 : a.value.value});
+        if (auto it = m_cache.find(key); it != m_cache.end()) return it->second;
+        if (depth >= kMaxSpecializationDepth) {
+            fail("generic specializations nest deeper than " + std::to_string(kMaxSpecializationDepth) + " (at '" +
+                 f.qualifiedName + "'): is a generic function instantiating itself with growing arguments?");
+            return nullptr;
+        }
+        Substitution subst;
+        for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) subst.map.push_back({f.generics[i].decl, args[i]});
+        ir::Function* out = m_out->newFunction();
+        m_cache[key] = out;
+        out->name = f.name;
+        out->qualifiedName = f.qualifiedName;
+        if (!args.empty()) {
+            out->qualifiedName += "<";
+            for (size_t i = 0; i < args.size(); ++i) out->qualifiedName += (i ? "," : "") + argText(args[i]);
+            out->qualifiedName += ">";
+        }
+        out->decl = f.decl;
+        out->owner = f.owner;
+        out->isStatic = f.isStatic;
+        out->isMutating = f.isMutating;
+        out->stage = f.stage;
+        for (int i = 0; i < 3; ++i) out->numThreads[i] = f.numThreads[i];
+        out->resultSemantic = f.resultSemantic;
+        out->result = type(f.result, subst);
+        for (const ir::Param& p : f.params) {
+            ir::Param q = p;
+            q.type = type(p.type, subst);
+            out->params.push_back(q);
+        }
+        Cloner cloner{*this, f, *out, subst, depth, {}};
+        for (const ir::Local* l : f.locals) cloner.locals[l] = m_out->newLocal(*out, l->name, type(l->type, subst), l->decl);
+        if (f.body) out->body = cloner.stmt(f.body);
+        m_out->functions.push_back(out);  // after its callees: callee-first order, as GLSL needs
+        return out;
+    }
+
+    Type* type(Type* t, const Substitution& subst) {
+        if (!t) return t;
+        Type* r = subst.empty() ? m_checker.normalize(t) : m_checker.substitute(t, subst);
+        noteStructs(r);
+        return r;
+    }
+
+    /// Registers the instances of the concrete struct types inside `t` (fields first).
+    void noteStructs(Type* t, uint32_t depth = 0) {
+        if (!t || depth > 64) return;
+        if (t->kind == TypeKind::Array || t->kind == TypeKind::Resource) return noteStructs(t->element, depth + 1);
+        if (t->kind != TypeKind::Struct || m_out->instanceOf.count(t)) return;
+        auto it = m_source.structOf.find(t->decl);
+        if (it == m_source.structOf.end()) return;
+        const ir::StructDef& def = *it->second;
+        ir::StructDef* inst = m_out->newStruct();
+        m_out->instanceOf[t] = inst;  // before the fields, so a cycle (already an error) stops here
+        inst->name = typeName(t);
+        inst->decl = def.decl;
+        inst->type = t;
+        Substitution subst;
+        for (size_t i = 0; i < def.generics.size() && i < t->args.size(); ++i) subst.map.push_back({def.generics[i].decl, t->args[i]});
+        for (const ir::Field& field : def.fields) {
+            ir::Field f = field;
+            f.type = subst.empty() ? m_checker.normalize(field.type) : m_checker.substitute(field.type, subst);
+            noteStructs(f.type, depth + 1);
+            inst->fields.push_back(f);
+        }
+        m_out->structs.push_back(inst);
+    }
+
+    ir::Global* global(ir::Global* g) {
+        if (auto it = m_globals.find(g); it != m_globals.end()) return it->second;
+        ir::Global* copy = m_out->newGlobal();
+        *copy = *g;
+        copy->type = type(g->type, {});
+        m_globals[g] = copy;
+        if (g->group) {
+            // A cbuffer travels whole: its layout is the layout of all its members.
+            ir::UniformGroup*& group = m_groups[g->group];
+            if (!group) {
+                group = m_out->newGroup();
+                group->name = g->group->name;
+                group->decl = g->group->decl;
+                m_out->groups.push_back(group);
+                for (ir::Global* member : g->group->members) {
+                    ir::Global* m = member == g ? copy : global(member);
+                    m->group = group;
+                    group->members.push_back(m);
+                }
+            }
+            copy->group = group;
+        }
+        if (g->init) {
+            ir::Function none;
+            Cloner cloner{*this, none, none, {}, 0, {}};
+            copy->init = cloner.expr(g->init);
+        }
+        m_out->globals.push_back(copy);
+        m_out->globalOf[g->decl] = copy;
+        return copy;
+    }
+
+    /// Clones one function body under a substitution.
+    struct Cloner {
+        Specializer& s;
+        const ir::Function& from;
+        ir::Function& to;
+        Substitution subst;
+        uint32_t depth;
+        std::map<const ir::Local*, ir::Local*> locals;
+
+        ir::Stmt* stmt(const ir::Stmt* in) {
+            if (!in) return nullptr;
+            ir::Stmt* out = s.m_out->newStmt(in->op, in->loc);
+            *out = *in;
+            out->expr = expr(in->expr);
+            out->step = expr(in->step);
+            out->init = stmt(in->init);
+            out->body = stmt(in->body);
+            out->elseBody = stmt(in->elseBody);
+            if (in->local) out->local = locals.at(in->local);
+            for (size_t i = 0; i < in->children.size(); ++i) out->children[i] = stmt(in->children[i]);
+            return out;
+        }
+
+        ir::Expr* expr(const ir::Expr* in) {
+            if (!in) return nullptr;
+            ir::Expr* out = s.m_out->newExpr(in->op, s.type(in->type, subst), in->loc);
+            *out = *in;
+            out->type = s.type(in->type, subst);
+            for (size_t i = 0; i < in->operands.size(); ++i) out->operands[i] = expr(in->operands[i]);
+            switch (in->op) {
+                case ExprOp::LocalRef: out->local = locals.at(in->local); break;
+                case ExprOp::GlobalRef: out->global = s.global(in->global); break;
+                case ExprOp::GenericValue: {
+                    const GenericArg* a = subst.find(in->decl);
+                    if (!a || !a->value.isConst()) {
+                        s.fail("generic value '" + std::string(in->decl->name.text()) + "' has no value in '" + from.qualifiedName + "'");
+                        break;
+                    }
+                    out->op = ExprOp::ConstInt;
+                    out->intValue = a->value.value;
+                    out->decl = nullptr;
+                    break;
+                }
+                case ExprOp::Call: {
+                    std::vector<GenericArg> args = substituteArgs(in->genericArgs);
+                    out->callee = s.specialize(*in->callee, args, depth + 1);
+                    out->genericArgs.clear();
+                    break;
+                }
+                case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
+                default: break;
+            }
+            return out;
+        }
+
+        std::vector<GenericArg> substituteArgs(const std::vector<GenericArg>& args) {
+            std::vector<GenericArg> out;
+            for (const GenericArg& a : args) {
+                GenericArg b = a;
+                if (a.type) b.type = s.type(a.type, subst);
+                else if (a.value.kind == IntVal::Kind::Param) {
+                    const GenericArg* v = subst.find(a.value.param);
+                    if (v) b.value = v->value;
+                }
+                out.push_back(b);
+            }
+            return out;
+        }
+
+        void resolveWitness(const ir::Expr& in, ir::Expr& out) {
+            Type* subject = s.type(in.subject, subst);
+            const std::string req = std::string(in.iface->name.text()) + "." + std::string(in.decl->name.text());
+            if (!subject || subject->kind != TypeKind::Struct) {
+                s.fail("the call of '" + req + "' in '" + from.qualifiedName + "' is on '" +
+                       (subject ? typeName(subject) : "?") + "', which is not a concrete struct after specialization");
+                return;
+            }
+            const ir::WitnessTable* table = s.m_source.findWitnessTable(subject->decl, in.iface);
+            auto entry = table ? table->entries.find(in.decl) : decltype(table->entries.end()){};
+            if (!table || entry == table->entries.end() || !entry->second.function) {
+                s.fail("type '" + typeName(subject) + "' has no witness for '" + req + "'");
+                return;
+            }
+            const ir::Function& witness = *entry->second.function;
+            std::vector<GenericArg> args = subject->args;  // the conformer's own generic parameters first
+            for (const GenericArg& a : substituteArgs(in.genericArgs)) args.push_back(a);
+            if (args.size() != witness.generics.size()) {
+                s.fail("the witness '" + witness.qualifiedName + "' of '" + req + "' takes " +
+                       std::to_string(witness.generics.size()) + " generic arguments, " + std::to_string(args.size()) + " known");
+                return;
+            }
+            out.op = ExprOp::Call;
+            out.callee = s.specialize(witness, args, depth + 1);
+            out.genericArgs.clear();
+            out.decl = nullptr;
+            out.iface = nullptr;
+            out.subject = nullptr;
+        }
+    };
+
+    const ir::Module& m_source;
+    SemanticChecker& m_checker;
+    TypeContext& m_types;
+    DiagnosticSink& m_diagnostics;
+    SourceSpan m_at;
+    std::unique_ptr<ir::Module> m_out;
+    std::map<Key, ir::Function*> m_cache;
+    std::map<const ir::Global*, ir::Global*> m_globals;
+    std::map<const ir::UniformGroup*, ir::UniformGroup*> m_groups;
+    bool m_failed = false;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ir::Module>> specializeEntryPoint(const ir::Module& module, const ir::Function& entry,
+                                                         const std::vector<ast::GenericArg>& args,
+                                                         SemanticChecker& checker, DiagnosticSink& diagnostics) {
+    SourceSpan at = entry.decl ? entry.decl->span : SourceSpan{};
+    Specializer specializer(module, checker, diagnostics, at);
+    if (!specializer.run(entry, args)) return makeError("cannot specialize entry point '" + entry.name + "'");
+    return specializer.take();
+}
+
+}  // namespace facet::compiler
