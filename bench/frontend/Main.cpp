@@ -159,12 +159,25 @@ void benchGeneratedModule(const Options& options, const facet::bench::GeneratedM
                 megabytes / seconds, seconds * 1e6 / module.functions);
 }
 
+/// A module part (`implementing m;` first) is checked through the module that `__include`s it, not alone.
+bool isModulePart(const fs::path& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line.compare(first, 2, "//") == 0) continue;
+        return line.compare(first, 12, "implementing") == 0;
+    }
+    return false;
+}
+
 void benchLibrary(const Options& options) {
     std::vector<fs::path> files;
     for (const std::string& dir : options.libraryDirs) {
         if (!fs::is_directory(dir)) continue;
         for (const auto& entry : fs::recursive_directory_iterator(dir))
-            if (entry.is_regular_file() && entry.path().extension() == ".slang") files.push_back(entry.path());
+            if (entry.is_regular_file() && entry.path().extension() == ".slang" && !isModulePart(entry.path()))
+                files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) {

@@ -187,7 +187,7 @@ void Checker::resolveHeader(Decl* decl) {
             }
             if (di.type->kind == TypeKind::TypeOf) di.type = di.type->element;
             for (ParamDecl* p : fn->params) {
-                m_declScopes[p] = headerScope;
+                info(p).headerScope = headerScope;
                 resolveHeader(p);
                 di.paramTypes.push_back(info(p).type);
             }
@@ -267,7 +267,7 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
         ai.type = acc->accessorKind == AccessorKind::Set ? types.voidType() : valueType;
         pushScope();
         for (ParamDecl* p : acc->params) {
-            m_declScopes[p] = scope;
+            info(p).headerScope = scope;
             resolveHeader(p);
             declare(scope, p);
             if (p->init) checkExprAs(p->init, info(p).type, "default argument");

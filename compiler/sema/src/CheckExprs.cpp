@@ -279,7 +279,7 @@ bool Checker::isLValue(Expr* expr) {
         case NodeKind::ThisExpr: return true;
         case NodeKind::NameExpr:
         case NodeKind::MemberExpr: {
-            auto it = resolved.find(expr);
+            Decl* target = expr->resolvedDecl;
             if (expr->kind == NodeKind::MemberExpr) {
                 auto* m = static_cast<MemberExpr*>(expr);
                 Type* b = m->base->type;
@@ -290,18 +290,18 @@ bool Checker::isLValue(Expr* expr) {
                         if (s.find(s[i], i + 1) != std::string_view::npos && s[i] != '_' && s[i] != 'm') return false;
                     return isLValue(m->base);
                 }
-                if (it != resolved.end())
-                    if (auto* prop = it->second->as<PropertyDecl>()) {
+                if (target)
+                    if (auto* prop = target->as<PropertyDecl>()) {
                         for (AccessorDecl* a : prop->accessors)
                             if (a->accessorKind != AccessorKind::Get) return isLValue(m->base);
                         return false;
                     }
-                if (it == resolved.end() || !it->second->is<VarDecl>()) return false;
-                if (it->second->modifiers.has(ModifierKind::Const)) return false;
-                return it->second->modifiers.has(ModifierKind::Static) || isLValue(m->base);
+                if (!target || !target->is<VarDecl>()) return false;
+                if (target->modifiers.has(ModifierKind::Const)) return false;
+                return target->modifiers.has(ModifierKind::Static) || isLValue(m->base);
             }
-            if (it == resolved.end()) return false;
-            Decl* d = it->second;
+            if (!target) return false;
+            Decl* d = target;
             if (d->is<ParamDecl>()) return !d->modifiers.has(ModifierKind::Const);
             if (!d->is<VarDecl>() || d->modifiers.has(ModifierKind::Const)) return false;
             // Globals are uniform (read-only) unless static or groupshared.
@@ -312,8 +312,8 @@ bool Checker::isLValue(Expr* expr) {
             auto* idx = static_cast<IndexExpr*>(expr);
             Type* b = idx->base->type;
             if (b && b->kind == TypeKind::Resource) return isRWResource(b->resource);
-            if (auto it = resolved.find(expr); it != resolved.end())
-                if (auto* sub = it->second->as<SubscriptDecl>()) {
+            if (Decl* target = expr->resolvedDecl)
+                if (auto* sub = target->as<SubscriptDecl>()) {
                     for (AccessorDecl* a : sub->accessors)
                         if (a->accessorKind != AccessorKind::Get) return isLValue(idx->base);
                     return false;

@@ -27,13 +27,13 @@ void Checker::checkStmt(Stmt* stmt) {
             for (Decl* d : static_cast<DeclStmt*>(stmt)->decls) {
                 // A local is visible from its own initialiser on (C's rule); local types likewise.
                 if (auto* v = d->as<VarDecl>()) {
-                    m_declScopes[v] = scope;
+                    info(v).headerScope = scope;
                     checkVarDecl(v);
                     declare(scope, v);
                     info(v).bodyChecked = true;
                 } else {
                     declare(scope, d);
-                    m_declScopes[d] = scope;
+                    info(d).headerScope = scope;
                     if (auto* agg = d->as<AggregateDecl>()) {
                         // A local type (or, after a syntax error, an extension the parser put here).
                         size_t firstExtension = m_allExtensions.size();

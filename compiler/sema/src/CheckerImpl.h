@@ -67,7 +67,10 @@ public:
     Scope* importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files);
 
     TypeContext types;
-    std::unordered_map<const Expr*, Decl*> resolved;
+    /// Where the checker records what an expression resolved to: the expression's own slot.
+    struct ResolvedSlots {
+        Decl*& operator[](const Expr* e) { return const_cast<Expr*>(e)->resolvedDecl; }
+    } resolved;
     std::unordered_map<const CallExpr*, std::vector<GenericArg>> callGenericArgs;
     std::unordered_map<const CallExpr*, const Intrinsic*> callIntrinsics;
 
@@ -208,7 +211,6 @@ private:
     DiagnosticSink& m_diagnostics;
     std::deque<DeclInfo> m_infos;
     std::deque<Scope> m_scopes;
-    std::unordered_map<const Decl*, Scope*> m_declScopes;  // where a declaration's header is resolved
     std::unordered_map<const Decl*, Scope*> m_bodyScopes;  // the scope of a container's or generic's body
     std::unordered_map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
     std::vector<ExtensionDecl*> m_allExtensions;

@@ -59,6 +59,13 @@ Type* Checker::resolveType(Expr* expr) {
 }
 
 void Checker::typeSubtree(Expr* root) {
+    // Most type expressions are a single name (`float3`): nothing below it to type, nothing to remember.
+    bool leaf = true;
+    forEachChild(*root, [&](Node&) { leaf = false; });
+    if (leaf) {
+        if (root->type == nullptr) root->type = types.errorType();
+        return;
+    }
     std::vector<Node*> stack{root};
     while (!stack.empty()) {
         Node* node = stack.back();
@@ -432,8 +439,7 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
         case NodeKind::StaticMemberExpr: {
             // `TileConfig::kHistory`, `Quality.High`: a static const member or an enum case, by member lookup.
             checkExpr(expr);
-            auto it = resolved.find(expr);
-            Decl* d = it == resolved.end() ? nullptr : it->second;
+            Decl* d = expr->resolvedDecl;
             if (d && (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && d->modifiers.has(ModifierKind::Const)))) {
                 resolveHeader(d);
                 if (info(d).value.kind != IntVal::Kind::None) {

@@ -28,8 +28,7 @@ const sema::Intrinsic* SemanticChecker::resolvedIntrinsic(const ast::CallExpr* c
     return it == m_impl->callIntrinsics.end() ? nullptr : it->second;
 }
 ast::Decl* SemanticChecker::resolvedDecl(const ast::Expr* expr) const {
-    auto it = m_impl->resolved.find(expr);
-    return it == m_impl->resolved.end() ? nullptr : it->second;
+    return expr->resolvedDecl;
 }
 
 }  // namespace facet::compiler
@@ -106,11 +105,11 @@ void Checker::collectGenerics(GenericParamList* generics, Scope* target) {
     if (generics == nullptr) return;
     for (Decl* p : generics->params) {
         declare(target, p);
-        m_declScopes[p] = target;
+        info(p).headerScope = target;
         m_paramLists[p] = generics;
     }
     for (GenericConstraintDecl* c : generics->constraints) {
-        m_declScopes[c] = target;
+        info(c).headerScope = target;
         m_paramLists[c] = generics;
     }
 }
@@ -118,7 +117,7 @@ void Checker::collectGenerics(GenericParamList* generics, Scope* target) {
 void Checker::collect(ContainerDecl* container, Scope* target) {
     m_bodyScopes[container] = target;
     for (Decl* m : container->members) {
-        m_declScopes[m] = target;
+        info(m).headerScope = target;
         if (auto* cb = m->as<CBufferDecl>()) {
             // cbuffer fields are globals of the enclosing scope: its members are collected into that scope.
             collect(cb, target);
@@ -154,15 +153,12 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
 }
 
 Scope* Checker::scopeOf(const Decl* decl) {
-    auto it = m_declScopes.find(decl);
-    return it == m_declScopes.end() ? scope : it->second;
+    return decl->checked && decl->checked->headerScope ? decl->checked->headerScope : scope;
 }
 
 void Checker::checkModule(ModuleDecl& module) {
     if (m_moduleRoots.count(&module)) return;  // already checked (imported twice, or checked directly)
     // The side tables grow with the AST; sized up front they do not rehash (measurable on large modules).
-    resolved.reserve(resolved.size() + m_context.nodeCount() / 2);
-    m_declScopes.reserve(m_declScopes.size() + m_context.nodeCount() / 4);
     m_moduleRoots[&module] = nullptr;  // an include cycle back to this file is not checked again
     std::vector<ModuleDecl*> files = moduleFiles(module);
     scope = importScope(module, files);

@@ -13,6 +13,10 @@ public:
     FACET_AST_FAMILY(NameExpr, ErrorExpr)
     /// Filled by the checker: the expression's type, or the type it denotes when it is a type expression.
     Type* type = nullptr;
+    /// Filled by the checker: the declaration a name, member or call resolved to (null for builtins and
+    /// other expressions). A slot rather than a side table: lookups in a map cost a measurable share of
+    /// checking time on large modules.
+    Decl* resolvedDecl = nullptr;
 };
 
 /// A use of a name: a variable, function, type or namespace, to be resolved by the checker.

@@ -12,6 +12,10 @@
 #include "facet/compiler/ast/AstContext.h"
 #include "facet/compiler/sema/Type.h"
 
+namespace facet::compiler::sema {
+struct Scope;
+}
+
 namespace facet::compiler::ast {
 
 /// What the checker knows about a declaration.
@@ -29,6 +33,9 @@ public:
     std::vector<Type*> bases;
     /// A compile-time integer value (enum cases, `static const int`, generic value parameters: Param).
     IntVal value;
+    /// Where the declaration's header is resolved (the checker's scope; null: the current one). Kept here
+    /// rather than in a map: it is looked up for every declaration the checker resolves.
+    sema::Scope* headerScope = nullptr;
 };
 
 }  // namespace facet::compiler::ast
