@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -45,8 +46,16 @@ double median(std::vector<double> values) {
     return values[values.size() / 2];
 }
 
+/// This thread's CPU time: on a machine shared with other work, wall time includes waiting for a core.
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+}
+
 struct PhaseTimes {
     double preprocess = 0, parse = 0, check = 0;
+    double cpu = 0;  // the three phases' CPU time
     double total() const { return preprocess + parse + check; }
 };
 
@@ -56,6 +65,7 @@ PhaseTimes checkInProcess(const std::string& text) {
     SourceManager sources;
     DiagnosticSink diagnostics;
     FileId file = sources.addFile("generated.slang", text);
+    const double cpuStart = threadCpuSeconds();
     auto start = Clock::now();
     Preprocessor preprocessor(sources, diagnostics, PreprocessorOptions{});
     std::vector<Token> tokens = preprocessor.preprocess(file);
@@ -68,6 +78,7 @@ PhaseTimes checkInProcess(const std::string& text) {
     SemanticChecker checker(context, sources, diagnostics);
     checker.checkModule(*module);
     times.check = secondsSince(start);
+    times.cpu = threadCpuSeconds() - cpuStart;
     if (!diagnostics.diagnostics().empty()) {
         std::fprintf(stderr, "the generated module does not check cleanly:\n%s",
                      formatDiagnostics(sources, diagnostics).c_str());
@@ -140,13 +151,14 @@ Options parseOptions(int argc, char** argv) {
 }
 
 void benchGeneratedModule(const Options& options, const facet::bench::GeneratedModule& module) {
-    std::vector<double> preprocess, parse, check, total;
+    std::vector<double> preprocess, parse, check, total, cpu;
     for (int run = 0; run < options.repeat; ++run) {
         PhaseTimes times = checkInProcess(module.text);
         preprocess.push_back(times.preprocess);
         parse.push_back(times.parse);
         check.push_back(times.check);
         total.push_back(times.total());
+        cpu.push_back(times.cpu);
     }
     const double megabytes = module.text.size() / 1e6;
     const double seconds = median(total);
@@ -157,6 +169,10 @@ void benchGeneratedModule(const Options& options, const facet::bench::GeneratedM
     std::printf("  check      %7.1f ms  %6.1f MB/s\n", median(check) * 1e3, megabytes / median(check));
     std::printf("  all three  %7.1f ms  %6.1f MB/s  %.2f us per function   (goal: >= 10 MB/s)\n", seconds * 1e3,
                 megabytes / seconds, seconds * 1e6 / module.functions);
+    // On a shared machine the fastest run and the CPU time show the work itself, without the waits for a core.
+    const double fastest = *std::min_element(total.begin(), total.end());
+    std::printf("  all three, fastest run %.1f ms (%.1f MB/s); CPU time median %.1f ms (%.1f MB/s)\n", fastest * 1e3,
+                megabytes / fastest, median(cpu) * 1e3, megabytes / median(cpu));
 }
 
 /// A module part (`implementing m;` first) is checked through the module that `__include`s it, not alone.

@@ -34,10 +34,10 @@ void Checker::resolveHeader(Decl* decl) {
     }
     di.state = DeclInfo::State::Resolving;
     Scope* headerScope = scopeOf(decl);
-    if (auto it = m_bodyScopes.find(decl); it != m_bodyScopes.end()) {
+    if (Scope* body = di.bodyScope) {
         // Aggregates resolve their bases outside their body but inside their generic parameters; callables
         // and generic typealiases resolve their signature inside their generic parameters.
-        headerScope = decl->is<AggregateDecl>() ? it->second->parent : it->second;
+        headerScope = decl->is<AggregateDecl>() ? body->parent : body;
     }
     ScopeGuard guard(*this, headerScope);
     switch (decl->kind) {
@@ -96,7 +96,7 @@ void Checker::resolveHeader(Decl* decl) {
                 ci.type = di.type;
                 IntVal v = IntVal::constant(next);
                 if (c->value) {
-                    ScopeGuard inner(*this, m_bodyScopes[e]);
+                    ScopeGuard inner(*this, info(e).bodyScope);
                     if (!evalInt(c->value, v, true) || !v.isConst()) v = IntVal::constant(next);
                 }
                 ci.value = v;
@@ -297,7 +297,7 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
 }
 
 void Checker::checkCallableBody(CallableDecl* fn) {
-    ScopeGuard guard(*this, m_bodyScopes.count(fn) ? m_bodyScopes[fn] : scopeOf(fn));
+    ScopeGuard guard(*this, info(fn).bodyScope ? info(fn).bodyScope : scopeOf(fn));
     pushScope();
     DeclInfo& di = info(fn);
     for (uint32_t i = 0; i < fn->params.size(); ++i) {

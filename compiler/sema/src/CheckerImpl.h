@@ -211,7 +211,6 @@ private:
     DiagnosticSink& m_diagnostics;
     std::deque<DeclInfo> m_infos;
     std::deque<Scope> m_scopes;
-    std::unordered_map<const Decl*, Scope*> m_bodyScopes;  // the scope of a container's or generic's body
     std::unordered_map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
     std::vector<ExtensionDecl*> m_allExtensions;
     std::unordered_map<const Decl*, GenericParamList*> m_paramLists;  // generic parameter -> its list

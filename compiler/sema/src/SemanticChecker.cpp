@@ -115,13 +115,13 @@ void Checker::collectGenerics(GenericParamList* generics, Scope* target) {
 }
 
 void Checker::collect(ContainerDecl* container, Scope* target) {
-    m_bodyScopes[container] = target;
+    info(container).bodyScope = target;
     for (Decl* m : container->members) {
         info(m).headerScope = target;
         if (auto* cb = m->as<CBufferDecl>()) {
             // cbuffer fields are globals of the enclosing scope: its members are collected into that scope.
             collect(cb, target);
-            m_bodyScopes[container] = target;
+            info(container).bodyScope = target;
             continue;
         }
         if (!m->is<ExtensionDecl>() && !m->is<ModuleReferenceDecl>()) declare(target, m);
@@ -143,11 +143,11 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
         } else if (auto* fn = m->as<CallableDecl>()) {
             Scope* s = target;
             if (fn->generics) collectGenerics(fn->generics, s = pushScope());
-            m_bodyScopes[fn] = s;
+            info(fn).bodyScope = s;
         } else if (auto* alias = m->as<TypeAliasDecl>(); alias && alias->generics) {
             Scope* s = pushScope();
             collectGenerics(alias->generics, s);
-            m_bodyScopes[alias] = s;
+            info(alias).bodyScope = s;
         }
     }
 }
@@ -180,20 +180,20 @@ void Checker::checkModule(ModuleDecl& module) {
 void Checker::attachExtensions(size_t first) {
     for (size_t e = first; e < m_allExtensions.size(); ++e) {
         ExtensionDecl* ext = m_allExtensions[e];
-        ScopeGuard guard(*this, m_bodyScopes[ext]->parent);
+        ScopeGuard guard(*this, info(ext).bodyScope->parent);
         Type* target = ext->targetType ? resolveType(ext->targetType) : types.errorType();
         if (target->kind == TypeKind::Struct || target->kind == TypeKind::Interface || target->kind == TypeKind::This) {
             m_extensions[target->decl].push_back(ext);
             // Inside `extension IFoo`, `this` is the conforming type, as inside the interface itself.
-            m_bodyScopes[ext]->selfType = target->kind == TypeKind::Interface
+            info(ext).bodyScope->selfType = target->kind == TypeKind::Interface
                                               ? types.thisType(static_cast<InterfaceDecl*>(target->decl))
                                               : target;
-            info(ext).type = m_bodyScopes[ext]->selfType;
+            info(ext).type = info(ext).bodyScope->selfType;
         } else {
             if (!target->isError())
                 error(DiagCode::InvalidExtensionTarget, *ext->targetType,
                       "cannot extend '" + typeName(target) + "': only structs and interfaces can be extended");
-            m_bodyScopes[ext]->selfType = types.errorType();
+            info(ext).bodyScope->selfType = types.errorType();
             info(ext).type = types.errorType();
         }
     }

@@ -84,22 +84,31 @@ Type* TypeContext::intern(const Type& proto) {
 }
 
 Type* TypeContext::vector(ScalarKind element, uint32_t size) {
+    Type** cached = size <= 4 && unsigned(element) < 8 ? &m_vectors[unsigned(element)][size] : nullptr;
+    if (cached && *cached) return *cached;
     Type t;
     t.kind = TypeKind::Vector;
     t.scalar = element;
     t.cols = size;
     t.element = scalar(element);
-    return intern(t);
+    Type* made = intern(t);
+    if (cached) *cached = made;
+    return made;
 }
 
 Type* TypeContext::matrix(ScalarKind element, uint32_t rows, uint32_t cols) {
+    Type** cached =
+        rows <= 4 && cols <= 4 && unsigned(element) < 8 ? &m_matrices[unsigned(element)][rows][cols] : nullptr;
+    if (cached && *cached) return *cached;
     Type t;
     t.kind = TypeKind::Matrix;
     t.scalar = element;
     t.rows = rows;
     t.cols = cols;
     t.element = scalar(element);
-    return intern(t);
+    Type* made = intern(t);
+    if (cached) *cached = made;
+    return made;
 }
 
 Type* TypeContext::vectorOf(ScalarKind element, IntVal size) {

@@ -36,6 +36,8 @@ public:
     /// Where the declaration's header is resolved (the checker's scope; null: the current one). Kept here
     /// rather than in a map: it is looked up for every declaration the checker resolves.
     sema::Scope* headerScope = nullptr;
+    /// The scope of a container's, generic function's or generic alias's body (null when it has none).
+    sema::Scope* bodyScope = nullptr;
 };
 
 }  // namespace facet::compiler::ast

@@ -165,6 +165,9 @@ private:
     Type* m_void = nullptr;
     Type* m_overloads = nullptr;
     Type* m_scalars[8] = {};
+    // float3, float4x4 ...: asked for all the time; kept at hand instead of building and hashing a key.
+    Type* m_vectors[8][5] = {};
+    Type* m_matrices[8][5][5] = {};
     uint64_t m_tooDeep = 0;
 };
 
