@@ -23,7 +23,9 @@ using namespace ast;
 /// added by extensions and requirements inherited from bounds are visible unqualified too.
 struct Scope {
     Scope* parent = nullptr;
-    std::unordered_multimap<std::string_view, Decl*> names;
+    /// Each name's declarations in declaration order. A map of lists, not a multimap: a multimap walks every
+    /// equal key of a bucket, quadratic for thousands of overloads of one name (found by the fuzzer).
+    std::unordered_map<std::string_view, std::vector<Decl*>> names;
     Type* selfType = nullptr;  // struct, interface, extension body: the type `this` has
     std::vector<UsingDecl*> usings;  // `using namespace ns;` here: ns's members are visible behind the scope's own
 };

@@ -28,10 +28,9 @@ Found Checker::lookupName(std::string_view name) {
             if (!found.decls.empty()) return found;
             found = Found{};
         }
-        auto range = s->names.equal_range(name);
-        for (auto it = range.first; it != range.second; ++it) found.decls.push_back(it->second);
+        if (auto named = s->names.find(name); named != s->names.end()) found.decls = named->second;
         if (!found.decls.empty()) {
-            // equal_range yields no particular order; keep source order so diagnostics are stable.
+            // Imported names come from several modules: keep source order so diagnostics are stable.
             std::sort(found.decls.begin(), found.decls.end(),
                       [](const Decl* a, const Decl* b) { return a->span.begin.raw < b->span.begin.raw; });
             // `struct S;` then `struct S { ... }`: the definition stands for both.
@@ -215,9 +214,9 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
         case TypeKind::Namespace: {
             // Every `namespace X { }` block with this name in the same scope contributes members.
             Scope* outer = scopeOf(type->decl);
-            auto range = outer->names.equal_range(type->decl->name.text());
-            for (auto it = range.first; it != range.second; ++it)
-                if (auto* ns = it->second->as<NamespaceDecl>()) addNamed(ns, name, found.decls);
+            if (auto named = outer->names.find(type->decl->name.text()); named != outer->names.end())
+                for (Decl* d : named->second)
+                    if (auto* ns = d->as<NamespaceDecl>()) addNamed(ns, name, found.decls);
             return found;
         }
         case TypeKind::Interface:

@@ -123,7 +123,10 @@ Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& 
             for (Scope* s : visible) {
                 if (std::find(added.begin(), added.end(), s) != added.end()) continue;
                 added.push_back(s);
-                for (const auto& entry : s->names) imports->names.insert(entry);
+                for (const auto& [name, decls] : s->names) {
+                    std::vector<Decl*>& into = imports->names[name];
+                    into.insert(into.end(), decls.begin(), decls.end());
+                }
             }
         }
     return imports;

@@ -70,9 +70,16 @@ void Checker::declare(Scope* target, Decl* decl) {
     if (decl->name.empty()) return;
     // Functions overload, namespaces reopen, and a forward declaration may precede its definition; any other
     // second declaration of a name in one scope is an error (diagnosed at the second, noting the first).
-    auto range = target->names.equal_range(decl->name.text());
-    for (auto it = range.first; it != range.second; ++it) {
-        Decl* prev = it->second;
+    std::vector<Decl*>& previous = target->names[decl->name.text()];
+    // A name's declarations are all callables, all namespaces, or one aggregate with its forward declarations
+    // (anything else was diagnosed and not added): the first one says whether another callable or namespace
+    // may join, without comparing with each (thousands of overloads stay linear).
+    if (!previous.empty() && ((previous[0]->is<CallableDecl>() && decl->is<CallableDecl>()) ||
+                              (previous[0]->is<NamespaceDecl>() && decl->is<NamespaceDecl>()))) {
+        previous.push_back(decl);
+        return;
+    }
+    for (Decl* prev : previous) {
         bool overload = prev->is<CallableDecl>() && decl->is<CallableDecl>();
         bool reopen = prev->is<NamespaceDecl>() && decl->is<NamespaceDecl>();
         auto* pa = prev->as<AggregateDecl>();
@@ -83,7 +90,7 @@ void Checker::declare(Scope* target, Decl* decl) {
             .note(nameSpan(prev), "previous declaration is here");
         return;
     }
-    target->names.emplace(decl->name.text(), decl);
+    previous.push_back(decl);
 }
 
 Type* Checker::selfTypeOf(AggregateDecl* decl) {
