@@ -1,3 +1,4 @@
 # Benchmark programs: each prints its figures. None of them is a test.
 add_subdirectory(rhi-draws)
 add_subdirectory(frontend)
+add_subdirectory(compile)

@@ -14,3 +14,5 @@ target_link_libraries(facet_rhi PUBLIC facet_common)
 add_library(facet_window STATIC window/src/Window.cpp)
 target_include_directories(facet_window PUBLIC window/include)
 target_link_libraries(facet_window PUBLIC facet_rhi PRIVATE glfw)
+
+add_subdirectory(reflect)  # reflected layouts -> BlockLayoutDesc (needs the compiler's layout library)

@@ -1,2 +1,3 @@
 # Runnable programs, smallest first.
 add_subdirectory(rhi-demo)
+add_subdirectory(facet-run)

@@ -1,4 +1,4 @@
-add_library(facet_glslang STATIC src/GlslToSpirv.cpp src/SpirvValidator.cpp)
+add_library(facet_glslang STATIC src/GlslToSpirv.cpp src/GlslOpenGlCheck.cpp src/SpirvValidator.cpp src/SpirvDisassembler.cpp)
 add_library(facet::glslang ALIAS facet_glslang)
 target_include_directories(facet_glslang PUBLIC include)
 target_link_libraries(facet_glslang

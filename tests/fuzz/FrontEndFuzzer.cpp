@@ -166,7 +166,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // is not a hang).
     options.maxTokensPerExpansion = 1u << 16;
     options.maxExpandedTokens = 1u << 20;
-    options.maxIncludes = 200;  // a file that includes itself twice doubles per level: 200 copies, not 10,000
+    // A file that includes itself twice doubles per level: 50 copies (not 10,000) keep such an input near a
+    // megabyte of source, which the sanitizers check within the timeout.
+    options.maxIncludes = 50;
 
     auto mainFile = sources.loadFile(kMainFile);
     if (!mainFile.ok()) return 0;

@@ -1,8 +1,11 @@
 #include "FrontEnd.h"
 
+#include "EmitTarget.h"
+
 #include "facet/compiler/Diagnostics.h"
 #include "facet/compiler/Parser.h"
 #include "facet/compiler/Preprocessor.h"
+#include "facet/compiler/api/ModuleFinder.h"
 #include "facet/compiler/ast/AstPrinter.h"
 #include "facet/compiler/ir/IrPrinter.h"
 #include "facet/compiler/ir/IrValidator.h"
@@ -39,87 +42,6 @@ std::string printPreprocessed(const std::vector<Token>& tokens) {
     if (!out.empty()) out += "\n";
     return out;
 }
-
-/// `import a.b;` -> a/b.slang, looked up next to the main file, then in each -I folder (Slang's rule for
-/// dotted module names); `__include "part.slang";` next to the including file, then the same folders. Each
-/// file is preprocessed and parsed once into the shared AST context.
-class ModuleFinder {
-public:
-    ModuleFinder(SourceManager& sources, DiagnosticSink& diagnostics, ast::AstContext& context,
-                 const PreprocessorOptions& preprocessorOptions, const std::string& mainFile)
-        : m_sources(sources), m_diagnostics(diagnostics), m_context(context), m_options(preprocessorOptions) {
-        m_searchPath.push_back(std::filesystem::path(mainFile).parent_path());
-        for (const std::string& dir : preprocessorOptions.includePaths) m_searchPath.emplace_back(dir);
-    }
-
-    ast::ModuleDecl* load(std::string_view name) {
-        auto cached = m_modules.find(std::string(name));
-        if (cached != m_modules.end()) return cached->second;
-        std::string relative(name);
-        if (relative.find(".slang") == std::string::npos) {
-            for (char& c : relative)
-                if (c == '.') c = '/';
-            relative += ".slang";
-        }
-        ast::ModuleDecl* module = nullptr;
-        for (const std::filesystem::path& dir : m_searchPath) {
-            std::filesystem::path candidate = dir / relative;
-            if (!std::filesystem::is_regular_file(candidate)) continue;
-            // `import noise;` and `import modules.noise;` may name one file: it is one module, parsed once.
-            std::string key = std::filesystem::weakly_canonical(candidate).string();
-            auto same = m_byPath.find(key);
-            module = same != m_byPath.end() ? same->second : parseFile(candidate);
-            m_byPath.emplace(key, module);
-            break;
-        }
-        m_modules.emplace(std::string(name), module);  // null is remembered too: one "not found" per name
-        return module;
-    }
-
-    /// `__include "path";`: the file next to the including one, then in the search path (as #include).
-    ast::ModuleDecl* loadPart(std::string_view path, SourceLoc from) {
-        std::vector<std::filesystem::path> candidates;
-        if (const SourceFile* includer = m_sources.fileOf(from))
-            candidates.push_back(std::filesystem::path(includer->path).parent_path() / path);
-        for (const std::filesystem::path& dir : m_searchPath) candidates.push_back(dir / path);
-        for (const std::filesystem::path& candidate : candidates) {
-            if (!std::filesystem::is_regular_file(candidate)) continue;
-            // The same file reached by two spellings is one part (the checker collects each part once).
-            std::string key = std::filesystem::weakly_canonical(candidate).string();
-            auto cached = m_parts.find(key);
-            if (cached != m_parts.end()) return cached->second;
-            ast::ModuleDecl* part = parseFile(candidate);
-            m_parts.emplace(key, part);
-            return part;
-        }
-        return nullptr;
-    }
-
-    /// Every module and module file parsed so far (imports and `__include`d parts), in load order.
-    const std::vector<ast::ModuleDecl*>& loaded() const { return m_loadOrder; }
-
-private:
-    ast::ModuleDecl* parseFile(const std::filesystem::path& path) {
-        auto file = m_sources.loadFile(path.string());
-        if (!file.ok()) return nullptr;
-        Preprocessor preprocessor(m_sources, m_diagnostics, m_options);
-        m_tokens.push_back(std::make_unique<std::vector<Token>>(preprocessor.preprocess(file.value())));
-        ast::ModuleDecl* module = Parser(*m_tokens.back(), m_sources, m_diagnostics, m_context).parseModule();
-        if (module) m_loadOrder.push_back(module);
-        return module;
-    }
-
-    SourceManager& m_sources;
-    DiagnosticSink& m_diagnostics;
-    ast::AstContext& m_context;
-    PreprocessorOptions m_options;
-    std::vector<std::filesystem::path> m_searchPath;
-    std::map<std::string, ast::ModuleDecl*> m_modules;
-    std::map<std::string, ast::ModuleDecl*> m_parts;   // by canonical path
-    std::map<std::string, ast::ModuleDecl*> m_byPath;  // imported modules by canonical path
-    std::vector<ast::ModuleDecl*> m_loadOrder;
-    std::vector<std::unique_ptr<std::vector<Token>>> m_tokens;  // the ASTs view their token texts' storage
-};
 
 std::string specializationArgName(size_t index) { return "__facet_specialize_arg" + std::to_string(index); }
 
@@ -211,7 +133,9 @@ FrontEndResult runFrontEnd(const Options& options) {
     ast::AstContext context;
     if (options.emit == EmitKind::None || options.emit == EmitKind::Ast || options.emit == EmitKind::Ir) {
         ast::ModuleDecl* module = Parser(tokens, sources, diagnostics, context).parseModule();
-        ModuleFinder modules(sources, diagnostics, context, preprocessorOptions, options.inputFile);
+        std::vector<std::filesystem::path> searchPath{std::filesystem::path(options.inputFile).parent_path()};
+        searchPath.insert(searchPath.end(), options.includePaths.begin(), options.includePaths.end());
+        ModuleFinder modules(sources, diagnostics, context, preprocessorOptions, std::move(searchPath));
         SemanticChecker checker(context, sources, diagnostics);
         checker.setModuleLoader([&modules](std::string_view name) { return modules.load(name); });
         checker.setIncludeLoader([&modules](std::string_view path, SourceLoc from) { return modules.loadPart(path, from); });
@@ -222,10 +146,9 @@ FrontEndResult runFrontEnd(const Options& options) {
             result.output = printAst(*module, print);
         }
         if (options.emit == EmitKind::Ir && !diagnostics.hasErrors()) result.output = emitIr(options, modules.loaded(), *module, checker, diagnostics);
-    }
-    if (options.target && !diagnostics.hasErrors()) {
-        diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{},
-                           "code generation (-target) is not implemented yet: this facetc checks sources only");
+        if (options.target && options.emit == EmitKind::None && !diagnostics.hasErrors())
+            result.output = emitTarget(options, modules.loaded(), *module,
+                                       specializationArgs(*module, options.specializationArguments.size()), checker, diagnostics);
     }
     result.diagnostics = formatDiagnostics(sources, diagnostics);
     result.succeeded = !diagnostics.hasErrors();

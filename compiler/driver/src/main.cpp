@@ -1,6 +1,6 @@
 // facetc: the Facet compiler's command line. Reads a .slang file, runs the front end and prints every
-// diagnostic to stderr; the exit code is 0 only when there is no error. Code generation (-target) arrives
-// with the back ends; until then asking for it is an error that says so.
+// diagnostic to stderr; the exit code is 0 only when there is no error. -target emits GLSL (Vulkan or GL
+// flavour) or SPIR-V for each -entry (EmitTarget.cpp).
 #include <cstdio>
 #include <string>
 #include <vector>

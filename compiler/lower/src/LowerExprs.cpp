@@ -362,7 +362,10 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             ir::Expr* base = lowerExpr(ix->base);
             ir::Expr* index = ix->index ? lowerExpr(ix->index) : nullptr;
             if (!index) return unsupported(*expr, "an index expression without an index", expr->type);
-            if (!(index->type->kind == TypeKind::Scalar && ast::isIntegerScalar(index->type->scalar)))
+            // Textures and images take integer vectors (`image[uint2(x, y)]`); everything else one integer.
+            const bool vectorIndex = base->type && base->type->kind == TypeKind::Resource &&
+                                     index->type->kind == TypeKind::Vector && ast::isIntegerScalar(index->type->scalar);
+            if (!(index->type->kind == TypeKind::Scalar && ast::isIntegerScalar(index->type->scalar)) && !vectorIndex)
                 index = coerce(index, m_types.intType());
             e->operands = {base, index};
             return e;

@@ -57,7 +57,9 @@ TEST(FrontEnd, CodeGenerationIsNotAvailableYet) {
     options.target = Target::Spirv;
     FrontEndResult result = runFrontEnd(options);
     EXPECT_FALSE(result.succeeded);
-    EXPECT_NE(result.diagnostics.find("error E0002: code generation (-target) is not implemented yet"),
+    // Code generation exists now (tests/compiler/glsl); what it cannot do yet is still E0002, such as a -target
+    // without an entry point to generate.
+    EXPECT_NE(result.diagnostics.find("error E0002: -target needs at least one -entry"),
               std::string::npos)
         << result.diagnostics;
     options.target.reset();

@@ -22,6 +22,13 @@ struct CompileOptions {
 Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view source,
                                                  const CompileOptions& options = {});
 
+/// Compiles and links OpenGL-flavoured GLSL (`#version 450 core`, `binding = N`, combined samplers) the way
+/// glslang does for an OpenGL 4.5 client, without producing code: what a GL driver's compiler would refuse.
+Status checkOpenGlGlsl(Stage stage, std::string_view source, const CompileOptions& options = {});
+
+/// SPIR-V words as assembly text (the format of spirv-dis), for `facetc -target spirv-asm` and for reading.
+Result<std::string> disassembleSpirv(const std::vector<uint32_t>& words);
+
 /// Runs the SPIR-V validator for the Vulkan 1.3 environment; the error holds the validator's message.
 Status validateSpirv(const std::vector<uint32_t>& words);
 

@@ -1,0 +1,153 @@
+#pragma once
+// Facet's compiler as a library: the services of the Slang paper's listing 9 (load a module, find an entry
+// point and a type, get a type's layout, specialize a type, specialize an entry point to a kernel), used by
+// facetc, facet-run and the RHI glue. docs/compiler-api.md describes it with examples.
+//
+// A Session owns everything it loads: sources, ASTs, the checker, the lowered IR and the caches of
+// specialized kernels. Handles it returns (Module*, TypeRef, layouts) stay valid as long as the session.
+// Errors come back as results whose message is the formatted diagnostics (`file:line:col: error E0123: ...`).
+// Not thread-safe: one thread at a time per session.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "facet/common/Result.h"
+#include "facet/compiler/layout/ProgramBindingLayout.h"
+
+namespace facet::compiler {
+
+namespace ast {
+struct ModuleDecl;
+struct FuncDecl;
+}  // namespace ast
+
+/// What a kernel is compiled to.
+enum class Target : uint8_t {
+    Spirv,       // SPIR-V for Vulkan (through GLSL for Vulkan and glslang); Kernel::spirv and Kernel::code
+    GlslVulkan,  // GLSL 450 for Vulkan (set/binding layouts, separate textures and samplers)
+    GlslOpenGL,  // GLSL 450 core for OpenGL 4.5 (GL binding points, combined samplers)
+};
+const char* targetName(Target target);
+
+enum class Stage : uint8_t { Vertex, Fragment, Compute };
+const char* stageName(Stage stage);
+
+struct SessionDesc {
+    std::vector<std::string> searchPaths;                       // for `import` and #include, after the file's folder
+    std::vector<std::pair<std::string, std::string>> defines;   // -D NAME=VALUE for every file loaded
+};
+
+/// A checked module of the session (a file and what it imports).
+class Module {
+public:
+    const std::string& name() const { return m_name; }
+    const std::string& path() const { return m_path; }
+    ast::ModuleDecl* decl() const { return m_decl; }
+
+private:
+    friend class Session;
+    std::string m_name;
+    std::string m_path;
+    ast::ModuleDecl* m_decl = nullptr;
+};
+
+/// A concrete or generic type known to the session (a checker type; pointer equality is type equality).
+struct TypeRef {
+    ast::Type* type = nullptr;
+    explicit operator bool() const { return type != nullptr; }
+    std::string name() const;  // as diagnostics spell it: "LightPair<PointLight,DirectionalLight>"
+};
+
+/// An entry point: a function with a [shader("...")] attribute (or named on the command line with a stage).
+struct EntryPointRef {
+    const Module* module = nullptr;
+    ast::FuncDecl* decl = nullptr;
+    Stage stage = Stage::Compute;
+    std::string name;
+    size_t genericParameterCount = 0;  // the arguments compileProgram needs for it
+};
+
+/// One generic argument: a type, or a value for `let N : int`.
+struct SpecializationArg {
+    TypeRef type;
+    int64_t value = 0;
+    bool isValue = false;
+    static SpecializationArg ofType(TypeRef t) { return {t, 0, false}; }
+    static SpecializationArg ofValue(int64_t v) { return {{}, v, true}; }
+};
+
+/// One stage of a compiled program.
+struct Kernel {
+    std::string entryName;
+    Stage stage = Stage::Compute;
+    std::string code;               // GLSL text (for Target::Spirv: the GLSL for Vulkan it was compiled from)
+    std::vector<uint32_t> spirv;    // Target::Spirv only
+    std::array<uint32_t, 3> numThreads = {1, 1, 1};  // compute only
+    // Where the time went (seconds), for benchmarks: specializing the IR, the target passes and GLSL emission,
+    // and glslang's GLSL -> SPIR-V (Target::Spirv only).
+    double specializeSeconds = 0;
+    double emitSeconds = 0;
+    double glslangSeconds = 0;
+};
+
+/// The entry points of one pipeline (a compute kernel, or a vertex and a fragment entry) and their generic
+/// arguments, in the order of each entry's generic parameter list (entries share them when they have the same).
+struct ProgramRequest {
+    std::vector<EntryPointRef> entryPoints;
+    std::vector<SpecializationArg> args;
+    Target target = Target::Spirv;
+};
+
+/// A compiled, fully specialized program: its stages and the binding layout every stage agrees on.
+struct CompiledProgram {
+    Target target = Target::Spirv;
+    std::vector<Kernel> kernels;
+    layout::ProgramBindingLayout bindings;
+    double lowerSeconds = 0;   // lowering the loaded modules to IR, when this request was the one that did it
+    double layoutSeconds = 0;  // the program's binding layout
+};
+
+class Session {
+public:
+    explicit Session(SessionDesc desc = {});
+    ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    /// Loads, preprocesses, parses and checks a file and everything it imports (each module once per session).
+    Result<Module*> loadModuleFromFile(const std::string& path);
+    /// `import name;` lookup (a.b -> a/b.slang) through the search paths.
+    Result<Module*> loadModule(std::string_view name);
+    /// A module from text in memory; `path` is the name diagnostics print.
+    Result<Module*> loadModuleFromSource(std::string_view path, std::string_view source);
+
+    /// Entry points of a module: functions marked [shader("vertex"|"fragment"|"compute")].
+    std::vector<EntryPointRef> entryPoints(const Module& module) const;
+    /// A function of the module by name, as an entry point of `stage` (for entries without [shader]).
+    Result<EntryPointRef> findEntryPoint(const Module& module, std::string_view name, Stage stage);
+    Result<EntryPointRef> findEntryPoint(const Module& module, std::string_view name);  // stage from [shader]
+
+    /// A type written as in source, resolved in the scope of `module` (its imports included):
+    /// "TexturedLambertian", "LightPair<PointLight, LightArray<PointLight, 4>>", "float4x4".
+    Result<TypeRef> findType(const Module& module, std::string_view typeExpression);
+    /// A generic struct applied to arguments ("LightArray" with {PointLight, 4}); bounds are checked.
+    Result<TypeRef> specializeType(const Module& module, std::string_view genericName,
+                                   const std::vector<SpecializationArg>& args);
+
+    /// The layout of ParameterBlock<T> for a concrete T: std140 uniform data, slots with their Vulkan bindings
+    /// and GL indices, GL combined pairs. It depends on T alone (the same before and after any specialization).
+    Result<const layout::BlockBindingLayout*> parameterBlockLayout(TypeRef type);
+
+    /// Specializes the request's entry points, runs the target passes and emits code. Cached by request.
+    Result<const CompiledProgram*> compileProgram(const ProgramRequest& request);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace facet::compiler

@@ -1,0 +1,111 @@
+#include "facet/compiler/api/ModuleFinder.h"
+
+#include <algorithm>
+
+#include "facet/compiler/Parser.h"
+
+namespace facet::compiler {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string canonicalKey(const fs::path& path) { return fs::weakly_canonical(path).string(); }
+
+/// `a.b` -> a/b.slang; a name that already names a .slang file is a relative or absolute path.
+std::string relativePathOf(std::string_view name) {
+    std::string relative(name);
+    if (relative.find(".slang") != std::string::npos) return relative;
+    std::replace(relative.begin(), relative.end(), '.', '/');
+    return relative + ".slang";
+}
+
+}  // namespace
+
+ModuleFinder::ModuleFinder(SourceManager& sources, DiagnosticSink& diagnostics, ast::AstContext& context,
+                           const PreprocessorOptions& preprocessorOptions, std::vector<fs::path> searchPath)
+    : m_sources(sources),
+      m_diagnostics(diagnostics),
+      m_context(context),
+      m_options(preprocessorOptions),
+      m_searchPath(std::move(searchPath)) {}
+
+void ModuleFinder::addSearchPath(const fs::path& dir) {
+    if (std::find(m_searchPath.begin(), m_searchPath.end(), dir) == m_searchPath.end()) m_searchPath.push_back(dir);
+}
+
+ast::ModuleDecl* ModuleFinder::load(std::string_view name) {
+    auto cached = m_byName.find(name);
+    if (cached != m_byName.end()) return cached->second;
+    const std::string relative = relativePathOf(name);
+    ast::ModuleDecl* module = nullptr;
+    // An in-memory module (loadSource) is found by the path it was registered under.
+    auto inMemory = m_byPath.find(relative);
+    if (inMemory != m_byPath.end()) module = inMemory->second;
+    for (size_t i = 0; module == nullptr && i < m_searchPath.size(); ++i) {
+        fs::path candidate = m_searchPath[i] / relative;
+        if (fs::is_regular_file(candidate)) module = loadFile(candidate);
+    }
+    m_byName.emplace(std::string(name), module);  // null is remembered too: one "not found" per name
+    return module;
+}
+
+ast::ModuleDecl* ModuleFinder::loadPart(std::string_view path, SourceLoc from) {
+    std::vector<fs::path> candidates;
+    if (const SourceFile* includer = m_sources.fileOf(from))
+        candidates.push_back(fs::path(includer->path).parent_path() / path);
+    for (const fs::path& dir : m_searchPath) candidates.push_back(dir / path);
+    for (const fs::path& candidate : candidates) {
+        if (!fs::is_regular_file(candidate)) continue;
+        // The same file reached by two spellings is one part (the checker collects each part once).
+        std::string key = canonicalKey(candidate);
+        auto cached = m_parts.find(key);
+        if (cached != m_parts.end()) return cached->second;
+        ast::ModuleDecl* part = parseFile(candidate);
+        m_parts.emplace(key, part);
+        return part;
+    }
+    return nullptr;
+}
+
+ast::ModuleDecl* ModuleFinder::loadFile(const fs::path& path) {
+    // `import noise;` and `import modules.noise;` may name one file: it is one module, parsed once.
+    std::string key = canonicalKey(path);
+    auto same = m_byPath.find(key);
+    if (same != m_byPath.end()) return same->second;
+    ast::ModuleDecl* module = parseFile(path);
+    return remember(key, module);
+}
+
+ast::ModuleDecl* ModuleFinder::loadSource(std::string_view path, std::string_view source) {
+    auto same = m_byPath.find(path);
+    if (same != m_byPath.end()) return same->second;
+    FileId file = m_sources.addFile(std::string(path), std::string(source));
+    return remember(std::string(path), parseTokens(file));
+}
+
+bool ModuleFinder::isPart(const ast::ModuleDecl* file) const {
+    return std::find(m_moduleOrder.begin(), m_moduleOrder.end(), file) == m_moduleOrder.end();
+}
+
+ast::ModuleDecl* ModuleFinder::remember(const std::string& canonicalPath, ast::ModuleDecl* module) {
+    m_byPath.emplace(canonicalPath, module);
+    if (module) m_moduleOrder.push_back(module);
+    return module;
+}
+
+ast::ModuleDecl* ModuleFinder::parseFile(const fs::path& path) {
+    auto file = m_sources.loadFile(path.string());
+    if (!file.ok()) return nullptr;
+    return parseTokens(file.value());
+}
+
+ast::ModuleDecl* ModuleFinder::parseTokens(FileId file) {
+    Preprocessor preprocessor(m_sources, m_diagnostics, m_options);
+    m_tokens.push_back(std::make_unique<std::vector<Token>>(preprocessor.preprocess(file)));
+    ast::ModuleDecl* module = Parser(*m_tokens.back(), m_sources, m_diagnostics, m_context).parseModule();
+    if (module) m_loadOrder.push_back(module);
+    return module;
+}
+
+}  // namespace facet::compiler

@@ -1,0 +1,272 @@
+// Session: loading modules, finding entry points and types, block layouts. Compiling programs is in
+// ProgramCompiler.cpp.
+#include <filesystem>
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "SessionImpl.h"
+#include "facet/compiler/ast/Decl.h"
+#include "facet/compiler/ast/Expr.h"
+#include "facet/compiler/layout/TypeLayout.h"
+#include "facet/compiler/lower/LowerToIr.h"
+
+namespace facet::compiler {
+
+namespace fs = std::filesystem;
+
+const char* targetName(Target target) {
+    switch (target) {
+        case Target::Spirv: return "spirv";
+        case Target::GlslVulkan: return "glsl-vk";
+        case Target::GlslOpenGL: return "glsl-gl";
+    }
+    return "?";
+}
+
+const char* stageName(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex: return "vertex";
+        case Stage::Fragment: return "fragment";
+        case Stage::Compute: return "compute";
+    }
+    return "?";
+}
+
+std::string TypeRef::name() const { return type ? ast::typeName(type) : "<none>"; }
+
+namespace {
+
+const ast::Attribute* findAttribute(const ast::Decl& decl, std::string_view name) {
+    for (const ast::Attribute* a : decl.attributes)
+        if (a->name.text() == name) return a;
+    return nullptr;
+}
+
+/// The stage a [shader("...")] attribute names; false when there is none (or it names no stage we have).
+bool shaderStageOf(const ast::Decl& decl, Stage& stage) {
+    if (findAttribute(decl, "numthreads")) {
+        stage = Stage::Compute;
+        return true;
+    }
+    const ast::Attribute* shader = findAttribute(decl, "shader");
+    if (!shader || shader->args.size() != 1) return false;
+    auto* s = shader->args[0]->as<ast::StringLiteralExpr>();
+    if (!s || s->pieces.size() != 1) return false;
+    std::string_view text = s->pieces[0];
+    if (text == "\"vertex\"") stage = Stage::Vertex;
+    else if (text == "\"fragment\"" || text == "\"pixel\"") stage = Stage::Fragment;
+    else if (text == "\"compute\"") stage = Stage::Compute;
+    else return false;
+    return true;
+}
+
+std::string referenceName(const ast::ModuleReferenceDecl& ref) {
+    std::string name(ref.fileName);
+    for (const ast::Identifier& part : ref.path) name += (name.empty() ? "" : ".") + std::string(part.text());
+    return name;
+}
+
+/// `"` and `\` cannot appear in an import string; paths with them are not importable by a type query.
+bool quotable(const std::string& path) { return path.find_first_of("\"\\\n") == std::string::npos; }
+
+}  // namespace
+
+Session::Impl::Impl(SessionDesc d) : desc(std::move(d)) {
+    preprocessorOptions.includePaths = desc.searchPaths;
+    preprocessorOptions.defines = desc.defines;
+    std::vector<fs::path> searchPath(desc.searchPaths.begin(), desc.searchPaths.end());
+    finder = std::make_unique<ModuleFinder>(sources, diagnostics, context, preprocessorOptions, std::move(searchPath));
+    checker = std::make_unique<SemanticChecker>(context, sources, diagnostics);
+    checker->setModuleLoader([this](std::string_view name) { return finder->load(name); });
+    checker->setIncludeLoader([this](std::string_view path, SourceLoc from) { return finder->loadPart(path, from); });
+}
+
+std::string Session::Impl::takeDiagnostics() {
+    std::string text = formatDiagnostics(sources, diagnostics);
+    diagnostics.clear();
+    return text;
+}
+
+Error Session::Impl::failure(const std::string& fallback) {
+    std::string text = takeDiagnostics();
+    return makeError(text.empty() ? fallback : text);
+}
+
+Result<Module*> Session::Impl::adopt(ast::ModuleDecl* decl, const std::string& path) {
+    if (decl == nullptr) return failure("cannot load module '" + path + "'");
+    checker->checkModule(*decl);
+    if (diagnostics.hasErrors()) return failure("module '" + path + "' has errors");
+    diagnostics.clear();  // warnings of a module that checks are not the caller's failure
+    auto known = moduleOf.find(decl);
+    if (known != moduleOf.end()) return known->second;
+    auto module = std::make_unique<Module>();
+    module->m_path = path;
+    module->m_name = fs::path(path).stem().string();
+    module->m_decl = decl;
+    Module* result = module.get();
+    moduleOf[decl] = result;
+    modules.push_back(std::move(module));
+    return result;
+}
+
+std::vector<ast::ModuleDecl*> Session::Impl::dependencies(const ast::ModuleDecl& root) {
+    std::vector<ast::ModuleDecl*> order;
+    std::set<const ast::ModuleDecl*> seen;
+    // Depth first, imports before importers: the order the checker checked them in.
+    std::function<void(ast::ModuleDecl*)> visit = [&](ast::ModuleDecl* module) {
+        if (!module || !seen.insert(module).second) return;
+        for (ast::ModuleDecl* file : filesOf({module}))
+            for (ast::Decl* m : file->members)
+                if (auto* imp = m->as<ast::ImportDecl>()) visit(finder->load(referenceName(*imp)));
+        order.push_back(module);
+    };
+    visit(const_cast<ast::ModuleDecl*>(&root));
+    return order;
+}
+
+std::vector<ast::ModuleDecl*> Session::Impl::filesOf(const std::vector<ast::ModuleDecl*>& primaries) {
+    std::vector<ast::ModuleDecl*> files;
+    for (ast::ModuleDecl* primary : primaries) {
+        size_t first = files.size();
+        files.push_back(primary);
+        for (size_t i = first; i < files.size(); ++i)
+            for (ast::Decl* m : files[i]->members) {
+                auto* inc = m->as<ast::IncludeDecl>();
+                if (!inc) continue;
+                std::string path(inc->fileName);
+                if (path.empty()) {
+                    for (const ast::Identifier& part : inc->path) path += (path.empty() ? "" : "/") + std::string(part.text());
+                    path += ".slang";
+                }
+                ast::ModuleDecl* part = finder->loadPart(path, inc->span.begin);
+                if (part && std::find(files.begin() + first, files.end(), part) == files.end()) files.push_back(part);
+            }
+    }
+    return files;
+}
+
+Result<const ir::Module*> Session::Impl::loweredIr() {
+    if (lowered && loweredModuleCount == finder->modules().size()) return lowered.get();
+    lowered = lowerToIr(finder->loaded(), *checker, diagnostics);
+    loweredModuleCount = finder->modules().size();
+    uses.reset();
+    if (diagnostics.hasErrors()) {
+        lowered.reset();
+        return failure("lowering to IR failed");
+    }
+    return lowered.get();
+}
+
+Session::Session(SessionDesc desc) : m_impl(std::make_unique<Impl>(std::move(desc))) {}
+Session::~Session() = default;
+
+Result<Module*> Session::loadModuleFromFile(const std::string& path) {
+    if (!fs::is_regular_file(path)) return makeError(path + ": error: cannot open file");
+    // A module's own folder is searched for its imports, after the session's search paths.
+    m_impl->finder->addSearchPath(fs::path(path).parent_path());
+    return m_impl->adopt(m_impl->finder->loadFile(path), path);
+}
+
+Result<Module*> Session::loadModule(std::string_view name) {
+    return m_impl->adopt(m_impl->finder->load(name), std::string(name));
+}
+
+Result<Module*> Session::loadModuleFromSource(std::string_view path, std::string_view source) {
+    return m_impl->adopt(m_impl->finder->loadSource(path, source), std::string(path));
+}
+
+std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
+    std::vector<EntryPointRef> entries;
+    for (ast::ModuleDecl* file : m_impl->filesOf({module.decl()}))
+        for (ast::Decl* m : file->members) {
+            auto* func = m->as<ast::FuncDecl>();
+            Stage stage;
+            if (!func || !func->body || !shaderStageOf(*func, stage)) continue;
+            EntryPointRef ref;
+            ref.module = &module;
+            ref.decl = func;
+            ref.stage = stage;
+            ref.name = std::string(func->name.text());
+            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            entries.push_back(ref);
+        }
+    return entries;
+}
+
+Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name, Stage stage) {
+    for (ast::ModuleDecl* file : m_impl->filesOf({module.decl()}))
+        for (ast::Decl* m : file->members) {
+            auto* func = m->as<ast::FuncDecl>();
+            if (!func || !func->body || func->name.text() != name) continue;
+            EntryPointRef ref;
+            ref.module = &module;
+            ref.decl = func;
+            ref.stage = stage;
+            ref.name = std::string(name);
+            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            return ref;
+        }
+    return makeError("module '" + module.path() + "' has no function named '" + std::string(name) + "'");
+}
+
+Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name) {
+    for (const EntryPointRef& entry : entryPoints(module))
+        if (entry.name == name) return entry;
+    return makeError("module '" + module.path() + "' has no entry point named '" + std::string(name) +
+                         "' (a function with [shader(\"...\")] or [numthreads])");
+}
+
+Result<TypeRef> Session::findType(const Module& module, std::string_view typeExpression) {
+    // The expression is checked as an alias in a small module of its own that imports `module` and everything
+    // it imports, so names resolve as they do inside it and a bad name is reported with a location.
+    std::string text;
+    for (ast::ModuleDecl* dep : m_impl->dependencies(*module.decl())) {
+        const SourceFile* file = m_impl->sources.fileOf(dep->span.begin);
+        if (!file) continue;
+        std::string path = fs::path(file->path).is_absolute() || file->path.find('<') == 0
+                               ? file->path
+                               : fs::absolute(file->path).string();
+        if (quotable(path)) text += "import \"" + path + "\";\n";
+    }
+    text += "typealias __facet_type_query = " + std::string(typeExpression) + ";\n";
+    std::string name = "<type query " + std::to_string(++m_impl->queryCount) + ">";
+    ast::ModuleDecl* query = m_impl->finder->loadSource(name, text);
+    if (!query) return m_impl->failure("cannot parse the type '" + std::string(typeExpression) + "'");
+    m_impl->checker->checkModule(*query);
+    if (m_impl->diagnostics.hasErrors()) return m_impl->failure("unknown type '" + std::string(typeExpression) + "'");
+    for (ast::Decl* d : query->members) {
+        if (!d->is<ast::TypeAliasDecl>() || !d->checked || !d->checked->type) continue;
+        ast::Type* type = d->checked->type;
+        if (type->kind == ast::TypeKind::TypeOf) type = type->element;
+        return TypeRef{m_impl->checker->normalize(type)};
+    }
+    return m_impl->failure("'" + std::string(typeExpression) + "' is not a type");
+}
+
+Result<TypeRef> Session::specializeType(const Module& module, std::string_view genericName,
+                                        const std::vector<SpecializationArg>& args) {
+    std::string expression(genericName);
+    expression += "<";
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (i) expression += ", ";
+        expression += args[i].isValue ? std::to_string(args[i].value) : args[i].type.name();
+    }
+    expression += ">";
+    return findType(module, expression);
+}
+
+Result<const layout::BlockBindingLayout*> Session::parameterBlockLayout(TypeRef type) {
+    if (!type) return makeError("parameterBlockLayout: no type");
+    auto cached = m_impl->blockLayouts.find(type.type);
+    if (cached != m_impl->blockLayouts.end()) return cached->second.get();
+    layout::TypeLayoutBuilder builder(*m_impl->checker);
+    auto block = layout::layoutParameterBlock(type.type, builder, m_impl->textureSamplerUses());
+    if (!block.ok()) return makeError(block.message());
+    auto stored = std::make_unique<layout::BlockBindingLayout>(std::move(block.value()));
+    const layout::BlockBindingLayout* result = stored.get();
+    m_impl->blockLayouts.emplace(type.type, std::move(stored));
+    return result;
+}
+
+}  // namespace facet::compiler

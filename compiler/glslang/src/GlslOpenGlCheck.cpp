@@ -1,0 +1,50 @@
+// The OpenGL-client compile: glslang in GL mode, parse and link only (a GL driver compiles the text itself).
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+
+#include "facet/glslang/GlslToSpirv.h"
+
+namespace facet::glsl {
+
+namespace {
+
+struct ProcessInit {
+    ProcessInit() { glslang::InitializeProcess(); }
+    ~ProcessInit() { glslang::FinalizeProcess(); }
+};
+
+EShLanguage languageOf(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex:
+            return EShLangVertex;
+        case Stage::Fragment:
+            return EShLangFragment;
+        case Stage::Compute:
+            return EShLangCompute;
+    }
+    return EShLangVertex;
+}
+
+}  // namespace
+
+Status checkOpenGlGlsl(Stage stage, std::string_view source, const CompileOptions& options) {
+    static ProcessInit init;
+    const EShLanguage language = languageOf(stage);
+    glslang::TShader shader(language);
+    const char* text = source.data();
+    const int length = int(source.size());
+    const char* name = options.debugName.c_str();
+    shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+    shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientOpenGL, 450);
+    shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+    const EShMessages messages = EShMsgDefault;
+    if (!shader.parse(GetDefaultResources(), 450, ECoreProfile, false, false, messages))
+        return makeError("OpenGL GLSL compile of '" + options.debugName + "' failed:\n" + shader.getInfoLog());
+    glslang::TProgram program;
+    program.addShader(&shader);
+    if (!program.link(messages))
+        return makeError("OpenGL GLSL link of '" + options.debugName + "' failed:\n" + program.getInfoLog());
+    return {};
+}
+
+}  // namespace facet::glsl

@@ -1,0 +1,121 @@
+// facet-run: compiles a compute .slang file with the Facet compiler for one backend, fills its parameters from
+// the file's //TEST_INPUT comments, dispatches one thread group of the entry point and prints every `out`
+// buffer, one 32-bit word per line (docs of the directives: TestDirectives.h). Every failure is a message on
+// stderr and exit status 1; validation messages from the backend (Vulkan validation layer, GL debug output)
+// count as failures too, so a clean run is a correct one.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "InputBinder.h"
+#include "ProgramRunner.h"
+#include "RunOptions.h"
+#include "TestDirectives.h"
+#include "WordPrinter.h"
+#include "facet/compiler/Session.h"
+#include "facet/rhi/Device.h"
+
+namespace facet::run {
+namespace {
+
+Result<std::string> readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return makeError("cannot open '" + path + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// The compute program for the backend: SPIR-V for Vulkan, GLSL 450 core for GL, with its binding layout.
+Result<const compiler::CompiledProgram*> compile(compiler::Session& session, const RunOptions& options) {
+    Result<compiler::Module*> module = session.loadModuleFromFile(options.inputFile);
+    if (!module.ok()) return module.error();
+    Result<compiler::EntryPointRef> entry =
+        session.findEntryPoint(*module.value(), options.entryPoint, compiler::Stage::Compute);
+    if (!entry.ok()) return entry.error();
+    if (entry.value().genericParameterCount != 0)
+        return makeError("entry point '" + options.entryPoint +
+                         "' has generic parameters: facet-run has no way to give their arguments");
+    compiler::ProgramRequest request;
+    request.entryPoints.push_back(entry.value());
+    request.target = options.backend == rhi::Backend::Vulkan ? compiler::Target::Spirv : compiler::Target::GlslOpenGL;
+    return session.compileProgram(request);
+}
+
+/// A device with the backend's own checking on; warnings and errors are collected for the verdict.
+Result<std::unique_ptr<rhi::Device>> createDevice(const RunOptions& options, std::vector<std::string>& messages) {
+    rhi::DeviceDesc desc;
+    desc.backend = options.backend;
+    desc.validation = options.validation;
+    desc.onMessage = [&messages](rhi::MessageSeverity severity, std::string_view text) {
+        if (severity == rhi::MessageSeverity::Info) return;
+        messages.push_back(std::string(severity == rhi::MessageSeverity::Error ? "error: " : "warning: ") +
+                           std::string(text));
+    };
+    return rhi::createDevice(desc);
+}
+
+Status run(const RunOptions& options) {
+    Result<std::string> source = readFile(options.inputFile);
+    if (!source.ok()) return source.error();
+    Result<TestDirectives> directives = parseTestDirectives(options.inputFile, source.value());
+    if (!directives.ok()) return directives.error();
+
+    compiler::SessionDesc sessionDesc;
+    sessionDesc.searchPaths = options.searchPaths;
+    sessionDesc.defines = options.defines;
+    compiler::Session session(sessionDesc);
+    Result<const compiler::CompiledProgram*> program = compile(session, options);
+    if (!program.ok()) return program.error();
+    if (options.printCode)
+        for (const compiler::Kernel& kernel : program.value()->kernels) std::cerr << kernel.code << "\n";
+
+    InputBinder binder(program.value()->bindings);
+    for (const InputDirective& directive : directives.value().inputs) FACET_TRY(binder.apply(directive));
+    FACET_TRY(binder.checkComplete());
+    if (binder.outputs().empty())
+        return makeError(options.inputFile + ": no //TEST_INPUT buffer is marked 'out': there is nothing to print");
+
+    std::vector<std::string> messages;
+    std::vector<OutputWords> outputs;
+    {
+        Result<std::unique_ptr<rhi::Device>> device = createDevice(options, messages);
+        if (!device.ok())
+            return makeError(std::string(rhi::backendName(options.backend)) + " device: " + device.error().message);
+        Result<std::vector<OutputWords>> ran =
+            runOnDevice(*device.value(), *program.value(), binder, options.inputFile);
+        if (!ran.ok()) return makeError(std::string(rhi::backendName(options.backend)) + ": " + ran.error().message);
+        outputs = std::move(ran.value());
+    }  // the device is gone: messages about its destruction are in too
+    if (!messages.empty()) {
+        std::string all;
+        for (const std::string& m : messages) all += "\n  " + m;
+        return makeError(std::string(rhi::backendName(options.backend)) + " reported " +
+                         std::to_string(messages.size()) + " validation message(s):" + all);
+    }
+    for (const OutputWords& out : outputs) std::fputs(formatWords(out.words).c_str(), stdout);
+    return {};
+}
+
+}  // namespace
+}  // namespace facet::run
+
+int main(int argc, char** argv) {
+    using namespace facet::run;
+    facet::Result<RunOptions> options = parseRunOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (!options.ok()) {
+        std::fprintf(stderr, "facet-run: %s\n", options.error().message.c_str());
+        return 1;
+    }
+    if (options.value().help) {
+        std::fputs(usageText().c_str(), stdout);
+        return 0;
+    }
+    facet::Status status = run(options.value());
+    if (!status.ok()) {
+        std::fprintf(stderr, "facet-run: %s\n", status.message().c_str());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,130 @@
+#include "ProgramRunner.h"
+
+#include "WordPrinter.h"
+
+#include "facet/rhi/reflect/ReflectedLayout.h"
+
+namespace facet::run {
+
+namespace {
+
+namespace layout = compiler::layout;
+
+/// The filled, committed blocks of the program plus the buffers they point at (kept for the read-back).
+struct DeviceInputs {
+    std::vector<rhi::Ref<rhi::BlockLayout>> layouts;
+    std::vector<rhi::Ref<rhi::ParameterBlock>> blocks;
+    std::vector<std::vector<std::vector<rhi::Ref<rhi::Buffer>>>> buffers;  // [block][slot][element]
+};
+
+Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents& contents, bool uniform,
+                                         const std::string& label) {
+    rhi::BufferDesc desc;
+    desc.size = contents.words.size() * 4;
+    desc.usage = uniform ? rhi::BufferUsage::Uniform | rhi::BufferUsage::CopyDestination
+                         : rhi::BufferUsage::Storage | rhi::BufferUsage::CopySource | rhi::BufferUsage::CopyDestination;
+    desc.memory = rhi::MemoryLocation::DeviceLocal;
+    desc.label = label;
+    return device.createBuffer(desc, contents.words.data());
+}
+
+Result<DeviceInputs> createInputs(rhi::Device& device, const compiler::CompiledProgram& program,
+                                  const InputBinder& inputs) {
+    Result<std::vector<rhi::BlockLayoutDesc>> descs = rhi::reflect::toBlockLayoutDescs(program.bindings);
+    if (!descs.ok()) return descs.error();
+    DeviceInputs created;
+    for (size_t b = 0; b < descs.value().size(); ++b) {
+        const BlockContents& contents = inputs.blocks()[b];
+        const std::string& blockName = contents.block->parameterName;
+        auto fail = [&](const std::string& step, const Error& error) {
+            return makeError("block '" + blockName + "': " + step + ": " + error.message);
+        };
+        Result<rhi::Ref<rhi::BlockLayout>> layout = device.createBlockLayout(descs.value()[b]);
+        if (!layout.ok()) return fail("createBlockLayout", layout.error());
+        Result<rhi::Ref<rhi::ParameterBlock>> block = device.createParameterBlock(layout.value());
+        if (!block.ok()) return fail("createParameterBlock", block.error());
+        if (!contents.uniformData.empty()) {
+            Status written =
+                block.value()->setUniformBytes(0, contents.uniformData.data(), contents.uniformData.size());
+            if (!written.ok()) return fail("uniform data", written.error());
+        }
+        std::vector<std::vector<rhi::Ref<rhi::Buffer>>> slotBuffers;
+        const std::vector<layout::SlotLayout>& slots = contents.block->layout.slots;
+        for (uint32_t s = 0; s < slots.size(); ++s) {
+            bool uniform = slots[s].kind == layout::SlotKind::UniformBuffer;
+            std::vector<rhi::Ref<rhi::Buffer>> elements;
+            for (uint32_t e = 0; e < contents.slots[s].size(); ++e) {
+                std::string label = blockName + "." + slots[s].name +
+                                    (slots[s].count > 1 ? "[" + std::to_string(e) + "]" : std::string());
+                Result<rhi::Ref<rhi::Buffer>> buffer = makeBuffer(device, contents.slots[s][e], uniform, label);
+                if (!buffer.ok()) return fail("buffer '" + label + "'", buffer.error());
+                Status bound = uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)
+                                       : block.value()->setStorageBuffer(s, buffer.value(), 0, 0, e);
+                if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
+                elements.push_back(buffer.value());
+            }
+            slotBuffers.push_back(std::move(elements));
+        }
+        Status committed = block.value()->commit();
+        if (!committed.ok()) return fail("commit", committed.error());
+        created.layouts.push_back(layout.value());
+        created.blocks.push_back(block.value());
+        created.buffers.push_back(std::move(slotBuffers));
+    }
+    return created;
+}
+
+Result<rhi::Ref<rhi::Pipeline>> createPipeline(rhi::Device& device, const compiler::CompiledProgram& program,
+                                               const DeviceInputs& inputs, const std::string& label) {
+    if (program.kernels.size() != 1 || program.kernels[0].stage != compiler::Stage::Compute)
+        return makeError("the compiled program is not one compute kernel");
+    const compiler::Kernel& kernel = program.kernels[0];
+    rhi::ShaderStageDesc stage;
+    stage.stage = rhi::ShaderStage::Compute;
+    if (device.backend() == rhi::Backend::Vulkan)
+        stage.spirv = kernel.spirv;
+    else
+        stage.glsl = kernel.code;
+    stage.entryPoint = "main";  // GLSL's entry point, whatever the source called it
+    rhi::ProgramDesc desc;
+    desc.stages.push_back(std::move(stage));
+    desc.blocks = inputs.layouts;
+    desc.label = label;
+    Result<rhi::Ref<rhi::ShaderProgram>> shader = device.createProgram(desc);
+    if (!shader.ok()) return makeError("createProgram: " + shader.error().message);
+    Result<rhi::Ref<rhi::Pipeline>> pipeline = device.createComputePipeline({shader.value(), label});
+    if (!pipeline.ok()) return makeError("createComputePipeline: " + pipeline.error().message);
+    return pipeline.value();
+}
+
+}  // namespace
+
+Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler::CompiledProgram& program,
+                                             const InputBinder& inputs, const std::string& label) {
+    Result<DeviceInputs> created = createInputs(device, program, inputs);
+    if (!created.ok()) return created.error();
+    Result<rhi::Ref<rhi::Pipeline>> pipeline = createPipeline(device, program, created.value(), label);
+    if (!pipeline.ok()) return pipeline.error();
+
+    std::unique_ptr<rhi::CommandEncoder> encoder = device.createCommandEncoder();
+    encoder->setPipeline(pipeline.value());
+    for (uint32_t b = 0; b < created.value().blocks.size(); ++b) encoder->setBlock(b, created.value().blocks[b]);
+    encoder->dispatch(1, 1, 1);  // one group of the entry point's [numthreads] size
+    Result<rhi::Ref<rhi::CommandList>> list = encoder->finish();
+    if (!list.ok()) return makeError("recording the dispatch: " + list.error().message);
+    Result<uint64_t> submitted = device.submit(list.value());
+    if (!submitted.ok()) return makeError("submit: " + submitted.error().message);
+    Status waited = device.waitIdle();
+    if (!waited.ok()) return makeError("wait: " + waited.error().message);
+
+    std::vector<OutputWords> outputs;
+    for (const OutputBuffer& out : inputs.outputs()) {
+        const rhi::Ref<rhi::Buffer>& buffer = created.value().buffers[out.block][out.slot][out.element];
+        Result<std::vector<uint8_t>> bytes = device.readBuffer(buffer, 0, buffer->size());
+        if (!bytes.ok()) return makeError("reading back '" + out.name + "': " + bytes.error().message);
+        outputs.push_back({out.name, wordsOf(bytes.value())});
+    }
+    return outputs;
+}
+
+}  // namespace facet::run

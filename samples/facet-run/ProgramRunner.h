@@ -1,0 +1,26 @@
+#pragma once
+// The device half of facet-run: a compiled compute program and the inputs the directives gave it become RHI
+// objects (block layouts from reflection, parameter blocks, buffers, a compute pipeline); one thread group is
+// dispatched and every `out` buffer is read back.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "InputBinder.h"
+#include "facet/compiler/Session.h"
+#include "facet/rhi/Device.h"
+
+namespace facet::run {
+
+/// The words of one `out` buffer after the dispatch.
+struct OutputWords {
+    std::string name;
+    std::vector<uint32_t> words;
+};
+
+/// Runs `program` (its kernel for the device's backend) once with `inputs` on `device` and returns the `out`
+/// buffers in directive order. Any failure of the RHI comes back as an error naming the step.
+Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler::CompiledProgram& program,
+                                             const InputBinder& inputs, const std::string& label);
+
+}  // namespace facet::run

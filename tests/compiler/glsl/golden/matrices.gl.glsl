@@ -1,0 +1,44 @@
+#version 450 core
+layout(local_size_x = 1, local_size_y = 1, local_size_z = 1) in;
+
+struct Transform {
+    mat4 world;
+    mat3x4 bones;
+    mat2 uvRotation;
+};
+
+layout(std140, binding = 0) uniform Scene {
+    layout(offset = 0) mat4 viewProj;
+    layout(offset = 64) mat3 normalMatrix;
+};
+layout(std430, binding = 0) readonly buffer transforms_Buffer {
+    Transform data[];
+} transforms;
+layout(std430, binding = 1) buffer results_Buffer {
+    vec4 data[];
+} results;
+
+void csMain(uvec3 id)
+{
+    Transform t = transforms.data[id.x];
+    vec4 p = vec4(1.0, 2.0, 3.0, 1.0);
+    vec4 world = (p * t.world);
+    vec4 clip = (world * viewProj);
+    vec4 rowTimes = (t.world * p);
+    mat4 both = (viewProj * t.world);
+    mat4 scaled = matrixCompMult(t.world, both);
+    mat4 zero = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+    vec3 n = (vec3(0.0, 0.0, 1.0) * normalMatrix);
+    vec3 bone = (p * t.bones);
+    vec2 uv = (vec2(0.5, 0.5) * t.uvRotation);
+    mat2 m2 = mat2(1.0, 2.0, 3.0, 4.0);
+    float row = (t.world[1][2] + m2[0].y) + determinant(m2);
+    mat4 tr = transpose(scaled) + zero;
+    results.data[id.x] = (((((clip + rowTimes) + tr[0]) + vec4(n, row)) + vec4(bone, 0.0)) + vec4(uv, 0.0, 0.0)) + both[3];
+}
+
+void main()
+{
+    uvec3 id = gl_GlobalInvocationID;
+    csMain(id);
+}

@@ -1,0 +1,73 @@
+// entry vs
+#version 450
+
+layout(location = 0) in vec3 in_p;
+layout(location = 0) out vec2 out_uv;
+layout(location = 1) flat out int out_layer;
+
+void vs(vec3 p, uint vid, out vec4 pos, out vec2 uv, out int layer)
+{
+    pos = vec4(p, 1.0);
+    uv = p.xy;
+    layer = int(vid % 3u);
+}
+
+void main()
+{
+    vec3 p = in_p;
+    uint vid = uint(gl_VertexIndex);
+    vec4 pos;
+    vec2 uv;
+    int layer;
+    vs(p, vid, pos, uv, layer);
+    gl_Position = pos;
+    out_uv = uv;
+    out_layer = layer;
+}
+// entry fs
+#version 450
+
+struct Layer {
+    float weight;
+};
+
+struct Terrain {
+    Layer[3] layers;
+};
+
+layout(std140, set = 0, binding = 0) uniform gTerrain_Block {
+    Terrain gTerrain;
+};
+layout(set = 0, binding = 3) uniform texture2D gTerrain_detail[2];
+layout(set = 0, binding = 4) uniform sampler gTerrain_detailSampler;
+layout(set = 0, binding = 1) uniform texture2D gTerrain_layers_tex[3];
+layout(set = 0, binding = 2) uniform sampler gTerrain_layers_s[3];
+
+layout(location = 0) in vec2 in_uv;
+layout(location = 1) flat in int in_layer;
+layout(location = 0) out vec4 out_target;
+
+vec4 Layer_sample(Layer self, vec2 uv, int this_index)
+{
+    return texture(sampler2D(gTerrain_layers_tex[this_index], gTerrain_layers_s[this_index]), uv) * vec4(self.weight);
+}
+
+vec4 fs(vec4 pos, vec2 uv, int layer, out float depth)
+{
+    vec4 c = Layer_sample(gTerrain.layers[layer], uv, layer);
+    c += texture(sampler2D(gTerrain_detail[1], gTerrain_detailSampler), uv);
+    c += texture(sampler2D(gTerrain_detail[layer & 1], gTerrain_detailSampler), uv);
+    depth = pos.z;
+    return c;
+}
+
+void main()
+{
+    vec4 pos = gl_FragCoord;
+    vec2 uv = in_uv;
+    int layer = in_layer;
+    float depth;
+    vec4 result = fs(pos, uv, layer, depth);
+    gl_FragDepth = depth;
+    out_target = result;
+}
