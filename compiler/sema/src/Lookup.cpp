@@ -57,20 +57,32 @@ Found Checker::lookupName(std::string_view name) {
 
 Found Checker::lookupThroughUsings(Scope* at, std::string_view name) {
     Found out;
+    // Each `using` is resolved once (its namespace does not depend on where a name is looked up), and a
+    // namespace named by several usings is searched once: a file included many times repeats its usings, and
+    // searching each for every name was quadratic (found by the fuzzer).
+    std::vector<Type*> namespaces;
     for (UsingDecl* u : at->usings) {
-        // The namespace the path names, looked up from the scope of the `using` (without usings).
-        ScopeGuard guard(*this, at);
-        m_resolvingUsing = true;
-        Type* ns = nullptr;
-        for (const Identifier& part : u->path) {
-            Found f = ns ? lookupMember(ns, part.text()) : lookupName(part.text());
-            ns = nullptr;
-            for (Decl* d : f.decls)
-                if (d->is<NamespaceDecl>()) ns = types.namespaceType(d);
-            if (ns == nullptr) break;
+        DeclInfo& di = info(u);
+        if (di.state != DeclInfo::State::Resolved) {
+            di.state = DeclInfo::State::Resolved;
+            // The namespace the path names, looked up from the scope of the `using` (without usings).
+            ScopeGuard guard(*this, at);
+            m_resolvingUsing = true;
+            Type* ns = nullptr;
+            for (const Identifier& part : u->path) {
+                Found f = ns ? lookupMember(ns, part.text()) : lookupName(part.text());
+                ns = nullptr;
+                for (Decl* d : f.decls)
+                    if (d->is<NamespaceDecl>()) ns = types.namespaceType(d);
+                if (ns == nullptr) break;
+            }
+            m_resolvingUsing = false;
+            di.type = ns;  // null: a `using` of something else, or of nothing: ignored
         }
-        m_resolvingUsing = false;
-        if (ns == nullptr) continue;  // a `using` of something else, or of nothing: ignored
+        if (di.type && std::find(namespaces.begin(), namespaces.end(), di.type) == namespaces.end())
+            namespaces.push_back(di.type);
+    }
+    for (Type* ns : namespaces) {
         Found f = lookupMember(ns, name);
         out.decls.insert(out.decls.end(), f.decls.begin(), f.decls.end());
     }
