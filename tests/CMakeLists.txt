@@ -83,4 +83,6 @@ endif()
 add_subdirectory(compiler)
 add_subdirectory(facet-run)  # facet-run's directive parser
 add_subdirectory(compute)  # the compute corpus, run by facet-run on every backend
+add_subdirectory(layout-driver)  # reflected layouts against the GL driver, SPIR-V decorations, C++ mirrors
 add_subdirectory(fuzz)  # the front-end fuzz target's regression inputs (docs/fuzzing.md)
+add_subdirectory(paper)  # the paper's forward pass, compiled and rendered on every backend

@@ -107,6 +107,13 @@ namespace facet::rhi::gl {
     X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                                                     \
     X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                                             \
     X(PFNGLUSEPROGRAMPROC, UseProgram)                                                                   \
+    /* program introspection (tests/layout-driver compares reflection with the driver's layouts) */      \
+    X(PFNGLGETPROGRAMINTERFACEIVPROC, GetProgramInterfaceiv)                                             \
+    X(PFNGLGETPROGRAMRESOURCEIVPROC, GetProgramResourceiv)                                               \
+    X(PFNGLGETPROGRAMRESOURCENAMEPROC, GetProgramResourceName)                                           \
+    X(PFNGLGETPROGRAMRESOURCEINDEXPROC, GetProgramResourceIndex)                                         \
+    X(PFNGLGETUNIFORMINDICESPROC, GetUniformIndices)                                                     \
+    X(PFNGLGETACTIVEUNIFORMSIVPROC, GetActiveUniformsiv)                                                 \
     /* vertex arrays */                                                                                  \
     X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                                                   \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                                   \

@@ -325,22 +325,20 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
                          describe(place.name, node) + ", which has " + std::to_string(expected) +
                          (node.kind == LayoutKind::Struct ? " fields" : " elements"));
     for (size_t i = 0; i < expected; ++i) {
-        Result<Place> part = Place{};
-        if (node.kind == LayoutKind::Struct) {
-            part = enterField(target, node.fields[i].name);
-        } else if (node.kind == LayoutKind::Array) {
-            part = enterIndex(target, uint32_t(i));
-        } else {  // a vector's components: one word each, 4 bytes apart
+        const InputValue& field = value.fields[i];
+        if (node.kind == LayoutKind::Vector) {  // a vector's components: one word each, 4 bytes apart
+            if (field.kind != InputValue::Kind::UniformWords || field.words.size() != 1)
+                return at(field.location, "a vector's components are single numbers");
             Place component = target;
             component.offset += uint32_t(i) * 4;
             component.name += "[" + std::to_string(i) + "]";
-            if (value.fields[i].kind != InputValue::Kind::UniformWords || value.fields[i].words.size() != 1)
-                return at(value.fields[i].location, "a vector's components are single numbers");
-            FACET_TRY(writeData(component, value.fields[i].words, 4));
+            FACET_TRY(writeData(component, field.words, 4));
             continue;
         }
-        if (!part.ok()) return at(value.fields[i].location, part.error().message);
-        FACET_TRY(write(part.value(), value.fields[i]));
+        Result<Place> part =
+            node.kind == LayoutKind::Struct ? enterField(target, node.fields[i].name) : enterIndex(target, uint32_t(i));
+        if (!part.ok()) return at(field.location, part.error().message);
+        FACET_TRY(write(part.value(), field));
     }
     return {};
 }

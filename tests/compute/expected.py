@@ -801,7 +801,7 @@ def case_import_module():
     return ints([1 + 5 + 5, 2 * 3 * 3, 64])
 
 
-# ---- preprocessor, #include, re-exported imports, more matrices and vectors -------------------------------
+# ---- more: preprocessor, #include, re-exported imports, matrices, vectors, block layouts, buffer arrays ------
 
 def case_preprocessor_macros():
     return ints([6 * 2, 2, 42, 25])  # __LINE__ of the line that writes outputBuffer[3]
@@ -830,6 +830,32 @@ def case_uint_vector_bitwise():
     b = [0x3C, 0x3C, 0x01, 0x001]
     shifts = [1, 2, 3, 4]
     return ints([((x & y) | (x ^ y)) + (x << k) - (y >> 1) for x, y, k in zip(a, b, shifts)])
+
+
+
+def case_constant_buffer_object_form():
+    return ints([int(2.5 * 4), 1, -2 * 10 + 3, 4])
+
+
+def case_parameter_block_std140_offsets():
+    return floats([6, 1, 2, 3, 0.5, 4, 8])
+
+
+def case_vector_dynamic_index():
+    m = [[1, 2, 3, 4], [5, 6, 7, 8]]
+    return ints([(10 * (t + 1) + 1) + m[1][t] * 100 + m[t % 2][3 - t] * 1000 for t in range(4)])
+
+
+
+def case_int_matrix():
+    a = [[1, 2], [3, 4]]
+    return ints([a[0][0] * 3 - 1, a[1][1] * 3 - 1, 1 * 5 + 2 * -1, 3 * 5 + 4 * -1, 8 * 3, 3 - 2])
+
+
+
+def case_buffer_array():
+    a, b = [1, 2, 3, 4], [10, 20, 30, 40]
+    return ints([a[t] + b[3 - t] for t in range(4)])
 
 
 # ---- the writer -------------------------------------------------------------------------------------------

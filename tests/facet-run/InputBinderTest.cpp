@@ -7,6 +7,7 @@
 
 #include "InputBinder.h"
 #include "TestDirectives.h"
+#include "UniformPath.h"
 
 namespace facet::run {
 namespace {
@@ -223,6 +224,24 @@ TEST_F(InputBinderTest, Errors) {
     EXPECT_NE(located.find("t.slang:1:"), std::string::npos) << located;
     applyOk("ubuffer(data=[1], stride=4):name=outputBuffer");
     EXPECT_NE(applyError("ubuffer(data=[1], stride=4):name=outputBuffer").find("twice"), std::string::npos);
+}
+
+TEST(FieldPath, SegmentsAndErrors) {
+    Result<std::vector<PathSegment>> path = parseFieldPath("gScene.lights[3].position");
+    ASSERT_TRUE(path.ok()) << path.message();
+    ASSERT_EQ(path.value().size(), 4u);
+    EXPECT_EQ(path.value()[0].field, "gScene");
+    EXPECT_TRUE(path.value()[2].isIndex());
+    EXPECT_EQ(path.value()[2].index, 3u);
+    EXPECT_EQ(pathText(path.value()), "gScene.lights[3].position");
+    EXPECT_EQ(pathText(path.value(), 1), "lights[3].position");
+    EXPECT_EQ(parseFieldPath("m[1][2]").value().size(), 3u);
+    EXPECT_FALSE(parseFieldPath("").ok());
+    EXPECT_FALSE(parseFieldPath("[1]").ok());
+    EXPECT_FALSE(parseFieldPath("a[x]").ok());
+    EXPECT_FALSE(parseFieldPath("a[1").ok());
+    EXPECT_FALSE(parseFieldPath("a..b").ok());
+    EXPECT_FALSE(parseFieldPath(".a").ok());
 }
 
 }  // namespace

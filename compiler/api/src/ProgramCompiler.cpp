@@ -92,13 +92,29 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         std::vector<layout::ShaderParameter> declared = layout::globalParameters(*file);
         globals.insert(globals.end(), declared.begin(), declared.end());
     }
-    std::vector<layout::ShaderParameter> entryParams;
+    // The request's arguments are the entries' generic parameters one entry after the other (Slang's rule
+    // for programs): entry i takes the slice after those of the entries before it.
+    size_t expected = 0;
+    std::string counts;
     for (const EntryPointRef& entry : request.entryPoints) {
-        if (request.args.size() != entry.genericParameterCount)
-            return makeError("entry point '" + entry.name + "' takes " + std::to_string(entry.genericParameterCount) +
-                             " generic argument(s), the request gives " + std::to_string(request.args.size()));
+        expected += entry.genericParameterCount;
+        counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
+    }
+    if (request.args.size() != expected)
+        return makeError("the program's entry points take " + std::to_string(expected) + " generic argument(s) (" +
+                         counts + "), the request gives " + std::to_string(request.args.size()));
+    std::vector<std::vector<ast::GenericArg>> argsOf;
+    size_t next = 0;
+    for (const EntryPointRef& entry : request.entryPoints) {
+        std::vector<SpecializationArg> slice(request.args.begin() + long(next),
+                                             request.args.begin() + long(next + entry.genericParameterCount));
+        next += entry.genericParameterCount;
+        argsOf.push_back(genericArgsOf(slice, slice.size()));
+    }
+    std::vector<layout::ShaderParameter> entryParams;
+    for (size_t e = 0; e < request.entryPoints.size(); ++e) {
         std::vector<layout::ShaderParameter> params =
-            layout::entryPointParameters(*entry.decl, checker, genericArgsOf(request.args, entry.genericParameterCount));
+            layout::entryPointParameters(*request.entryPoints[e].decl, checker, argsOf[e]);
         entryParams.insert(entryParams.end(), params.begin(), params.end());
     }
     layout::TypeLayoutBuilder builder(checker);
@@ -109,7 +125,8 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
 
     const targets::GlslFlavor flavor =
         request.target == Target::GlslOpenGL ? targets::GlslFlavor::OpenGL : targets::GlslFlavor::Vulkan;
-    for (const EntryPointRef& entry : request.entryPoints) {
+    for (size_t e = 0; e < request.entryPoints.size(); ++e) {
+        const EntryPointRef& entry = request.entryPoints[e];
         auto fn = generic.functionOf.find(entry.decl);
         if (fn == generic.functionOf.end() || fn->second == nullptr)
             return makeError("entry point '" + entry.name + "' was not lowered to IR");
@@ -118,9 +135,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         if (entryFunction.stage == ir::Stage::None) entryFunction.stage = irStage(entry.stage);
         Kernel kernel;
         phase = Clock::now();
-        auto specialized = specializeEntryPoint(generic, entryFunction,
-                                                genericArgsOf(request.args, entry.genericParameterCount), checker,
-                                                m_impl->diagnostics);
+        auto specialized = specializeEntryPoint(generic, entryFunction, argsOf[e], checker, m_impl->diagnostics);
         if (!specialized.ok()) return m_impl->failure(specialized.message());
         const ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
         if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");

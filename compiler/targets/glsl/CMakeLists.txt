@@ -10,6 +10,7 @@ add_library(facet_compiler_target_glsl STATIC
   src/GlslExprs.cpp
   src/GlslIntrinsics.cpp
   src/GlslResourceCalls.cpp
+  src/GlslIntegerMatrices.cpp
   src/TextureSamplerUses.cpp)
 target_include_directories(facet_compiler_target_glsl PUBLIC include)
 target_link_libraries(facet_compiler_target_glsl PUBLIC facet_compiler_passes facet_compiler_layout facet_compiler_ir)

@@ -32,9 +32,11 @@ public:
             const uint32_t count = words[at] >> 16, op = words[at] & 0xffff;
             const uint32_t* w = &words[at + 1];
             switch (op) {
-                case 6: memberNames[{w[0], w[1]}] = reinterpret_cast<const char*>(&w[2]); break;  // OpMemberName
-                case 71:                                                                          // OpDecorate
-                    if (w[1] == 2 || w[1] == 3) blocks.insert(w[0]);                             // Block, BufferBlock
+                case 6:
+                    memberNames[{w[0], w[1]}] = reinterpret_cast<const char*>(&w[2]);
+                    break;                                            // OpMemberName
+                case 71:                                              // OpDecorate
+                    if (w[1] == 2 || w[1] == 3) blocks.insert(w[0]);  // Block, BufferBlock
                     if (w[1] == 6) arrayStride[w[0]] = w[2];
                     if (w[1] == 34) set[w[0]] = w[2];
                     if (w[1] == 33) binding[w[0]] = w[2];
@@ -43,13 +45,26 @@ public:
                     if (w[2] == 35) memberOffset[{w[0], w[1]}] = w[3];
                     if (w[2] == 7) memberMatrixStride[{w[0], w[1]}] = w[3];
                     break;
-                case 30: structs[w[0]] = std::vector<uint32_t>(w + 1, w + count - 1); break;  // OpTypeStruct
-                case 28: arrays[w[0]] = {w[1], w[2]}; break;                                  // OpTypeArray
-                case 29: arrays[w[0]] = {w[1], 0}; break;                                     // OpTypeRuntimeArray
-                case 43: constants[w[1]] = w[2]; break;                                       // OpConstant
-                case 32: pointee[w[0]] = w[2]; break;                                         // OpTypePointer
-                case 59: variables.push_back({w[1], w[0]}); break;                            // OpVariable
-                default: break;
+                case 30:
+                    structs[w[0]] = std::vector<uint32_t>(w + 1, w + count - 1);
+                    break;  // OpTypeStruct
+                case 28:
+                    arrays[w[0]] = {w[1], w[2]};
+                    break;  // OpTypeArray
+                case 29:
+                    arrays[w[0]] = {w[1], 0};
+                    break;  // OpTypeRuntimeArray
+                case 43:
+                    constants[w[1]] = w[2];
+                    break;  // OpConstant
+                case 32:
+                    pointee[w[0]] = w[2];
+                    break;  // OpTypePointer
+                case 59:
+                    variables.push_back({w[1], w[0]});
+                    break;  // OpVariable
+                default:
+                    break;
             }
             at += count ? count : 1;
         }
@@ -64,10 +79,12 @@ public:
             if (p == pointee.end() || !blocks.count(p->second) || !set.count(id)) continue;
             Offsets offsets;
             const std::vector<uint32_t>& members = structs.at(p->second);
-            const bool wrapper = members.size() == 1 && structs.count(members[0]) &&
-                                 memberNames.at({p->second, 0}) != "data";
-            if (wrapper) flatten(members[0], 0, "", offsets);
-            else flatten(p->second, 0, "", offsets);
+            const bool wrapper =
+                members.size() == 1 && structs.count(members[0]) && memberNames.at({p->second, 0}) != "data";
+            if (wrapper)
+                flatten(members[0], 0, "", offsets);
+            else
+                flatten(p->second, 0, "", offsets);
             out[{set.at(id), binding.at(id)}] = offsets;
         }
         return out;
@@ -83,8 +100,10 @@ private:
             const std::string p = name == "data" && path.empty() ? "" : join(path, name);  // buffer element root
             const uint32_t at = base + offset->second;
             if (!p.empty()) out[p] = at;
-            if (auto m = memberMatrixStride.find({type, i}); m != memberMatrixStride.end() && !p.empty()) out[p + "#matrixStride"] = m->second;
-            if (auto a = arrayStride.find(members[i]); a != arrayStride.end() && !p.empty()) out[p + "#arrayStride"] = a->second;
+            if (auto m = memberMatrixStride.find({type, i}); m != memberMatrixStride.end() && !p.empty())
+                out[p + "#matrixStride"] = m->second;
+            if (auto a = arrayStride.find(members[i]); a != arrayStride.end() && !p.empty())
+                out[p + "#arrayStride"] = a->second;
             element(members[i], at, p, out);
         }
     }
@@ -116,11 +135,14 @@ void flattenLayout(const layout::TypeLayout& node, uint32_t base, const std::str
         out[p] = at;
         if (f.kind == layout::LayoutKind::Matrix) out[p + "#matrixStride"] = f.matrixStride;
         if (f.kind == layout::LayoutKind::Array) out[p + "#arrayStride"] = f.arrayStride;
-        if (f.kind == layout::LayoutKind::Array && !f.element.empty() && f.element[0].kind == layout::LayoutKind::Matrix)
+        if (f.kind == layout::LayoutKind::Array && !f.element.empty() &&
+            f.element[0].kind == layout::LayoutKind::Matrix)
             out[p + "#matrixStride"] = f.element[0].matrixStride;
         if (f.kind == layout::LayoutKind::Struct) flattenLayout(f, at, p, out);
-        if (f.kind == layout::LayoutKind::Array && !f.element.empty() && f.element[0].kind == layout::LayoutKind::Struct)
-            for (uint32_t k = 0; k < f.arrayCount; ++k) flattenLayout(f.element[0], at + k * f.arrayStride, p + "[" + std::to_string(k) + "]", out);
+        if (f.kind == layout::LayoutKind::Array && !f.element.empty() &&
+            f.element[0].kind == layout::LayoutKind::Struct)
+            for (uint32_t k = 0; k < f.arrayCount; ++k)
+                flattenLayout(f.element[0], at + k * f.arrayStride, p + "[" + std::to_string(k) + "]", out);
     }
 }
 
@@ -159,13 +181,15 @@ void checkAgreement(const std::string& source, const std::string& entryName, gls
                     const std::vector<std::string>& typeArgs = {}) {
     SCOPED_TRACE(entryName);
     std::string text = source;
-    for (size_t i = 0; i < typeArgs.size(); ++i) text += "\ntypealias SpecializeArg" + std::to_string(i) + " = " + typeArgs[i] + ";\n";
+    for (size_t i = 0; i < typeArgs.size(); ++i)
+        text += "\ntypealias SpecializeArg" + std::to_string(i) + " = " + typeArgs[i] + ";\n";
     auto checked = checkSource(text);
     ASSERT_EQ(checked->diagnostics(), "");
     std::vector<ast::GenericArg> args;
     for (size_t i = 0; i < typeArgs.size(); ++i)
         ast::walkPreorder(*checked->module, [&](const ast::Node& n) {
-            if (auto* a = n.as<ast::TypeAliasDecl>(); a && a->name.text() == "SpecializeArg" + std::to_string(i) && a->checked) {
+            if (auto* a = n.as<ast::TypeAliasDecl>();
+                a && a->name.text() == "SpecializeArg" + std::to_string(i) && a->checked) {
                 ast::GenericArg g;
                 g.type = a->checked->type->kind == ast::TypeKind::TypeOf ? a->checked->type->element : a->checked->type;
                 args.push_back(g);
@@ -175,9 +199,10 @@ void checkAgreement(const std::string& source, const std::string& entryName, gls
     ir::Function* entry = generic->findFunction(entryName);
     ASSERT_NE(entry, nullptr);
     layout::TypeLayoutBuilder builder(*checked->checker);
-    auto program = layout::layoutProgram(layout::globalParameters(*checked->module),
-                                         layout::entryPointParameters(*static_cast<const ast::FuncDecl*>(entry->decl), *checked->checker, args),
-                                         builder, targets::collectTextureSamplerUses(*generic));
+    auto program = layout::layoutProgram(
+        layout::globalParameters(*checked->module),
+        layout::entryPointParameters(*static_cast<const ast::FuncDecl*>(entry->decl), *checked->checker, args), builder,
+        targets::collectTextureSamplerUses(*generic));
     ASSERT_TRUE(program.ok()) << program.message();
     auto kernel = specializeEntryPoint(*generic, *entry, args, *checked->checker, checked->sink);
     ASSERT_TRUE(kernel.ok()) << checked->diagnostics();
@@ -202,7 +227,8 @@ void checkAgreement(const std::string& source, const std::string& entryName, gls
 }
 
 std::string golden(const std::string& name) {
-    std::string text = readFile(std::filesystem::path(FACET_SOURCE_DIR) / "tests/compiler/glsl/golden" / (name + ".slang"));
+    std::string text =
+        readFile(std::filesystem::path(FACET_SOURCE_DIR) / "tests/compiler/glsl/golden" / (name + ".slang"));
     return text.substr(text.find('\n') + 1);  // without the //FACETC-ARGS line
 }
 
@@ -210,11 +236,15 @@ TEST(LayoutAgreement, ParameterBlocksNestedStructsAndConstantBuffers) {
     checkAgreement(golden("parameter-blocks"), "fsMain", glsl::Stage::Fragment);
 }
 
-TEST(LayoutAgreement, MatricesInCBuffersAndStorageBuffers) { checkAgreement(golden("matrices"), "csMain", glsl::Stage::Compute); }
+TEST(LayoutAgreement, MatricesInCBuffersAndStorageBuffers) {
+    checkAgreement(golden("matrices"), "csMain", glsl::Stage::Compute);
+}
 
 TEST(LayoutAgreement, LooseUniformsAndCBuffers) {
-    checkAgreement(golden("textures-samplers") + "\ncbuffer Extra { float3 a; float b; float2 c[3]; float4x3 m; };\n"
-                   "[shader(\"fragment\")] float4 extra() : SV_Target { return float4(a, b) + c[2].xyxy + m[1].xyzx + tint * exposure; }\n",
+    checkAgreement(golden("textures-samplers") +
+                       "\ncbuffer Extra { float3 a; float b; float2 c[3]; float4x3 m; };\n"
+                       "[shader(\"fragment\")] float4 extra() : SV_Target { return float4(a, b) + c[2].xyxy + "
+                       "m[1].xyzx + tint * exposure; }\n",
                    "extra", glsl::Stage::Fragment);
 }
 

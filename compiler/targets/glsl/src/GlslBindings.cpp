@@ -225,11 +225,14 @@ std::string GlslWriter::combinedSampler(const ir::Expr* texture, const ir::Expr*
         indexText = "[" + (texFixed ? std::to_string(texConst) : expr(tex.index)) + "]";
     } else if (texFixed && sampFixed) {
         if (!unitOf(uint32_t(texConst), uint32_t(sampConst), first))
-            return unsupported(at, "this texture-sampler combination on OpenGL: the layout has no combined pair for it");
-        key = std::to_string(ts) + ":" + std::to_string(texConst) + ":" + std::to_string(ss) + ":" + std::to_string(sampConst);
+            return unsupported(at,
+                               "this texture-sampler combination on OpenGL: the layout has no combined pair for it");
+        key = std::to_string(ts) + ":" + std::to_string(texConst) + ":" + std::to_string(ss) + ":" +
+              std::to_string(sampConst);
         if (tex.index) samplerName += std::to_string(texConst);
     } else if (!texFixed && (sampFixed || (samp.index && expr(samp.index) == expr(tex.index)))) {
-        return unsupported(at, "this texture-sampler combination on OpenGL: its combined pairs are not consecutive texture units");
+        return unsupported(
+            at, "this texture-sampler combination on OpenGL: its combined pairs are not consecutive texture units");
     } else {
         return unsupported(at, "sampling through a run-time sampler index that differs from the texture's on OpenGL");
     }

@@ -57,7 +57,19 @@ bool isLeafOp(ExprOp op) {
     }
 }
 
+bool isSignedInt(const ir::Type* t) {
+    return t && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) && t->scalar == ScalarKind::Int;
+}
+
 }  // namespace
+
+std::string GlslWriter::signedRemainder(const std::string& a, const std::string& b, const ir::Type* type,
+                                        SourceLoc at) {
+    // GLSL leaves % undefined for negative operands; HLSL's takes the sign of the dividend (C semantics).
+    const std::string t = typeName(type, at);
+    needHelper("srem " + t, t + " facet_srem(" + t + " a, " + t + " b) { return sign(a) * (abs(a) % abs(b)); }\n");
+    return "facet_srem(" + a + ", " + b + ")";
+}
 
 std::string GlslWriter::operand(const ir::Expr* e) {
     std::string text = expr(e);
@@ -202,6 +214,9 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             const ir::Type* t = e->operands[0]->type;
             switch (e->unaryOp) {
                 case ast::UnaryOp::Minus:
+                    if (isArrayMatrix(t))
+                        return arrayMatrixBinary(ast::BinaryOp::Sub, zeroOf(t, e->loc), expr(e->operands[0]), t,
+                                                 e->loc);
                     return "-" + op(0);
                 case ast::UnaryOp::Not:
                     return isVector(t) ? "not(" + expr(e->operands[0]) + ")" : "!" + op(0);
@@ -223,6 +238,8 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                 return typeName(e->type, e->loc) + "(" + u + "(" + expr(e->operands[0]) + ")" +
                        (e->binaryOp == B::LogicalAnd ? " & " : " | ") + u + "(" + expr(e->operands[1]) + "))";
             }
+            if (isArrayMatrix(a) || isArrayMatrix(e->type))
+                return arrayMatrixBinary(e->binaryOp, expr(e->operands[0]), expr(e->operands[1]), a, e->loc);
             if (e->binaryOp == B::Mul && isMatrix(a) && isMatrix(b))
                 return "matrixCompMult(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
             if (e->binaryOp == B::Mod && isFloatLike(a)) {
@@ -230,6 +247,8 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                 needHelper("fmod " + t, t + " facet_fmod(" + t + " x, " + t + " y) { return x - y * trunc(x / y); }\n");
                 return "facet_fmod(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
             }
+            if (e->binaryOp == B::Mod && isSignedInt(a))
+                return signedRemainder(expr(e->operands[0]), expr(e->operands[1]), a, e->loc);
             if (e->binaryOp == B::Comma) return "(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
             return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " + op(1);
         }
@@ -239,6 +258,16 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return op(0) + " ? " + op(1) + " : " + op(2);
         case ExprOp::Convert: {
             const ir::Expr* from = e->operands[0];
+            if (isArrayMatrix(e->type) || isArrayMatrix(from->type)) {
+                if (!isArrayMatrix(e->type) || !isArrayMatrix(from->type))
+                    return unsupported(e->loc, "converting between integer and float matrices");
+                // Row by row: T[R](T(m[0]), T(m[1]), ...).
+                const std::string value = operand(from), row = vectorTypeName(e->type->scalar, e->type->cols, e->loc);
+                std::string out = typeName(e->type, e->loc) + "(";
+                for (uint32_t i = 0; i < e->type->rows; ++i)
+                    out += (i ? ", " : "") + row + "(" + value + "[" + std::to_string(i) + "])";
+                return out + ")";
+            }
             const bool scalarTarget = e->type->kind == TypeKind::Scalar || e->type->kind == TypeKind::Enum;
             if ((from->op == ExprOp::ConstInt || from->op == ExprOp::ConstFloat) && scalarTarget &&
                 e->type->scalar != ScalarKind::Half && e->type->scalar != ScalarKind::Int64 &&
@@ -264,6 +293,7 @@ std::string GlslWriter::expr(const ir::Expr* e) {
         case ExprOp::Splat:
             return splat(expr(e->operands[0]), e->type, e->loc);
         case ExprOp::Construct: {
+            if (isArrayMatrix(e->type)) return arrayMatrixConstruct(e);
             if (e->type->kind == TypeKind::Struct) {
                 const ir::StructDef* def = passes::structOf(m_module, e->type);
                 if (!def || def->fields.size() != e->operands.size())
@@ -295,6 +325,18 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                 return resourceIndex(lhs, e->operands[1]);
             }
             const ir::Type* t = lhs->type;
+            if (isArrayMatrix(t) && e->assignOp != ast::AssignOp::Assign) {
+                static const std::pair<ast::AssignOp, ast::BinaryOp> kOps[] = {
+                    {ast::AssignOp::Add, ast::BinaryOp::Add},       {ast::AssignOp::Sub, ast::BinaryOp::Sub},
+                    {ast::AssignOp::Mul, ast::BinaryOp::Mul},       {ast::AssignOp::Div, ast::BinaryOp::Div},
+                    {ast::AssignOp::BitAnd, ast::BinaryOp::BitAnd}, {ast::AssignOp::BitOr, ast::BinaryOp::BitOr},
+                    {ast::AssignOp::BitXor, ast::BinaryOp::BitXor}};
+                for (const auto& [assign, binary] : kOps)
+                    if (assign == e->assignOp)
+                        return expr(lhs) + " = " +
+                               arrayMatrixBinary(binary, expr(lhs), expr(e->operands[1]), t, e->loc);
+                return unsupported(e->loc, "this compound assignment to an integer matrix");
+            }
             if (e->assignOp == ast::AssignOp::Mul && isMatrix(t) && isMatrix(e->operands[1]->type))
                 return expr(lhs) + " = matrixCompMult(" + expr(lhs) + ", " + expr(e->operands[1]) + ")";
             if (e->assignOp == ast::AssignOp::Mod && isFloatLike(t)) {
@@ -303,6 +345,8 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                            ty + " facet_fmod(" + ty + " x, " + ty + " y) { return x - y * trunc(x / y); }\n");
                 return expr(lhs) + " = facet_fmod(" + expr(lhs) + ", " + expr(e->operands[1]) + ")";
             }
+            if (e->assignOp == ast::AssignOp::Mod && isSignedInt(t))
+                return expr(lhs) + " = " + signedRemainder(expr(lhs), expr(e->operands[1]), t, e->loc);
             return expr(lhs) + " " + std::string(ast::assignOpSpelling(e->assignOp)) + " " + expr(e->operands[1]);
         }
         case ExprOp::IncDec:

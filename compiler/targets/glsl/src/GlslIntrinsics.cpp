@@ -132,7 +132,8 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
         // GLSL's dot is for floats only: integer vectors get a helper per type.
         const std::string v = typeName(t0, e->loc), s = typeName(e->type, e->loc);
         std::string sum;
-        for (uint32_t i = 0; i < width(t0); ++i) sum += std::string(i ? " + " : "") + "a[" + std::to_string(i) + "] * b[" + std::to_string(i) + "]";
+        for (uint32_t i = 0; i < width(t0); ++i)
+            sum += std::string(i ? " + " : "") + "a[" + std::to_string(i) + "] * b[" + std::to_string(i) + "]";
         needHelper("dot " + v, s + " facet_dot(" + v + " a, " + v + " b) { return " + sum + "; }\n");
         return "facet_dot(" + args(2) + ")";
     }
@@ -195,6 +196,7 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
     if (n == "mul") {
         const ir::Type* a = ops[0]->type;
         const ir::Type* b = ops[1]->type;
+        if (isArrayMatrix(a) || isArrayMatrix(b)) return arrayMatrixMul(e);
         // HLSL rows are GLSL columns (docs/layout.md): every product turns around.
         if (a->kind == TypeKind::Scalar || b->kind == TypeKind::Scalar)
             return "(" + operand(ops[0]) + " * " + operand(ops[1]) + ")";

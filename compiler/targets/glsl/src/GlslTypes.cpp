@@ -57,9 +57,10 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
             return vectorTypeName(type->scalar, type->cols, at);
         case TypeKind::Matrix: {
             std::string prefix = type->scalar == ScalarKind::Double ? "dmat" : "mat";
+            // GLSL has float and double matrices only: an integer or bool matrix is an array of its rows
+            // (GlslIntegerMatrices.cpp), which has the layout's memory too (rows matrixStride apart).
             if (type->scalar != ScalarKind::Float && type->scalar != ScalarKind::Double)
-                unsupported(at, "matrices of " + std::string(ast::scalarName(type->scalar)) +
-                                    " (GLSL has float and double matrices only)");
+                return vectorTypeName(type->scalar, type->cols, at) + "[" + std::to_string(type->rows) + "]";
             if (type->rows == type->cols) return prefix + std::to_string(type->rows);
             return prefix + std::to_string(type->rows) + "x" + std::to_string(type->cols);
         }

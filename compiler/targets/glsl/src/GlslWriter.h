@@ -82,6 +82,18 @@ public:
     std::string convert(const std::string& value, const ir::Type* from, const ir::Type* to, SourceLoc at);
     std::string splat(const std::string& scalar, const ir::Type* to, SourceLoc at);
     std::string zeroOf(const ir::Type* type, SourceLoc at);
+    /// HLSL's signed `%` (the sign of the dividend), through a helper.
+    std::string signedRemainder(const std::string& a, const std::string& b, const ir::Type* type, SourceLoc at);
+
+    // ---- GlslIntegerMatrices.cpp --------------------------------------------------------------------
+    /// Integer and bool matrices, which GLSL lacks: arrays of row vectors, with helpers for their operators.
+    static bool isArrayMatrix(const ir::Type* t) {
+        return t && t->kind == TypeKind::Matrix && t->scalar != ScalarKind::Float && t->scalar != ScalarKind::Double;
+    }
+    std::string arrayMatrixConstruct(const ir::Expr* e);
+    std::string arrayMatrixBinary(ast::BinaryOp op, const std::string& a, const std::string& b, const ir::Type* type,
+                                  SourceLoc at);
+    std::string arrayMatrixMul(const ir::Expr* e);
 
     // ---- GlslIntrinsics.cpp -------------------------------------------------------------------------
     std::string intrinsic(const ir::Expr* e);

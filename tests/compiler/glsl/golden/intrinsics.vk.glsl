@@ -1,5 +1,9 @@
 #version 450
 layout(local_size_x = 4, local_size_y = 1, local_size_z = 1) in;
+
+struct Doubler {
+    int empty;
+};
 layout(std430, set = 0, binding = 1) buffer outFloats_Buffer {
     vec4 data[];
 } outFloats;
@@ -8,6 +12,12 @@ layout(std430, set = 0, binding = 2) buffer outBits_Buffer {
 } outBits;
 
 vec4 facet_fmod(vec4 x, vec4 y) { return x - y * trunc(x / y); }
+int facet_dot(ivec3 a, ivec3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+float Doubler_apply(Doubler self, float x)
+{
+    return 2.0 * x;
+}
 
 void csMain(uvec3 id, uvec3 local, uvec3 group)
 {
@@ -25,6 +35,8 @@ void csMain(uvec3 id, uvec3 local, uvec3 group)
     int clamped = (clamp(int(r.y), -4, 4) + abs(int(r.z))) + min(int(id.x), 2);
     r.w = (((uintBitsToFloat(floatBitsToUint(r.w)) + float(anyLess)) + float(both.x)) + float(clamped)) + float(bits & 1u);
     r += vec4(isnan(r)) + ((r.x > 1.0) ? r : a);
+    Doubler d;
+    r.x = Doubler_apply(d, r.x) + float(facet_dot(ivec3(id), ivec3(1, 2, 3)));
     outFloats.data[id.x] = r;
     outBits.data[id.x] = uvec4(bits, uint(clamped), uint(anyLess), floatBitsToUint(float(id.x)));
 }

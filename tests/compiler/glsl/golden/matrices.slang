@@ -2,7 +2,7 @@
 // Matrices follow docs/layout.md: HLSL floatRxC is GLSL matRxC whose columns are the HLSL rows, so
 // mul(m, v) is v * m, mul(v, m) is m * v, mul(a, b) is b * a, m[i] is row i, and `*` of two matrices is
 // matrixCompMult; a splat fills every element. Matrices in std430 buffers and std140 blocks keep the layout's
-// offsets and strides.
+// offsets and strides. Integer matrices are arrays of their rows, with helpers for their operators.
 struct Transform { float4x4 world; float3x4 bones; float2x2 uvRotation; };
 StructuredBuffer<Transform> transforms;
 RWStructuredBuffer<float4> results;
@@ -24,5 +24,8 @@ void csMain(uint3 id : SV_DispatchThreadID) {
     float2x2 m2 = float2x2(1, 2, 3, 4);
     float row = t.world[1][2] + m2[0].y + determinant(m2);
     float4x4 tr = transpose(scaled) + zero;
+    int2x2 im = int2x2(1, 2, 3, 4) * 2 - int2x2(int2(1, 0), int2(0, 1));  // GLSL has no int matrices: ivec2[2]
+    int2 iv = mul(im, int2(1, -1)) + mul(int2(2, 3), im);
+    row += float(iv.x + im[1][0]);
     results[id.x] = clip + rowTimes + tr[0] + float4(n, row) + float4(bone, 0) + float4(uv, 0, 0) + both[3];
 }

@@ -68,6 +68,8 @@ layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 0) out vec4 out_target;
 
+int facet_srem(int a, int b) { return sign(a) * (abs(a) % abs(b)); }
+
 Lambertian TexturedLambertian_evalPattern(SurfaceGeometry geom)
 {
     Lambertian b;
@@ -122,7 +124,7 @@ vec3 LTC_Evaluate(QuadLight light, SurfaceGeometry geom, vec3 wo, mat3 transform
     float sum = 0.0;
     for (int i = 0; i < 4; i++) {
         vec3 a = normalize(((light.vertices[i] - geom.position) * transform));
-        vec3 b = normalize(((light.vertices[(i + 1) % 4] - geom.position) * transform));
+        vec3 b = normalize(((light.vertices[facet_srem(i + 1, 4)] - geom.position) * transform));
         float theta = acos(clamp(dot(a, b), -1.0, 1.0));
         sum += cross(a, b).z * (theta / max(sin(theta), 0.0001));
     }

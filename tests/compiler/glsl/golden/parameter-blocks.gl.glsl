@@ -65,7 +65,7 @@ vec4 Sky_color(Sky self, vec3 dir)
 
 vec4 fsMain(vec2 uv, vec3 worldPos)
 {
-    vec3 dir = normalize(worldPos - gCamera.position);
+    vec3 dir = normalize(worldPos - gCamera.position) * vec3(gCamera.viewProj[1][(gMaterial.tint.x > 0.0) ? 1 : 2]);
     vec4 c = Material_layered(gMaterial, uv) + Sky_color(gMaterial_sky, dir);
     return pow((c * vec4(gMaterial_tuning.exposure)) * vec4(gPost.exposure), vec4(1.0 / gMaterial_tuning.gamma));
 }

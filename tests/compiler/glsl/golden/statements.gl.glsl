@@ -17,6 +17,8 @@ layout(std430, binding = 0) buffer results_Buffer {
 const int[3] kWeights = int[3](1, 2, 3);
 const float kScale = 2.5;
 
+int facet_srem(int a, int b) { return sign(a) * (abs(a) % abs(b)); }
+
 Ray Ray_init(vec3 o, vec3 d)
 {
     Ray self = Ray(vec3(0.0), vec3(0.0));
@@ -55,7 +57,7 @@ vec4 shade(vec3 n, int count, int mode)
         if (i == 2) {
             continue;
         }
-        acc += weighted(float(i), 0.5) * float(kWeights[i % 3]);
+        acc += weighted(float(i), 0.5) * float(kWeights[facet_srem(i, 3)]);
     }
     int k = 0;
     while (k < 4) {

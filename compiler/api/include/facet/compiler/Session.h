@@ -95,7 +95,8 @@ struct Kernel {
 };
 
 /// The entry points of one pipeline (a compute kernel, or a vertex and a fragment entry) and their generic
-/// arguments, in the order of each entry's generic parameter list (entries share them when they have the same).
+/// arguments: each entry's generic parameters in order, one entry after the other (a non-generic vertex entry
+/// and forwardPass<M, L> take {M, L}).
 struct ProgramRequest {
     std::vector<EntryPointRef> entryPoints;
     std::vector<SpecializationArg> args;
