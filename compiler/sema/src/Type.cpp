@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <unordered_map>
 
 namespace facet::compiler::ast {
 
@@ -194,42 +195,61 @@ Type* TypeContext::withElement(Type* shape, ScalarKind element) {
 
 Type* TypeContext::substitute(Type* type, const Substitution& subst) {
     if (type == nullptr || subst.empty()) return type;
+    // Types are DAGs (a typedef of Pair<T, T> shares its halves): each distinct subtree is substituted once,
+    // or nesting aliases that double the type would cost 2^depth (found by the fuzzer).
+    std::unordered_map<Type*, Type*> done;
+    return substituteShared(type, subst, done);
+}
+
+Type* TypeContext::substituteShared(Type* type, const Substitution& subst, std::unordered_map<Type*, Type*>& done) {
+    if (type == nullptr) return type;
+    auto known = done.find(type);
+    if (known != done.end()) return known->second;
+    Type* result = type;
     switch (type->kind) {
         case TypeKind::GenericParam: {
             const GenericArg* arg = subst.find(type->decl);
-            return arg && arg->type ? arg->type : type;
+            result = arg && arg->type ? arg->type : type;
+            break;
         }
-        case TypeKind::This: return subst.thisType ? subst.thisType : type;
+        case TypeKind::This: result = subst.thisType ? subst.thisType : type; break;
         case TypeKind::Vector:
-            if (!type->hasSymbolicDims()) return type;
-            return vectorOf(type->scalar, substituteVal(type->symCols, subst));
+            if (type->hasSymbolicDims()) result = vectorOf(type->scalar, substituteVal(type->symCols, subst));
+            break;
         case TypeKind::Matrix:
-            if (!type->hasSymbolicDims()) return type;
-            return matrixOf(type->scalar, substituteVal(rowsOf(type), subst), substituteVal(colsOf(type), subst));
+            if (type->hasSymbolicDims())
+                result = matrixOf(type->scalar, substituteVal(rowsOf(type), subst), substituteVal(colsOf(type), subst));
+            break;
         case TypeKind::Array: {
             IntVal count = type->count;
             if (count.kind == IntVal::Kind::Param)
                 if (const GenericArg* arg = subst.find(count.param)) count = arg->value;
-            return array(substitute(type->element, subst), count);
+            result = array(substituteShared(type->element, subst, done), count);
+            break;
         }
-        case TypeKind::Associated: return associated(substitute(type->base, subst), static_cast<AssociatedTypeDecl*>(type->decl));
-        case TypeKind::Resource: return resource(type->resource, substitute(type->element, subst));
-        case TypeKind::TypeOf: return typeOf(substitute(type->element, subst));
+        case TypeKind::Associated:
+            result = associated(substituteShared(type->base, subst, done), static_cast<AssociatedTypeDecl*>(type->decl));
+            break;
+        case TypeKind::Resource: result = resource(type->resource, substituteShared(type->element, subst, done)); break;
+        case TypeKind::TypeOf: result = typeOf(substituteShared(type->element, subst, done)); break;
         case TypeKind::Struct:
         case TypeKind::Interface: {
-            if (type->args.empty()) return type;
+            if (type->args.empty()) break;
             std::vector<GenericArg> args;
             for (const GenericArg& a : type->args) {
                 GenericArg out = a;
-                if (a.type) out.type = substitute(a.type, subst);
+                if (a.type) out.type = substituteShared(a.type, subst, done);
                 if (a.value.kind == IntVal::Kind::Param)
                     if (const GenericArg* arg = subst.find(a.value.param)) out.value = arg->value;
                 args.push_back(out);
             }
-            return declType(type->kind, type->decl, std::move(args));
+            result = declType(type->kind, type->decl, std::move(args));
+            break;
         }
-        default: return type;
+        default: break;
     }
+    done.emplace(type, result);
+    return result;
 }
 
 namespace {

@@ -159,6 +159,8 @@ public:
 private:
     Type* intern(const Type& proto);
 
+    Type* substituteShared(Type* type, const Substitution& subst, std::unordered_map<Type*, Type*>& done);
+
     std::deque<Type> m_types;
     std::unordered_map<std::string, Type*> m_byKey;
     Type* m_error = nullptr;
