@@ -43,8 +43,11 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     }
 
     Decl* decl = m_checker.resolvedDecl(call);
-    auto* memberCallee = callee->as<MemberExpr>();
-    auto* staticCallee = callee->as<StaticMemberExpr>();
+    // `j.rate<Low>(l)`: the explicit arguments are the checker's (genericArguments); the value is j.
+    Expr* named = callee;
+    if (auto* app = named->as<GenericAppExpr>()) named = stripParens(app->base);
+    auto* memberCallee = named->as<MemberExpr>();
+    auto* staticCallee = named->as<StaticMemberExpr>();
     Expr* baseExpr = memberCallee ? memberCallee->base : staticCallee ? staticCallee->base : nullptr;
 
     // Resource methods: `tex.Sample(s, uv)`, `buffer.Load(i)`, `tex.GetDimensions(w, h)`.

@@ -49,13 +49,21 @@ ir::Expr* Lowerer::constInt(int64_t value, Type* type, SourceLoc loc) {
 
 ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
     if (!e || !to || e->type == to || to->isError() || !e->type || e->type->isError()) return e;
-    if (isSymbolicType(e->type) || isSymbolicType(to)) return e;
     Type* from = e->type;
     auto wrap = [&](ExprOp op, ir::Expr* operand, Type* type) {
         ir::Expr* w = m_module->newExpr(op, type, operand->loc);
         w->operands.push_back(operand);
         return w;
     };
+    // A scalar widened to a vector whose size is a generic value parameter (`vector<float, N> * s`) is a
+    // Splat of that symbolic type; specialization makes it concrete. Same-shape element conversions too.
+    const bool symbolicShape = (to->kind == TypeKind::Vector || to->kind == TypeKind::Matrix) && to->hasSymbolicDims();
+    if (symbolicShape && from->kind == TypeKind::Scalar && !isSymbolicType(from))
+        return wrap(ExprOp::Splat, coerce(e, m_types.scalar(to->scalar)), to);
+    if (symbolicShape && from->kind == to->kind && from->hasSymbolicDims() && from->symCols == to->symCols &&
+        from->symRows == to->symRows && from->rows == to->rows && from->cols == to->cols && from->scalar != to->scalar)
+        return wrap(ExprOp::Convert, e, to);
+    if (isSymbolicType(e->type) || isSymbolicType(to)) return e;
     if (to->isNumericShape() && from->isNumericShape()) {
         if (from->kind == TypeKind::Scalar && to->kind != TypeKind::Scalar)
             return wrap(ExprOp::Splat, coerce(e, m_types.scalar(to->scalar)), to);
@@ -262,43 +270,59 @@ ir::Expr* Lowerer::lowerAssign(AssignExpr* expr) {
     return e;
 }
 
+namespace {
+
+/// The elements of an initializer list with nested lists expanded in place: `{{1, 2}, {3, 4}}` -> 1, 2, 3, 4
+/// (HLSL flattens braces when they do not match the type's structure).
+void flattenInitList(InitListExpr* list, std::vector<Expr*>& out) {
+    for (Expr* element : list->elements) {
+        if (auto* nested = stripParens(element)->as<InitListExpr>()) flattenInitList(nested, out);
+        else out.push_back(element);
+    }
+}
+
+}  // namespace
+
 ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
     auto* list = stripParens(init)->as<InitListExpr>();
     if (!list) return lowerAs(init, to);
-    // Initializer lists are matched structurally when the element count fits the type, and otherwise
-    // flattened (HLSL's `float4x4 m = {1, 0, 0, 0, ...}`); missing trailing elements are zero.
+    const SourceLoc loc = init->span.begin;
+    // Initializer lists are matched structurally when the element count fits the type (one element per
+    // member or array element, nested lists for nested aggregates), and otherwise flattened (HLSL's
+    // `float4x4 m = {1, 0, 0, 0, ...}`); missing trailing elements are zero.
+    std::vector<Type*> members;
+    if (to->kind == TypeKind::Array && to->count.isConst()) {
+        members.assign(size_t(to->count.value), to->element);
+    } else if (StructDecl* s = structOf(to); s && m_module->structOf[s]) {
+        Substitution subst;
+        for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < to->args.size(); ++i)
+            subst.map.push_back({m_module->structOf[s]->generics[i].decl, to->args[i]});
+        for (const ir::Field& f : m_module->structOf[s]->fields) members.push_back(m_checker.substitute(f.type, subst));
+    }
+    bool structured = !members.empty() && list->elements.size() <= members.size() &&
+                      (list->elements.size() == members.size() || to->kind == TypeKind::Array);
+    // An array of aggregates written as a flat list (`S items[2] = {1, 2, 3, 4}`) is not structured.
+    if (structured && to->kind == TypeKind::Array && !to->element->isNumericShape())
+        for (Expr* element : list->elements)
+            if (!stripParens(element)->is<InitListExpr>() && element->type != to->element) structured = false;
+    if (structured) {
+        ir::Expr* c = m_module->newExpr(ExprOp::Construct, to, loc);
+        for (size_t i = 0; i < members.size(); ++i) {
+            if (i < list->elements.size()) c->operands.push_back(lowerInit(list->elements[i], members[i]));
+            else c->operands.push_back(zeroValue(members[i], loc));
+        }
+        return c;
+    }
+    std::vector<Expr*> flat;
+    flattenInitList(list, flat);
     std::vector<ir::Expr*> leaves;
-    for (Expr* element : list->elements) leaves.push_back(lowerExpr(element));
+    for (Expr* element : flat) leaves.push_back(lowerExpr(element));
     size_t next = 0;
-    std::function<ir::Expr*(Type*, bool)> build = [&](Type* type, bool structured) -> ir::Expr* {
-        SourceLoc loc = init->span.begin;
+    std::function<ir::Expr*(Type*)> build = [&](Type* type) -> ir::Expr* {
         auto take = [&](Type* want) -> ir::Expr* {
             if (next < leaves.size()) return coerce(leaves[next++], want);
             return zeroValue(want, loc);
         };
-        if (structured) {
-            // One list element per member.
-            ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
-            std::vector<Type*> members;
-            if (type->kind == TypeKind::Array && type->count.isConst()) members.assign(size_t(type->count.value), type->element);
-            else if (StructDecl* s = structOf(type); s && m_module->structOf[s])
-                for (const ir::Field& f : m_module->structOf[s]->fields) {
-                    Substitution subst;
-                    for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < type->args.size(); ++i)
-                        subst.map.push_back({m_module->structOf[s]->generics[i].decl, type->args[i]});
-                    members.push_back(m_checker.substitute(f.type, subst));
-                }
-            for (size_t i = 0; i < members.size(); ++i) {
-                auto* nested = i < list->elements.size() ? stripParens(list->elements[i])->as<InitListExpr>() : nullptr;
-                if (nested) {
-                    ++next;
-                    c->operands.push_back(lowerInit(list->elements[i], members[i]));
-                } else {
-                    c->operands.push_back(take(members[i]));
-                }
-            }
-            return c;
-        }
         if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) return take(type);
         if (type->kind == TypeKind::Vector || type->kind == TypeKind::Matrix) {
             if (next < leaves.size() && leaves[next]->type == type) return leaves[next++];
@@ -307,29 +331,22 @@ ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
             for (uint32_t i = 0; i < n; ++i) c->operands.push_back(take(m_types.scalar(type->scalar)));
             return c;
         }
+        // A whole struct value among the leaves (`S items[2] = {a, b}` with a, b of type S) is one element.
+        if (next < leaves.size() && leaves[next]->type == type) return leaves[next++];
         ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
         if (type->kind == TypeKind::Array && type->count.isConst()) {
-            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element, false));
+            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element));
         } else if (StructDecl* s = structOf(type); s && m_module->structOf[s]) {
             Substitution subst;
             for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < type->args.size(); ++i)
                 subst.map.push_back({m_module->structOf[s]->generics[i].decl, type->args[i]});
             for (const ir::Field& f : m_module->structOf[s]->fields)
-                c->operands.push_back(build(m_checker.substitute(f.type, subst), false));
+                c->operands.push_back(build(m_checker.substitute(f.type, subst)));
         }
         return c;
     };
-    size_t members = 0;
-    if (to->kind == TypeKind::Array && to->count.isConst()) members = size_t(to->count.value);
-    else if (StructDecl* s = structOf(to); s && m_module->structOf[s]) members = m_module->structOf[s]->fields.size();
-    const bool structured = members > 0 && list->elements.size() <= members &&
-                            (list->elements.size() == members || to->kind == TypeKind::Array);
-    bool fitsLeaves = true;
-    if (structured && to->kind == TypeKind::Array)
-        for (ir::Expr* leaf : leaves)
-            if (leaf->type != to->element && !(leaf->type->isNumericShape() && to->element->isNumericShape())) fitsLeaves = false;
-    ir::Expr* result = build(to, structured && fitsLeaves);
-    if (next < leaves.size() && !structured) unsupported(*init, "an initializer list with more elements than its type", nullptr);
+    ir::Expr* result = build(to);
+    if (next < leaves.size()) unsupported(*init, "an initializer list with more elements than its type", nullptr);
     return result;
 }
 
