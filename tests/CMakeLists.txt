@@ -81,7 +81,7 @@ else()
   message(WARNING "xvfb-run not found: the window test is not built (scripts/install-deps.sh installs xvfb)")
 endif()
 add_subdirectory(compiler)
-add_subdirectory(facet-run)  # facet-run's directive parser
+add_subdirectory(facet-run)  # facet-run's directive parser, input binder and layout converter
 add_subdirectory(compute)  # the compute corpus, run by facet-run on every backend
 add_subdirectory(layout-driver)  # reflected layouts against the GL driver, SPIR-V decorations, C++ mirrors
 add_subdirectory(fuzz)  # the front-end fuzz target's regression inputs (docs/fuzzing.md)

@@ -1,7 +1,8 @@
 #include "DriverMembers.h"
 
-#include <algorithm>
 #include <set>
+
+#include "facet/compiler/sema/Type.h"
 
 namespace facet::layoutdriver {
 
@@ -27,31 +28,28 @@ std::string pathOf(const std::string& name, const std::set<std::string>& paths) 
     return {};
 }
 
-/// A node GL does not report: offset of its first member, stride between its first two elements.
-bool derive(const UniformField& field, const std::map<std::string, DriverValues>& direct, DriverValues& out) {
+/// The offset of a node GL does not report (a struct, an array of structs): its lowest member's.
+int64_t lowestOffsetUnder(const std::string& path, const std::map<std::string, DriverValues>& direct) {
+    if (auto it = direct.find(path); it != direct.end()) return it->second.offset;
     int64_t lowest = -1;
-    for (auto it = direct.lower_bound(field.path); it != direct.end(); ++it) {
+    for (auto it = direct.lower_bound(path); it != direct.end(); ++it) {
         const std::string& key = it->first;
-        if (key.compare(0, field.path.size(), field.path) != 0) break;
-        if (key.size() == field.path.size() || (key[field.path.size()] != '.' && key[field.path.size()] != '['))
-            continue;
+        if (key.compare(0, path.size(), path) != 0) break;  // keys under `path` sort right after it
+        if (key.size() == path.size() || (key[path.size()] != '.' && key[path.size()] != '[')) continue;
         if (lowest < 0 || it->second.offset < lowest) lowest = it->second.offset;
     }
-    if (lowest < 0) return false;
-    out.offset = lowest;
+    return lowest;
+}
+
+/// Such a node's numbers: its offset, and for an array the distance between its first two elements.
+bool derive(const UniformField& field, const std::map<std::string, DriverValues>& direct, DriverValues& out) {
+    out.offset = lowestOffsetUnder(field.path, direct);
+    if (out.offset < 0) return false;
     out.derived = true;
     if (field.kind == LayoutKind::Array && field.arrayCount >= 2) {
-        DriverValues first, second;
-        UniformField e0 = field, e1 = field;
-        e0.path = field.path + "[0]";
-        e1.path = field.path + "[1]";
-        e0.kind = e1.kind = LayoutKind::Struct;  // only the offsets matter here
-        auto find = [&](const UniformField& e, DriverValues& v) {
-            auto d = direct.find(e.path);
-            if (d != direct.end()) return v = d->second, true;
-            return derive(e, direct, v);
-        };
-        if (find(e0, first) && find(e1, second)) out.arrayStride = second.offset - first.offset;
+        const int64_t first = lowestOffsetUnder(field.path + "[0]", direct);
+        const int64_t second = lowestOffsetUnder(field.path + "[1]", direct);
+        if (first >= 0 && second >= 0) out.arrayStride = second - first;
     }
     return true;
 }
@@ -75,14 +73,22 @@ ResolvedBuffer resolveMembers(const ReflectedBuffer& reflected, const DriverBuff
             if (m.leaf) out.unmatched.push_back(m.name);
             continue;
         }
-        direct[path] = {m.offset, m.arrayStride > 0 ? m.arrayStride : -1, m.matrixStride > 0 ? m.matrixStride : -1,
-                        m.rowMajor, false};
+        direct[path] = {m.offset,
+                        m.arrayStride > 0 ? m.arrayStride : -1,
+                        m.matrixStride > 0 ? m.matrixStride : -1,
+                        m.storedVectors,
+                        m.vectorSize,
+                        false};
         // Elements of an array GL reports as one entry (SPIR-V members list their elements themselves).
         for (int64_t k = 0; m.arrayStride > 0 && k < m.arraySize; ++k) {
             const std::string element = path + "[" + std::to_string(k) + "]";
             if (paths.count(element) && !direct.count(element))
-                direct[element] = {m.offset + k * m.arrayStride, -1, m.matrixStride > 0 ? m.matrixStride : -1,
-                                   m.rowMajor, false};
+                direct[element] = {m.offset + k * m.arrayStride,
+                                   -1,
+                                   m.matrixStride > 0 ? m.matrixStride : -1,
+                                   m.storedVectors,
+                                   m.vectorSize,
+                                   false};
         }
     }
     out.byPath = direct;
@@ -97,21 +103,32 @@ ResolvedBuffer resolveMembers(const ReflectedBuffer& reflected, const DriverBuff
 namespace {
 
 std::string number(int64_t v) { return v < 0 ? std::string("n/a") : std::to_string(v); }
+std::string offsetOf(const DriverValues& v) { return number(v.offset); }
+std::string arrayStrideOf(const DriverValues& v) { return number(v.arrayStride); }
+std::string matrixStrideOf(const DriverValues& v) { return number(v.matrixStride); }
+std::string storedVectorsOf(const DriverValues& v) { return number(v.storedVectors) + " x " + number(v.vectorSize); }
 
-/// "offset: reflected 16, gl-egl 32 (derived), spirv 16"
+/// "shape S, buffer, path 'p', offset: reflected 16, gl-egl 32 (derived), spirv 16"
 std::string line(const std::string& shape, const std::string& label, const std::string& path, const char* what,
-                 int64_t expected, const NamedSource& tested, const std::vector<NamedSource>& others,
-                 int64_t DriverValues::*member) {
+                 const std::string& expected, const NamedSource& tested, const std::vector<NamedSource>& others,
+                 std::string (*show)(const DriverValues&)) {
     auto valueIn = [&](const NamedSource& s) {
         auto it = s.values->byPath.find(path);
         if (it == s.values->byPath.end()) return std::string("missing");
-        return number(it->second.*member) + (it->second.derived ? " (derived)" : "");
+        return show(it->second) + (it->second.derived ? " (derived)" : "");
     };
-    std::string out = "shape " + shape + ", " + label + ", path '" + path + "', " + what + ": reflected " +
-                      std::to_string(expected) + ", " + tested.name + " " + valueIn(tested);
+    std::string out = "shape " + shape + ", " + label + ", path '" + path + "', " + what + ": reflected " + expected +
+                      ", " + tested.name + " " + valueIn(tested);
     for (const NamedSource& o : others)
         if (o.values) out += ", " + o.name + " " + valueIn(o);
     return out;
+}
+
+/// The vectors a matrix field stores by reflection: rows of C components when row-major, columns of R when
+/// column-major (docs/layout.md).
+std::pair<int64_t, int64_t> storedVectors(const UniformField& f) {
+    const int64_t rows = f.type ? f.type->rows : 0, cols = f.type ? f.type->cols : 0;
+    return f.matrixLayout == MatrixLayout::RowMajor ? std::pair{rows, cols} : std::pair{cols, rows};
 }
 
 }  // namespace
@@ -122,39 +139,40 @@ std::vector<std::string> compareBuffer(const std::string& shape, const Reflected
     std::vector<std::string> problems;
     const ResolvedBuffer& got = *tested.values;
     for (const std::string& name : got.unmatched)
-        problems.push_back("shape " + shape + ", " + reflected.label + ": " + tested.name + " reports member '" +
-                           name + "' that reflection has no path for");
+        problems.push_back("shape " + shape + ", " + reflected.label + ": " + tested.name + " reports member '" + name +
+                           "' that reflection has no path for");
     for (const UniformField& f : reflected.fields) {
         ++compared;
+        auto report = [&](const char* what, const std::string& expected, std::string (*show)(const DriverValues&),
+                          const std::string& note = {}) {
+            problems.push_back(line(shape, reflected.label, f.path, what, expected, tested, others, show) + note);
+        };
         auto it = got.byPath.find(f.path);
         if (it == got.byPath.end()) {
-            problems.push_back(line(shape, reflected.label, f.path, "offset", f.offset, tested, others,
-                                    &DriverValues::offset) +
-                               " (the driver has no member for this path)");
+            report("offset", std::to_string(f.offset), offsetOf, " (the driver has no member for this path)");
             continue;
         }
         const DriverValues& v = it->second;
-        if (v.offset != f.offset)
-            problems.push_back(line(shape, reflected.label, f.path, "offset", f.offset, tested, others, &DriverValues::offset));
+        if (v.offset != f.offset) report("offset", std::to_string(f.offset), offsetOf);
         if (f.kind == LayoutKind::Array && v.arrayStride >= 0 && v.arrayStride != f.arrayStride)
-            problems.push_back(line(shape, reflected.label, f.path, "array stride", f.arrayStride, tested, others,
-                                    &DriverValues::arrayStride));
+            report("array stride", std::to_string(f.arrayStride), arrayStrideOf);
         if (f.kind == LayoutKind::Array && v.arrayStride < 0 && f.arrayCount >= 2)
-            problems.push_back(line(shape, reflected.label, f.path, "array stride", f.arrayStride, tested, others,
-                                    &DriverValues::arrayStride) + " (no stride from the driver)");
+            report("array stride", std::to_string(f.arrayStride), arrayStrideOf, " (no stride from the driver)");
         if (f.kind == LayoutKind::Matrix && v.matrixStride != f.matrixStride)
-            problems.push_back(line(shape, reflected.label, f.path, "matrix stride", f.matrixStride, tested, others,
-                                    &DriverValues::matrixStride));
-        // Facet's row-major matrix is emitted as a column-major GLSL matrix of its rows (docs/layout.md), so the
-        // driver's storage flag is the opposite of the reflected one.
-        const int emittedRowMajor = f.matrixLayout == MatrixLayout::ColumnMajor ? 1 : 0;
-        if (f.kind == LayoutKind::Matrix && v.rowMajor >= 0 && v.rowMajor != emittedRowMajor)
-            problems.push_back(line(shape, reflected.label, f.path, "GLSL row_major flag", emittedRowMajor, tested,
-                                    others, &DriverValues::rowMajor));
+            report("matrix stride", std::to_string(f.matrixStride), matrixStrideOf);
+        const auto [vectors, size] = storedVectors(f);
+        if (f.kind == LayoutKind::Matrix && (v.storedVectors != vectors || v.vectorSize != size))
+            report("stored vectors", std::to_string(vectors) + " x " + std::to_string(size), storedVectorsOf);
     }
-    if (reflected.kind == BufferKind::Uniform && got.dataSize >= 0 && got.dataSize != reflected.size)
+    // A block's uniformSize is its struct's size rounded up to the struct's alignment (docs/layout.md), so a
+    // buffer that large is always enough; a driver may round the block only to 16 (Mesa does with a dvec3
+    // inside: 112 where reflection says 128). Too small would be a bug; more than the rounding would be too.
+    if (reflected.kind == BufferKind::Uniform && got.dataSize >= 0 &&
+        (got.dataSize > reflected.size ||
+         int64_t(reflected.size) > int64_t(compiler::layout::alignUp(uint32_t(got.dataSize), reflected.alignment))))
         problems.push_back("shape " + shape + ", " + reflected.label + ": buffer size reflected " +
-                           std::to_string(reflected.size) + ", " + tested.name + " " + std::to_string(got.dataSize));
+                           std::to_string(reflected.size) + " (alignment " + std::to_string(reflected.alignment) +
+                           "), " + tested.name + " " + std::to_string(got.dataSize));
     if (reflected.kind == BufferKind::Storage && got.elementStride >= 0 && got.elementStride != reflected.size)
         problems.push_back("shape " + shape + ", " + reflected.label + ": element stride reflected " +
                            std::to_string(reflected.size) + ", " + tested.name + " " +

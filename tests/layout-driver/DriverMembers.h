@@ -15,21 +15,25 @@ namespace facet::layoutdriver {
 
 /// One member as a driver reports it.
 struct DriverMember {
-    std::string name;      // the driver's full name, block or instance prefix included
+    std::string name;  // the driver's full name, block or instance prefix included
     int64_t offset = 0;
-    int64_t arrayStride = 0;  // > 0: an array (GL names it with a trailing "[0]")
-    int64_t arraySize = 0;    // elements of an array (GL: of an array of a basic type)
+    int64_t arrayStride = 0;           // > 0: an array (GL names it with a trailing "[0]")
+    int64_t arraySize = 0;             // elements of an array (GL: of an array of a basic type)
     bool namedByFirstElement = false;  // GL: an array of a basic type is named "x[0]" and stands for all of x
     int64_t matrixStride = 0;
-    int rowMajor = -1;        // as the GLSL/SPIR-V matrix is stored; -1 when not a matrix
-    bool leaf = true;         // holds no struct: every leaf must map to a reflected path
+    // A matrix's stored vectors, from the driver's type and storage order (GLSL mat3x2 column-major: 3 vectors
+    // of 2); 0 when not a matrix. The emitter may pick either GLSL type and order for a layout, so these, not
+    // the row_major flag, are what must agree with reflection.
+    int64_t storedVectors = 0;
+    int64_t vectorSize = 0;
+    bool leaf = true;  // holds no struct: every leaf must map to a reflected path
 };
 
 /// One buffer (uniform block, storage block) as a driver reports it.
 struct DriverBuffer {
     std::string name;
-    int64_t dataSize = -1;      // GL_BUFFER_DATA_SIZE of a uniform block; -1 when not compared
-    int64_t elementStride = -1; // a storage buffer's top-level array stride; -1 when not reported
+    int64_t dataSize = -1;       // GL_BUFFER_DATA_SIZE of a uniform block; -1 when not compared
+    int64_t elementStride = -1;  // a storage buffer's top-level array stride; -1 when not reported
     std::vector<DriverMember> members;
 };
 
@@ -38,7 +42,8 @@ struct DriverValues {
     int64_t offset = -1;
     int64_t arrayStride = -1;
     int64_t matrixStride = -1;
-    int64_t rowMajor = -1;
+    int64_t storedVectors = -1;
+    int64_t vectorSize = -1;
     bool derived = false;  // computed from members (a struct or an array of structs), not reported directly
 };
 

@@ -14,6 +14,41 @@ using rhi::gl::GlFunctions;
 
 namespace {
 
+/// (columns, rows) of a GL matrix type; (0, 0) for anything else.
+std::pair<int64_t, int64_t> matrixShape(GLenum type) {
+    switch (type) {
+        case GL_FLOAT_MAT2:
+        case GL_DOUBLE_MAT2:
+            return {2, 2};
+        case GL_FLOAT_MAT3:
+        case GL_DOUBLE_MAT3:
+            return {3, 3};
+        case GL_FLOAT_MAT4:
+        case GL_DOUBLE_MAT4:
+            return {4, 4};
+        case GL_FLOAT_MAT2x3:
+        case GL_DOUBLE_MAT2x3:
+            return {2, 3};
+        case GL_FLOAT_MAT2x4:
+        case GL_DOUBLE_MAT2x4:
+            return {2, 4};
+        case GL_FLOAT_MAT3x2:
+        case GL_DOUBLE_MAT3x2:
+            return {3, 2};
+        case GL_FLOAT_MAT3x4:
+        case GL_DOUBLE_MAT3x4:
+            return {3, 4};
+        case GL_FLOAT_MAT4x2:
+        case GL_DOUBLE_MAT4x2:
+            return {4, 2};
+        case GL_FLOAT_MAT4x3:
+        case GL_DOUBLE_MAT4x3:
+            return {4, 3};
+        default:
+            return {0, 0};
+    }
+}
+
 class GlDriverImpl final : public GlDriver {
 public:
     GlDriverImpl(std::unique_ptr<rhi::gl::GlContext> context, GlFunctions gl)
@@ -27,7 +62,8 @@ public:
         if (!program.ok()) return program.error();
         GlBuffers out;
         Status read = readBlocks(program.value(), GL_UNIFORM_BLOCK, GL_UNIFORM, BufferKind::Uniform, out);
-        if (read.ok()) read = readBlocks(program.value(), GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, BufferKind::Storage, out);
+        if (read.ok())
+            read = readBlocks(program.value(), GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, BufferKind::Storage, out);
         m_gl.DeleteProgram(program.value());
         if (!read.ok()) return read.error();
         if (GLenum error = m_gl.GetError(); error != GL_NO_ERROR)
@@ -80,8 +116,7 @@ private:
         return name;
     }
 
-    Status readBlocks(GLuint program, GLenum blockInterface, GLenum memberInterface, BufferKind kind,
-                      GlBuffers& out) {
+    Status readBlocks(GLuint program, GLenum blockInterface, GLenum memberInterface, BufferKind kind, GlBuffers& out) {
         GLint blockCount = 0;
         m_gl.GetProgramInterfaceiv(program, blockInterface, GL_ACTIVE_RESOURCES, &blockCount);
         for (GLint b = 0; b < blockCount; ++b) {
@@ -108,10 +143,10 @@ private:
 
     Result<DriverMember> readMember(GLuint program, GLenum interface, GLuint index, DriverBuffer& buffer) {
         const bool storage = interface == GL_BUFFER_VARIABLE;
-        const GLenum props[] = {GL_OFFSET, GL_ARRAY_SIZE, GL_ARRAY_STRIDE, GL_MATRIX_STRIDE, GL_IS_ROW_MAJOR,
-                                GL_TOP_LEVEL_ARRAY_STRIDE};
-        GLint v[6] = {};
-        m_gl.GetProgramResourceiv(program, interface, index, storage ? 6 : 5, props, 6, nullptr, v);
+        const GLenum props[] = {GL_OFFSET,       GL_ARRAY_SIZE, GL_ARRAY_STRIDE,          GL_MATRIX_STRIDE,
+                                GL_IS_ROW_MAJOR, GL_TYPE,       GL_TOP_LEVEL_ARRAY_STRIDE};
+        GLint v[7] = {};
+        m_gl.GetProgramResourceiv(program, interface, index, storage ? 7 : 6, props, 7, nullptr, v);
         DriverMember m;
         m.name = resourceName(program, interface, index);
         m.offset = v[0];
@@ -119,8 +154,17 @@ private:
         m.arrayStride = v[2];
         m.namedByFirstElement = v[2] > 0;  // GL reports an array of a basic type once, as "name[0]"
         m.matrixStride = v[3];
-        m.rowMajor = v[3] > 0 ? v[4] : -1;
-        if (storage && v[5] > 0) buffer.elementStride = v[5];
+        if (v[3] > 0) {
+            // GLSL matCxR holds C columns of R components; row_major storage keeps its R rows instead.
+            const auto [columns, rows] = matrixShape(GLenum(v[5]));
+            m.storedVectors = v[4] ? rows : columns;
+            m.vectorSize = v[4] ? columns : rows;
+        }
+        if (storage && v[6] > 0) buffer.elementStride = v[6];
+        // The name the driver gives must find the same resource again, as a renderer would look it up.
+        if (GLuint byName = m_gl.GetProgramResourceIndex(program, interface, m.name.c_str()); byName != index)
+            return makeError(std::string(name()) + ": glGetProgramResourceIndex('" + m.name + "') gives " +
+                             std::to_string(byName) + ", enumeration " + std::to_string(index));
         if (!storage) FACET_TRY(crossCheckUniform(program, index, m));
         return m;
     }
@@ -141,7 +185,11 @@ private:
             m_gl.GetActiveUniformsiv(program, 1, &index, pnames[i], &value);
             if (value != expected[i])
                 return makeError(std::string(this->name()) + ": glGetActiveUniformsiv(" + m.name + ", 0x" +
-                                 [&] { std::ostringstream s; s << std::hex << pnames[i]; return s.str(); }() +
+                                 [&] {
+                                     std::ostringstream s;
+                                     s << std::hex << pnames[i];
+                                     return s.str();
+                                 }() +
                                  ") gives " + std::to_string(value) + ", glGetProgramResourceiv " +
                                  std::to_string(expected[i]));
         }

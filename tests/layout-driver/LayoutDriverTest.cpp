@@ -1,10 +1,11 @@
 // Reflection against the drivers, for every shape of the corpus (shapes/): every plain-data field layout/
-// reports for a buffer (offset, array stride, matrix stride, and the matrix storage order the GLSL implies)
+// reports for a buffer (offset, array stride, matrix stride, and which vectors a matrix stores)
 // must equal what the GL driver reports for our GL GLSL (gl-egl, gl-osmesa) and what the SPIR-V decorations of
 // our Vulkan SPIR-V say. A failure names the shape, the buffer, the path and the numbers of every source.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "GlDriver.h"
@@ -41,8 +42,8 @@ Result<DriverView> glView(GlDriver& driver, const CompiledShape& compiled) {
         auto it = blocks.value().find({buffer.kind, buffer.glBinding});
         if (it == blocks.value().end())
             return makeError(std::string(driver.name()) + ": no " +
-                             (buffer.kind == BufferKind::Uniform ? "uniform block" : "storage block") +
-                             " at binding " + std::to_string(buffer.glBinding) + " for " + buffer.label);
+                             (buffer.kind == BufferKind::Uniform ? "uniform block" : "storage block") + " at binding " +
+                             std::to_string(buffer.glBinding) + " for " + buffer.label);
         view.push_back(resolveMembers(buffer, it->second));
     }
     return view;
@@ -60,6 +61,22 @@ void expectRefused(const Shape& shape, Target target) {
                 compiler::targetName(target), shape.unsupported.c_str());
 }
 
+/// FACET_LAYOUT_DRIVER_DUMP=1: every path with the reflected and the driver's numbers, to see what was compared.
+void dumpTable(const CompiledShape& compiled, const std::string& testedName, const DriverView& tested) {
+    for (size_t i = 0; i < compiled.buffers.size(); ++i) {
+        std::printf("  %s (%s)\n", compiled.buffers[i].label.c_str(), testedName.c_str());
+        for (const compiler::layout::UniformField& f : compiled.buffers[i].fields) {
+            auto it = tested[i].byPath.find(f.path);
+            const DriverValues v = it != tested[i].byPath.end() ? it->second : DriverValues{};
+            std::printf(
+                "    %-28s offset %4u/%-4lld arrayStride %3u/%-4lld matrixStride %2u/%-3lld vectors %lldx%lld%s\n",
+                f.path.c_str(), f.offset, (long long)v.offset, f.arrayStride, (long long)v.arrayStride, f.matrixStride,
+                (long long)v.matrixStride, (long long)v.storedVectors, (long long)v.vectorSize,
+                v.derived ? " derived" : "");
+        }
+    }
+}
+
 /// Compares `tested` with the reflection of `compiled`, printing `other` beside it in messages.
 void expectAgreement(const Shape& shape, const CompiledShape& compiled, const std::string& testedName,
                      const DriverView& tested, const std::string& otherName, const DriverView* other) {
@@ -72,10 +89,12 @@ void expectAgreement(const Shape& shape, const CompiledShape& compiled, const st
              compareBuffer(shape.name, compiled.buffers[i], {testedName, &tested[i]}, others, compared))
             ADD_FAILURE() << problem;
     }
+    if (std::getenv("FACET_LAYOUT_DRIVER_DUMP")) dumpTable(compiled, testedName, tested);
     if (::testing::Test::HasFailure()) ADD_FAILURE() << "GLSL:\n" << compiled.code << "\nblocks:\n" << compiled.blocks;
     ::testing::Test::RecordProperty("paths", int(compared));
-    std::printf("[layout-driver] %s: %zu paths in %zu buffers agree with %s\n", shape.name.c_str(), compared,
-                compiled.buffers.size(), testedName.c_str());
+    std::printf("[layout-driver] %s: %zu paths in %zu buffers %s %s\n", shape.name.c_str(), compared,
+                compiled.buffers.size(), ::testing::Test::HasFailure() ? "DISAGREE with" : "agree with",
+                testedName.c_str());
 }
 
 class LayoutDriver : public ::testing::TestWithParam<std::string> {
@@ -122,7 +141,8 @@ TEST_P(LayoutDriver, SpirvDecorations) {
     Result<DriverView> view = spirvView(compiled.value());
     ASSERT_TRUE(view.ok()) << view.message() << "\nGLSL:\n" << compiled.value().code;
     std::optional<DriverView> egl;
-    if (Result<CompiledShape> gl = compileShape(session, s, Target::GlslOpenGL); gl.ok()) egl = eglViewIfAvailable(gl.value());
+    if (Result<CompiledShape> gl = compileShape(session, s, Target::GlslOpenGL); gl.ok())
+        egl = eglViewIfAvailable(gl.value());
     expectAgreement(s, compiled.value(), "spirv", view.value(), "gl-egl", egl ? &*egl : nullptr);
 }
 

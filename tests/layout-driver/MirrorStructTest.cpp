@@ -15,15 +15,17 @@ namespace {
 // These are offsetof uses on standard-layout structs only; GCC accepts constant array indices in the designator.
 namespace mirror {
 
-struct alignas(16) ScalarsFloat { float a, b, c, d, e; };
+struct alignas(16) ScalarsFloat {
+    float a, b, c, d, e;
+};
 
 struct alignas(16) Vec3ThenScalar {
     float a[3];
-    float b;         // fits in a's 16-byte row
+    float b;  // fits in a's 16-byte row
     float c[3];
-    float pad0;      // d is 8-aligned
+    float pad0;  // d is 8-aligned
     float d[2];
-    float pad1[2];   // e starts a new row
+    float pad1[2];  // e starts a new row
     float e[3];
 };
 
@@ -34,7 +36,9 @@ struct alignas(16) ScalarThenVec3 {
     float c;
 };
 
-struct alignas(16) PaddedFloat { float v; };  // a std140 array element
+struct alignas(16) PaddedFloat {
+    float v;
+};  // a std140 array element
 struct alignas(16) ScalarArrayStd140 {
     PaddedFloat x[4];
     float y;
@@ -65,14 +69,18 @@ struct alignas(16) StructArray {
     int count;
 };
 
-struct alignas(16) Inner140 { float a; };
+struct alignas(16) Inner140 {
+    float a;
+};
 struct alignas(16) NestedStd140 {
     float x;
     Inner140 i;
     float y;
 };
 
-struct Inner430 { float a; };
+struct Inner430 {
+    float a;
+};
 struct NestedStd430 {
     float x;
     Inner430 i;
@@ -115,6 +123,13 @@ struct alignas(16) MatricesStd430 {
     float c;
 };
 
+struct alignas(16) ColumnMajor3x4 {
+    float a;
+    float pad[3];
+    float m[4][4];  // column_major float3x4: 4 columns of float3, each padded to 16 bytes in std140
+    float b;
+};
+
 }  // namespace mirror
 
 struct MirrorCase {
@@ -123,45 +138,63 @@ struct MirrorCase {
     std::vector<std::pair<const char*, size_t>> offsets;
 };
 
-#define AT(type, path, member) {path, offsetof(mirror::type, member)}
+#define AT(type, path, member) \
+    { path, offsetof(mirror::type, member) }
 
 const std::vector<MirrorCase>& mirrorCases() {
     static const std::vector<MirrorCase> cases = {
-        {"scalars-float", sizeof(mirror::ScalarsFloat),
+        {"scalars-float",
+         sizeof(mirror::ScalarsFloat),
          {AT(ScalarsFloat, "a", a), AT(ScalarsFloat, "b", b), AT(ScalarsFloat, "c", c), AT(ScalarsFloat, "d", d),
           AT(ScalarsFloat, "e", e)}},
-        {"vec3-then-scalar", sizeof(mirror::Vec3ThenScalar),
+        {"vec3-then-scalar",
+         sizeof(mirror::Vec3ThenScalar),
          {AT(Vec3ThenScalar, "a", a), AT(Vec3ThenScalar, "b", b), AT(Vec3ThenScalar, "c", c),
           AT(Vec3ThenScalar, "d", d), AT(Vec3ThenScalar, "e", e)}},
-        {"scalar-then-vec3", sizeof(mirror::ScalarThenVec3),
+        {"scalar-then-vec3",
+         sizeof(mirror::ScalarThenVec3),
          {AT(ScalarThenVec3, "a", a), AT(ScalarThenVec3, "b", b), AT(ScalarThenVec3, "c", c)}},
-        {"scalar-array-std140", sizeof(mirror::ScalarArrayStd140),
+        {"scalar-array-std140",
+         sizeof(mirror::ScalarArrayStd140),
          {AT(ScalarArrayStd140, "x", x), AT(ScalarArrayStd140, "x[1]", x[1]), AT(ScalarArrayStd140, "x[3]", x[3]),
           AT(ScalarArrayStd140, "y", y)}},
-        {"scalar-array-std430", sizeof(mirror::ScalarArrayStd430),
+        {"scalar-array-std430",
+         sizeof(mirror::ScalarArrayStd430),
          {AT(ScalarArrayStd430, "x", x), AT(ScalarArrayStd430, "x[1]", x[1]), AT(ScalarArrayStd430, "x[3]", x[3]),
           AT(ScalarArrayStd430, "y", y)}},
-        {"point-light", sizeof(mirror::PointLightShape),
+        {"point-light",
+         sizeof(mirror::PointLightShape),
          {AT(PointLightShape, "light", light), AT(PointLightShape, "light.position", light.position),
           AT(PointLightShape, "light.radius", light.radius), AT(PointLightShape, "light.color", light.color),
           AT(PointLightShape, "light.intensity", light.intensity), AT(PointLightShape, "ambient", ambient)}},
-        {"struct-array", sizeof(mirror::StructArray),
+        {"struct-array",
+         sizeof(mirror::StructArray),
          {AT(StructArray, "lights", lights), AT(StructArray, "lights[1]", lights[1]),
           AT(StructArray, "lights[2].radius", lights[2].radius), AT(StructArray, "count", count)}},
-        {"nested-struct", sizeof(mirror::NestedStd140),
+        {"nested-struct",
+         sizeof(mirror::NestedStd140),
          {AT(NestedStd140, "x", x), AT(NestedStd140, "i", i), AT(NestedStd140, "i.a", i.a), AT(NestedStd140, "y", y)}},
-        {"nested-struct-std430", sizeof(mirror::NestedStd430),
+        {"nested-struct-std430",
+         sizeof(mirror::NestedStd430),
          {AT(NestedStd430, "x", x), AT(NestedStd430, "i", i), AT(NestedStd430, "i.a", i.a), AT(NestedStd430, "y", y)}},
-        {"matrix-float4x4", sizeof(mirror::Matrix4x4),
+        {"matrix-float4x4",
+         sizeof(mirror::Matrix4x4),
          {AT(Matrix4x4, "a", a), AT(Matrix4x4, "m", m), AT(Matrix4x4, "b", b)}},
-        {"matrix-float3x4", sizeof(mirror::Matrix3x4),
+        {"matrix-float3x4",
+         sizeof(mirror::Matrix3x4),
          {AT(Matrix3x4, "a", a), AT(Matrix3x4, "m", m), AT(Matrix3x4, "b", b)}},
-        {"generic-pair", sizeof(mirror::PairFloat3Float),
+        {"generic-pair",
+         sizeof(mirror::PairFloat3Float),
          {AT(PairFloat3Float, "first", first), AT(PairFloat3Float, "second", second)}},
-        {"generic-light-array", sizeof(mirror::LightArray4),
+        {"generic-light-array",
+         sizeof(mirror::LightArray4),
          {AT(LightArray4, "count", count), AT(LightArray4, "lights", lights), AT(LightArray4, "lights[1]", lights[1]),
           AT(LightArray4, "lights[3].color", lights[3].color)}},
-        {"matrices-std430", sizeof(mirror::MatricesStd430),
+        {"matrix-column-major-float3x4",
+         sizeof(mirror::ColumnMajor3x4),
+         {AT(ColumnMajor3x4, "a", a), AT(ColumnMajor3x4, "m", m), AT(ColumnMajor3x4, "b", b)}},
+        {"matrices-std430",
+         sizeof(mirror::MatricesStd430),
          {AT(MatricesStd430, "m", m), AT(MatricesStd430, "n", n), AT(MatricesStd430, "p", p),
           AT(MatricesStd430, "c", c)}},
     };

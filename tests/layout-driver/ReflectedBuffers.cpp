@@ -54,9 +54,10 @@ bool slotBuffer(const layout::ProgramBlock& block, const layout::SlotLayout& slo
     out.kind = uniform ? BufferKind::Uniform : BufferKind::Storage;
     out.vkSet = block.vkSet;
     out.vkBinding = slot.vkBinding;
-    out.glBinding = block.glBaseOf(uniform ? GlBindingClass::UniformBuffer : GlBindingClass::StorageBuffer) +
-                    slot.glIndex;
+    out.glBinding =
+        block.glBaseOf(uniform ? GlBindingClass::UniformBuffer : GlBindingClass::StorageBuffer) + slot.glIndex;
     out.size = layout::alignUp(element.size, element.alignment);
+    out.alignment = element.alignment;
     flattenFields(element, "", 0, out.fields);
     return true;
 }
@@ -106,6 +107,7 @@ Result<CompiledShape> compileShape(Session& session, const Shape& shape, Target 
             data.vkBinding = block.layout.uniformVkBinding;
             data.glBinding = block.glBaseOf(GlBindingClass::UniformBuffer);  // the data is first in the range
             data.size = block.layout.uniformSize;
+            data.alignment = block.layout.data.alignment;
             data.fields = block.layout.uniformFields;
             out.buffers.push_back(std::move(data));
         }

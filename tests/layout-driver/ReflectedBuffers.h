@@ -21,6 +21,7 @@ struct ReflectedBuffer {
     uint32_t glBinding = 0;  // the index in the GL class of `kind` (UBO binding point or SSBO binding)
     /// Uniform: the bytes a buffer needs (uniformSize); storage: the distance between array elements.
     uint32_t size = 0;
+    uint32_t alignment = 1;  // of the buffer's struct: reflection rounds `size` up to it, a driver may not
     std::vector<compiler::layout::UniformField> fields;  // structs, arrays and elements included
 };
 

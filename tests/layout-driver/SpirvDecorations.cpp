@@ -10,6 +10,7 @@ namespace {
 enum Op : uint32_t {
     OpName = 5,
     OpMemberName = 6,
+    OpTypeVector = 23,
     OpTypeMatrix = 24,
     OpTypeArray = 28,
     OpTypeRuntimeArray = 29,
@@ -40,7 +41,9 @@ struct Module {
     std::map<MemberKey, uint32_t> offsets, matrixStrides;
     std::map<MemberKey, int> rowMajor;
     std::map<uint32_t, uint32_t> arrayStrides, sets, bindings, constants, pointees;
-    std::set<uint32_t> blocks, matrices;
+    std::set<uint32_t> blocks;
+    std::map<uint32_t, uint32_t> vectorSizes;                    // vector type -> components
+    std::map<uint32_t, std::pair<uint32_t, uint32_t>> matrices;  // type -> (column type, column count)
     std::map<uint32_t, std::vector<uint32_t>> structs;
     std::map<uint32_t, std::pair<uint32_t, uint32_t>> arrays;  // type -> (element, length id; 0 = runtime)
     std::vector<std::pair<uint32_t, uint32_t>> variables;      // (id, pointer type)
@@ -59,15 +62,36 @@ struct Module {
     void read(uint32_t op, const std::vector<uint32_t>& w) {
         auto text = [&](size_t from) { return std::string(reinterpret_cast<const char*>(w.data() + from)); };
         switch (op) {
-            case OpName: names[w[0]] = text(1); break;
-            case OpMemberName: memberNames[{w[0], w[1]}] = text(2); break;
-            case OpTypeMatrix: matrices.insert(w[0]); break;
-            case OpTypeArray: arrays[w[0]] = {w[1], w[2]}; break;
-            case OpTypeRuntimeArray: arrays[w[0]] = {w[1], 0}; break;
-            case OpTypeStruct: structs[w[0]] = std::vector<uint32_t>(w.begin() + 1, w.end()); break;
-            case OpTypePointer: pointees[w[0]] = w[2]; break;
-            case OpConstant: constants[w[1]] = w[2]; break;
-            case OpVariable: variables.push_back({w[1], w[0]}); break;
+            case OpName:
+                names[w[0]] = text(1);
+                break;
+            case OpMemberName:
+                memberNames[{w[0], w[1]}] = text(2);
+                break;
+            case OpTypeVector:
+                vectorSizes[w[0]] = w[2];
+                break;
+            case OpTypeMatrix:
+                matrices[w[0]] = {w[1], w[2]};
+                break;
+            case OpTypeArray:
+                arrays[w[0]] = {w[1], w[2]};
+                break;
+            case OpTypeRuntimeArray:
+                arrays[w[0]] = {w[1], 0};
+                break;
+            case OpTypeStruct:
+                structs[w[0]] = std::vector<uint32_t>(w.begin() + 1, w.end());
+                break;
+            case OpTypePointer:
+                pointees[w[0]] = w[2];
+                break;
+            case OpConstant:
+                constants[w[1]] = w[2];
+                break;
+            case OpVariable:
+                variables.push_back({w[1], w[0]});
+                break;
             case OpDecorate:
                 if (w[1] == Block || w[1] == BufferBlock) blocks.insert(w[0]);
                 if (w[1] == ArrayStride) arrayStrides[w[0]] = w[2];
@@ -80,7 +104,8 @@ struct Module {
                 if (w[2] == RowMajor) rowMajor[{w[0], w[1]}] = 1;
                 if (w[2] == ColMajor) rowMajor[{w[0], w[1]}] = 0;
                 break;
-            default: break;
+            default:
+                break;
         }
     }
 
@@ -89,10 +114,11 @@ struct Module {
         auto a = arrays.find(type);
         return a != arrays.end() && holdsStruct(a->second.first);
     }
-    bool holdsMatrix(uint32_t type) const {
-        if (matrices.count(type)) return true;
+    /// The matrix type inside `type` (itself or an array's element), 0 when none.
+    uint32_t matrixIn(uint32_t type) const {
+        if (matrices.count(type)) return type;
         auto a = arrays.find(type);
-        return a != arrays.end() && holdsMatrix(a->second.first);
+        return a != arrays.end() ? matrixIn(a->second.first) : 0;
     }
 
     /// The members of struct `type` at `base`, names under `prefix`; a member's matrix decorations apply to
@@ -107,11 +133,14 @@ struct Module {
             DriverMember m;
             m.name = prefix.empty() ? member : prefix + "." + member;
             m.offset = base + offset->second;
-            if (holdsMatrix(members[i])) {
+            if (uint32_t matrix = matrixIn(members[i])) {
                 auto stride = matrixStrides.find({type, i});
-                auto major = rowMajor.find({type, i});
                 m.matrixStride = stride != matrixStrides.end() ? stride->second : 0;
-                m.rowMajor = major != rowMajor.end() ? major->second : -1;
+                // SPIR-V matrices are columns of vectors; RowMajor stores the rows instead.
+                const int64_t columns = matrices.at(matrix).second, rows = vectorSizes.at(matrices.at(matrix).first);
+                const bool rowMajorStorage = rowMajor.count({type, i}) && rowMajor.at({type, i}) == 1;
+                m.storedVectors = rowMajorStorage ? rows : columns;
+                m.vectorSize = rowMajorStorage ? columns : rows;
             }
             descend(members[i], m, out);
         }

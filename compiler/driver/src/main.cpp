@@ -7,6 +7,7 @@
 
 #include "FrontEnd.h"
 #include "Options.h"
+#include "WriteReflection.h"
 
 using namespace facet::compiler;
 using namespace facet::compiler::driver;
@@ -29,5 +30,13 @@ int main(int argc, char** argv) {
     FrontEndResult result = runFrontEnd(options.value());
     std::fputs(result.diagnostics.c_str(), stderr);
     std::fputs(result.output.c_str(), stdout);
-    return result.succeeded ? 0 : 1;
+    if (!result.succeeded) return 1;
+    if (!options.value().reflectionJsonFile.empty()) {
+        facet::Status written = writeReflectionJson(options.value());
+        if (!written.ok()) {
+            std::fprintf(stderr, "%s\n", written.message().c_str());
+            return 1;
+        }
+    }
+    return 0;
 }

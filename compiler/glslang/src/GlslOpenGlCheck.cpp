@@ -2,6 +2,8 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <memory>
+
 #include "facet/glslang/GlslToSpirv.h"
 
 namespace facet::glsl {
@@ -44,6 +46,27 @@ Status checkOpenGlGlsl(Stage stage, std::string_view source, const CompileOption
     program.addShader(&shader);
     if (!program.link(messages))
         return makeError("OpenGL GLSL link of '" + options.debugName + "' failed:\n" + program.getInfoLog());
+    return {};
+}
+
+Status checkOpenGlProgram(const std::vector<std::pair<Stage, std::string>>& stages, const std::string& name) {
+    static ProcessInit init;
+    std::vector<std::unique_ptr<glslang::TShader>> shaders;
+    glslang::TProgram program;
+    for (const auto& [stage, source] : stages) {
+        const EShLanguage language = languageOf(stage);
+        auto shader = std::make_unique<glslang::TShader>(language);
+        const char* text = source.c_str();
+        shader->setStrings(&text, 1);
+        shader->setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientOpenGL, 450);
+        shader->setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+        if (!shader->parse(GetDefaultResources(), 450, ECoreProfile, false, false, EShMsgDefault))
+            return makeError("OpenGL GLSL compile of a stage of '" + name + "' failed:\n" + shader->getInfoLog());
+        program.addShader(shader.get());
+        shaders.push_back(std::move(shader));
+    }
+    if (!program.link(EShMsgDefault))
+        return makeError("OpenGL link of '" + name + "' failed:\n" + std::string(program.getInfoLog()));
     return {};
 }
 

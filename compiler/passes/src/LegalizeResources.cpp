@@ -302,7 +302,8 @@ private:
             return e;
         }
         if (!p.data) {
-            internal(*e, "a data path without data");
+            // A struct without fields inside a block has no bytes there, so there is no value to read.
+            unsupported(*e, "reading a struct without data (" + ast::typeName(e->type) + ") out of a block");
             return e;
         }
         return p.data;

@@ -4,3 +4,12 @@ add_executable(facet_compiler_api_tests SessionTest.cpp CompileProgramTest.cpp R
 target_link_libraries(facet_compiler_api_tests PRIVATE facet_compiler_api facet_test_main)
 target_compile_definitions(facet_compiler_api_tests PRIVATE FACET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 facet_add_gtest(facet_compiler_api_tests)
+
+# facetc -reflection-json writes what the API's reflectionJson gives: the compute golden through the CLI.
+add_test(NAME facetc.ReflectionJsonMatchesTheGolden
+         COMMAND ${CMAKE_COMMAND} -DFACETC=$<TARGET_FILE:facetc>
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/golden/compute-buffers.slang
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/compute-buffers.json
+                 -DOUT=${CMAKE_BINARY_DIR}/test-output/facetc-compute-buffers.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFacetcReflection.cmake)
+set_tests_properties(facetc.ReflectionJsonMatchesTheGolden PROPERTIES LABELS compiler)

@@ -144,6 +144,11 @@ TEST(GlslStages, VertexOutputsMatchFragmentInputs) {
                 for (size_t f = 0; f < entries.size(); ++f) {
                     if (entries[v].stage != "vertex" || entries[f].stage != "fragment") continue;
                     EXPECT_EQ(interfaceOf(parts[v], "out"), interfaceOf(parts[f], "in")) << golden;
+                    if (std::string(flavour) == "gl") {  // and the GL program links: blocks agree across stages
+                        Status linked = glsl::checkOpenGlProgram(
+                            {{glsl::Stage::Vertex, parts[v]}, {glsl::Stage::Fragment, parts[f]}}, name);
+                        EXPECT_TRUE(linked.ok()) << linked.message();
+                    }
                     ++pairs;
                 }
         }

@@ -1,6 +1,4 @@
-// column_major float2x3: 3 columns of float2, stride 16, 48 bytes in std140. The GLSL emitter refuses
-// column_major fields today.
-//LAYOUT-DRIVER-UNSUPPORTED: column_major fields
+// column_major float2x3: 3 columns of float2, stride 16, 48 bytes in std140.
 struct S { column_major float2x3 m; float b; };
 ParameterBlock<S> gShape;
 RWStructuredBuffer<float> gOut;

@@ -1,6 +1,4 @@
-// column_major float3x4: 4 columns of float3, 64 bytes (docs/layout.md). The GLSL emitter refuses column_major
-// fields today.
-//LAYOUT-DRIVER-UNSUPPORTED: column_major fields
+// column_major float3x4: 4 columns of float3, 64 bytes (docs/layout.md).
 struct S { float a; column_major float3x4 m; float b; };
 ParameterBlock<S> gShape;
 RWStructuredBuffer<float> gOut;

@@ -1,5 +1,4 @@
-// column_major float2x3 in a storage buffer: 3 columns of float2, stride 8, 24 bytes. Refused by the emitter.
-//LAYOUT-DRIVER-UNSUPPORTED: column_major fields
+// column_major float2x3 in a storage buffer: 3 columns of float2, stride 8, 24 bytes.
 struct S { column_major float2x3 m; float b; };
 StructuredBuffer<S> gShape;
 RWStructuredBuffer<float> gOut;

@@ -7,6 +7,19 @@ namespace facet::compiler::targets {
 
 namespace {
 
+/// A struct without fields held by value inside `type` (through fields and arrays), or null.
+const ir::Type* emptyStructInside(const ir::Module& module, const ir::Type* type, int depth = 0) {
+    if (!type || depth > 64) return nullptr;
+    if (type->kind == TypeKind::Array) return emptyStructInside(module, type->element, depth + 1);
+    if (type->kind != TypeKind::Struct) return nullptr;
+    const ir::StructDef* def = passes::structOf(module, type);
+    if (!def) return nullptr;
+    if (def->fields.empty()) return type;
+    for (const ir::Field& f : def->fields)
+        if (const ir::Type* inner = emptyStructInside(module, f.type, depth + 1)) return inner;
+    return nullptr;
+}
+
 using layout::GlBindingClass;
 
 struct GlobalIndex {
@@ -49,7 +62,7 @@ std::string GlslWriter::bindingDecls() {
     };
 
     // Loose uniforms: one std140 block whose member offsets are the layout's (only the used ones are here).
-    std::string loose;
+    std::vector<std::pair<uint32_t, std::string>> looseMembers;  // by offset: GLSL wants them in order
     const layout::ProgramBlock* globals = nullptr;
     for (const ir::Global* g : m_module.globals) {
         if (g->kind != ir::GlobalKind::Uniform || m_interface.find(g) || m_resources.findResource(g) ||
@@ -57,19 +70,23 @@ std::string GlslWriter::bindingDecls() {
             continue;
         if (!globals && !(globals = findBlock(layout::kLooseBlockName))) return out;
         SourceLoc at = g->decl ? g->decl->span.begin : SourceLoc{};
-        if (g->columnMajor) unsupported(at, "column_major uniforms");
         const layout::UniformField* field = globals->layout.findField(g->name);
         if (!field) {
             internalError(at, "the loose uniform '" + g->name + "' has no offset in the layout");
             continue;
         }
-        loose += "    layout(offset = " + std::to_string(field->offset) + ") " + typeName(g->type, at) + " " +
-                 globalName(g) + ";\n";
+        looseMembers.push_back({field->offset, "    layout(offset = " + std::to_string(field->offset) +
+                                                   (g->columnMajor ? ", row_major" : "") + ") " +
+                                                   typeName(g->type, at) + " " + m_looseMemberNames[g] + ";\n"});
     }
+    std::sort(looseMembers.begin(), looseMembers.end());
+    std::string loose;
+    for (const auto& member : looseMembers) loose += member.second;
     if (!loose.empty())
         out += "\nlayout(std140, " +
                where(*globals, globals->layout.uniformVkBinding, GlBindingClass::UniformBuffer, 0) + ") uniform " +
-               m_names.unique("Globals") + " {\n" + loose + "};\n";
+               m_names.unique(std::string("Globals_") + ir::stageName(m_stage)) + " {\n" + loose + "} " +
+               m_looseInstance + ";\n";
 
     // cbuffers: uniform-buffer slots of the loose block, members at their own offsets.
     for (const ir::UniformGroup* group : m_module.groups) {
@@ -84,11 +101,10 @@ std::string GlslWriter::bindingDecls() {
         out += "\nlayout(std140, " + where(*b, slot->vkBinding, GlBindingClass::UniformBuffer, slot->glIndex) +
                ") uniform " + m_names.unique(group->name) + " {\n";
         for (const ir::Global* m : group->members) {
-            if (m->columnMajor) unsupported(at, "column_major cbuffer members");
             const layout::TypeLayout* f = slot->resource.element[0].findField(m->name);
             if (!f) internalError(at, "cbuffer member '" + m->name + "' has no offset");
-            out += "    layout(offset = " + std::to_string(f ? f->offset : 0) + ") " + typeName(m->type, at) + " " +
-                   globalName(m) + ";\n";
+            out += "    layout(offset = " + std::to_string(f ? f->offset : 0) + (m->columnMajor ? ", row_major" : "") +
+                   ") " + typeName(m->type, at) + " " + globalName(m) + ";\n";
         }
         out += "};\n";
     }
@@ -109,6 +125,14 @@ std::string GlslWriter::bindingDecls() {
             gl = slot->glIndex;
         } else if (b->layout.uniformSize == 0) {
             internalError(SourceLoc{}, "block '" + u.block + "' has no uniform data in the layout");
+        }
+        // GLSL has no empty structs: one stands in with a placeholder member, which would take bytes in a
+        // block where the layout gives it none. Refused rather than laid out differently from reflection.
+        if (const ir::Type* empty = emptyStructInside(m_module, u.global->type)) {
+            unsupported(u.global->decl ? u.global->decl->span.begin : SourceLoc{},
+                        "a struct without data (" + ast::typeName(empty) + ") inside the uniform data of '" + u.block +
+                            "'");
+            continue;
         }
         out += "\nlayout(std140, " + where(*b, vk, GlBindingClass::UniformBuffer, gl) + ") uniform " +
                m_names.unique(globalName(u.global) + "_Block") + " {\n    " + typeName(u.global->type, SourceLoc{}) +

@@ -22,7 +22,17 @@ bool isInteger(const ir::Type* t) {
 
 void GlslWriter::nameEverything() {
     for (const ir::StructDef* s : m_module.structs) {
-        m_structNames[s->type] = m_names.unique(baseName(s->name));
+        // An instance of a generic struct (`LightPair<A,B>`) gets a suffix that depends on its arguments only,
+        // so every stage of a program names it alike: GL matches the struct types of blocks by name.
+        std::string name = baseName(s->name);
+        if (s->name.find('<') != std::string::npos) {
+            uint32_t hash = 2166136261u;
+            for (char c : s->name) hash = (hash ^ uint8_t(c)) * 16777619u;
+            static const char kHex[] = "0123456789abcdef";
+            name += "_";
+            for (int i = 0; i < 4; ++i) name += kHex[(hash >> (4 * i)) & 15];
+        }
+        m_structNames[s->type] = m_names.unique(name);
         NameTable fields;
         std::vector<std::string>& names = m_fieldNames[s->type];
         for (const ir::Field& f : s->fields) names.push_back(fields.unique(f.name));
@@ -30,6 +40,18 @@ void GlslWriter::nameEverything() {
     for (const ir::Global* g : m_module.globals) {
         const passes::InterfaceVariable* v = m_interface.find(g);
         m_globalNames[g] = v && v->isBuiltin ? g->name : m_names.unique(g->name);
+    }
+    // Loose uniforms are members of one block whose member list is this stage's own (only what it uses), so
+    // the block is named per stage and read through an instance name: GL would otherwise ask every stage's
+    // block of that name to have the same members, and refuse anonymous members repeated across blocks.
+    NameTable members;
+    for (const ir::Global* g : m_module.globals) {
+        if (g->kind != ir::GlobalKind::Uniform || m_interface.find(g) || m_resources.findResource(g) ||
+            m_resources.findUniformBlock(g))
+            continue;
+        if (m_looseInstance.empty()) m_looseInstance = m_names.unique("globals");
+        m_looseMemberNames[g] = members.unique(g->name);
+        m_globalNames[g] = m_looseInstance + "." + m_looseMemberNames[g];
     }
     for (const ir::Function* f : m_module.functions)
         m_functionNames[f] = f == m_interface.main ? "main" : m_names.unique(baseName(f->qualifiedName));
@@ -62,10 +84,19 @@ std::string GlslWriter::structDecls() {
         for (uint32_t i = 0; i < s->fields.size(); ++i) {
             const ir::Field& f = s->fields[i];
             SourceLoc fieldAt = f.decl ? f.decl->span.begin : at;
-            if (f.columnMajor) unsupported(fieldAt, "column_major fields");
             if (f.type && f.type->kind == TypeKind::Resource)
                 internalError(fieldAt, "a resource field left in struct " + s->name);
-            out += "    " + typeName(f.type, fieldAt) + " " + fieldName(s->type, i, fieldAt) + ";\n";
+            std::string type = typeName(f.type, fieldAt);
+            if (f.columnMajor && f.type->kind == TypeKind::Matrix && !isArrayMatrix(f.type)) {
+                // GLSL takes no layout qualifiers on struct members: a column_major field is stored as the
+                // transposed GLSL matrix (its columns are the HLSL columns) and read through transpose().
+                type = std::string(f.type->scalar == ScalarKind::Double ? "dmat" : "mat") +
+                       std::to_string(f.type->cols) +
+                       (f.type->rows == f.type->cols ? "" : "x" + std::to_string(f.type->rows));
+            } else if (f.columnMajor && f.type->kind != TypeKind::Scalar && f.type->kind != TypeKind::Vector) {
+                unsupported(fieldAt, "column_major on a field of type " + ast::typeName(f.type));
+            }
+            out += "    " + type + " " + fieldName(s->type, i, fieldAt) + ";\n";
         }
         // GLSL has no empty structs; a struct of methods only (an IBxDF without data) gets one unused member.
         if (s->fields.empty()) out += "    int empty;\n";

@@ -35,6 +35,8 @@ Result<std::string> emitGlsl(const ir::Module& specialized, const ir::Function& 
         return ok;
     };
 
+    // The kernel as given first, so that a problem of an earlier stage is not blamed on the target passes.
+    if (!validate("specialization (the module emitGlsl was given)")) return fail("internal error");
     passes::ResourceLegalization resources;
     if (!passes::legalizeResources(*module, kernel, types, resources, diagnostics)) return fail("resources");
     if (!validate("LegalizeResources")) return fail("internal error");

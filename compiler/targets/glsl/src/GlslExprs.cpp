@@ -71,6 +71,12 @@ std::string GlslWriter::signedRemainder(const std::string& a, const std::string&
     return "facet_srem(" + a + ", " + b + ")";
 }
 
+bool GlslWriter::isTransposedField(const ir::Expr* e) const {
+    if (e->op != ExprOp::Field || e->type->kind != TypeKind::Matrix || isArrayMatrix(e->type)) return false;
+    const ir::StructDef* def = passes::structOf(m_module, e->operands[0]->type);
+    return def && e->index < def->fields.size() && def->fields[e->index].columnMajor;
+}
+
 std::string GlslWriter::operand(const ir::Expr* e) {
     std::string text = expr(e);
     if (isLeafOp(e->op) || (e->op == ExprOp::ConstInt && e->intValue >= 0)) return text;
@@ -194,8 +200,10 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return internalError(e->loc, "generic code after specialization");
         case ExprOp::Deref:
             return internalError(e->loc, "a ParameterBlock dereference after resource legalization");
-        case ExprOp::Field:
-            return op(0) + "." + fieldName(e->operands[0]->type, e->index, e->loc);
+        case ExprOp::Field: {
+            const std::string access = op(0) + "." + fieldName(e->operands[0]->type, e->index, e->loc);
+            return isTransposedField(e) ? "transpose(" + access + ")" : access;
+        }
         case ExprOp::Index: {
             const ir::Type* base = e->operands[0]->type;
             if (base->kind == TypeKind::Resource) return resourceIndex(e, nullptr);
@@ -317,6 +325,9 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return resourceCall(e);
         case ExprOp::Assign: {
             const ir::Expr* lhs = e->operands[0];
+            for (const ir::Expr* at = lhs;
+                 at->op == ExprOp::Field || at->op == ExprOp::Index || at->op == ExprOp::Swizzle; at = at->operands[0])
+                if (isTransposedField(at)) return unsupported(e->loc, "writing to a column_major field");
             if (lhs->op == ExprOp::Index && lhs->operands[0]->type->kind == TypeKind::Resource &&
                 lhs->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
                 lhs->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D) {

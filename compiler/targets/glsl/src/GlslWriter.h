@@ -94,6 +94,8 @@ public:
     std::string arrayMatrixBinary(ast::BinaryOp op, const std::string& a, const std::string& b, const ir::Type* type,
                                   SourceLoc at);
     std::string arrayMatrixMul(const ir::Expr* e);
+    /// A column_major matrix field, stored transposed (GlslDecls.cpp) and read through transpose().
+    bool isTransposedField(const ir::Expr* e) const;
 
     // ---- GlslIntrinsics.cpp -------------------------------------------------------------------------
     std::string intrinsic(const ir::Expr* e);
@@ -118,6 +120,8 @@ public:
     std::map<const ir::Type*, std::string> m_structNames;
     std::map<const ir::Type*, std::vector<std::string>> m_fieldNames;
     std::map<const ir::Global*, std::string> m_globalNames;
+    std::string m_looseInstance;  // the loose uniforms' block instance (`globals`)
+    std::map<const ir::Global*, std::string> m_looseMemberNames;
     std::map<const ir::Function*, std::string> m_functionNames;
     // Per function being written.
     const ir::Function* m_function = nullptr;

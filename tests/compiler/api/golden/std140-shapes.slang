@@ -1,7 +1,7 @@
 //REFLECT-ENTRY: computeMain compute
 // std140 corner cases in one block: a float after a float3 fills its padding, scalar arrays take 16 bytes per
 // element, matrices (row-major by default) take 16 bytes per stored row, nested structs and arrays of them
-// start on 16 bytes, a bool is 4 bytes.
+// start on 16 bytes, a bool is 4 bytes. (half is refused by the GLSL targets: docs/glsl-targets.md.)
 struct Inner {
     float a;
     float3 b;
@@ -18,7 +18,6 @@ struct Shapes {
     Inner inners[2];
     bool enabled;
     int2 cell;
-    half scale;
 };
 
 ParameterBlock<Shapes> gShapes;

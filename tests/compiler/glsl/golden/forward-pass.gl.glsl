@@ -10,13 +10,13 @@ struct PointLight {
     vec3 color;
 };
 
-struct LightArray {
+struct LightArray_73a4 {
     PointLight[3] lights;
 };
 
-struct LightPair {
+struct LightPair_1eb8 {
     DirectionalLight head;
-    LightArray tail;
+    LightArray_73a4 tail;
 };
 
 struct Geometry {
@@ -39,7 +39,7 @@ layout(std140, binding = 0) uniform gCamera_Block {
 };
 
 layout(std140, binding = 1) uniform lights_Block {
-    LightPair lights;
+    LightPair_1eb8 lights;
 };
 
 layout(location = 0) in vec3 in_position;
@@ -72,7 +72,7 @@ vec3 PointLight_illuminate(PointLight self, Lambertian bxdf, Geometry g, vec3 wo
     return ((self.color * Lambertian_eval(bxdf, wo, wi)) * vec3(clamp(dot(wi, g.normal), 0.0, 1.0))) / vec3(dot(d, d));
 }
 
-vec3 LightArray_illuminate(LightArray self, Lambertian bxdf, Geometry g, vec3 wo)
+vec3 LightArray_illuminate(LightArray_73a4 self, Lambertian bxdf, Geometry g, vec3 wo)
 {
     vec3 sum = vec3(0.0);
     for (int i = 0; i < 3; i++) {
@@ -81,7 +81,7 @@ vec3 LightArray_illuminate(LightArray self, Lambertian bxdf, Geometry g, vec3 wo
     return sum;
 }
 
-vec3 LightPair_illuminate(LightPair self, Lambertian bxdf, Geometry g, vec3 wo)
+vec3 LightPair_illuminate(LightPair_1eb8 self, Lambertian bxdf, Geometry g, vec3 wo)
 {
     return DirectionalLight_illuminate(self.head, bxdf, g, wo) + LightArray_illuminate(self.tail, bxdf, g, wo);
 }

@@ -1,14 +1,14 @@
 #version 450 core
 layout(local_size_x = 8, local_size_y = 1, local_size_z = 1) in;
 
-struct Window {
+struct Window_ddac {
     float[8] weights;
 };
 layout(std430, binding = 0) buffer results_Buffer {
     float data[];
 } results;
 
-float Window_apply(Window self, float x)
+float Window_apply(Window_ddac self, float x)
 {
     float sum = 0.0;
     for (int i = 0; i < 8; ++i) {
@@ -19,7 +19,7 @@ float Window_apply(Window self, float x)
 
 void csMain(uvec3 id)
 {
-    Window w;
+    Window_ddac w;
     for (int i = 0; i < 8; ++i) {
         w.weights[i] = 1.0 / 8.0;
     }

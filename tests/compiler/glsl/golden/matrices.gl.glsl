@@ -5,11 +5,13 @@ struct Transform {
     mat4 world;
     mat3x4 bones;
     mat2 uvRotation;
+    mat4x3 normalToWorld;
 };
 
 layout(std140, binding = 0) uniform Scene {
     layout(offset = 0) mat4 viewProj;
     layout(offset = 64) mat3 normalMatrix;
+    layout(offset = 112, row_major) mat2x3 uvFromWorld;
 };
 layout(std430, binding = 0) readonly buffer transforms_Buffer {
     Transform data[];
@@ -51,7 +53,8 @@ void csMain(uvec3 id)
     mat4 zero = mat4(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
     vec3 n = (vec3(0.0, 0.0, 1.0) * normalMatrix);
     vec3 bone = (p * t.bones);
-    vec2 uv = (vec2(0.5, 0.5) * t.uvRotation);
+    vec2 uv = (vec2(0.5, 0.5) * t.uvRotation) + (world.xyz * uvFromWorld);
+    bone += (p * transpose(t.normalToWorld)) + transpose(t.normalToWorld)[2].xyz;
     mat2 m2 = mat2(1.0, 2.0, 3.0, 4.0);
     float row = (t.world[1][2] + m2[0].y) + determinant(m2);
     mat4 tr = transpose(scaled) + zero;

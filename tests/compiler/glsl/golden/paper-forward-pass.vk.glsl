@@ -10,14 +10,14 @@ struct PointLight {
     vec3 intensity;
 };
 
-struct LightArray {
+struct LightArray_9709 {
     int count;
     PointLight[16] lights;
 };
 
-struct LightPair {
+struct LightPair_7560 {
     DirectionalLight first;
-    LightArray second;
+    LightArray_9709 second;
 };
 
 struct QuadLight {
@@ -25,8 +25,8 @@ struct QuadLight {
     vec3 intensity;
 };
 
-struct LightPair_1 {
-    LightPair first;
+struct LightPair_cb66 {
+    LightPair_7560 first;
     QuadLight second;
 };
 
@@ -55,7 +55,7 @@ layout(std140, set = 0, binding = 0) uniform gCamera_Block {
 };
 
 layout(std140, set = 2, binding = 0) uniform lights_Block {
-    LightPair_1 lights;
+    LightPair_cb66 lights;
 };
 layout(set = 1, binding = 1) uniform texture2D material_albedoMap;
 layout(set = 1, binding = 2) uniform sampler material_sampler;
@@ -105,7 +105,7 @@ vec3 PointLight_illuminate(PointLight self, Lambertian bxdf, SurfaceGeometry geo
     return integrateSingleRay(bxdf, geom, wo, s);
 }
 
-vec3 LightArray_illuminate(LightArray self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
+vec3 LightArray_illuminate(LightArray_9709 self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
 {
     vec3 sum = vec3(0.0);
     for (int i = 0; i < self.count; i++) {
@@ -114,7 +114,7 @@ vec3 LightArray_illuminate(LightArray self, Lambertian bxdf, SurfaceGeometry geo
     return sum;
 }
 
-vec3 LightPair_illuminate(LightPair self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
+vec3 LightPair_illuminate(LightPair_7560 self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
 {
     return DirectionalLight_illuminate(self.first, bxdf, geom, wo) + LightArray_illuminate(self.second, bxdf, geom, wo);
 }
@@ -141,7 +141,7 @@ vec3 QuadLight_illuminate(QuadLight self, Lambertian bxdf, SurfaceGeometry geom,
     return Lambertian_acceptQuadLight(bxdf, self, geom, wo);
 }
 
-vec3 LightPair_illuminate_1(LightPair_1 self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
+vec3 LightPair_illuminate_1(LightPair_cb66 self, Lambertian bxdf, SurfaceGeometry geom, vec3 wo)
 {
     return LightPair_illuminate(self.first, bxdf, geom, wo) + QuadLight_illuminate(self.second, bxdf, geom, wo);
 }

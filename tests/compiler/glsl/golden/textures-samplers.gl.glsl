@@ -1,9 +1,9 @@
 #version 450 core
 
-layout(std140, binding = 0) uniform Globals {
+layout(std140, binding = 0) uniform Globals_fragment {
     layout(offset = 0) vec4 tint;
     layout(offset = 20) float exposure;
-};
+} globals;
 layout(binding = 0, rgba32f) uniform image2D debugImage;
 
 layout(location = 0) in vec2 in_uv;
@@ -35,7 +35,7 @@ vec4 fsMain(vec2 uv, vec3 dir)
     (w = uint(textureSize(albedo_fetch, 0).x), hgt = uint(textureSize(albedo_fetch, 0).y));
     c.x += float(w + hgt);
     imageStore(debugImage, ivec2(uvec2(w / 2u, hgt / 2u)), c);
-    return (c * tint) * vec4(exposure);
+    return (c * globals.tint) * vec4(globals.exposure);
 }
 
 void main()

@@ -1,10 +1,10 @@
 #version 450
 #extension GL_EXT_samplerless_texture_functions : require
 
-layout(std140, set = 0, binding = 0) uniform Globals {
+layout(std140, set = 0, binding = 0) uniform Globals_fragment {
     layout(offset = 0) vec4 tint;
     layout(offset = 20) float exposure;
-};
+} globals;
 layout(set = 0, binding = 1) uniform texture2D albedo;
 layout(set = 0, binding = 5) uniform sampler linearSampler;
 layout(set = 0, binding = 6) uniform sampler pointSampler;
@@ -37,7 +37,7 @@ vec4 fsMain(vec2 uv, vec3 dir)
     (w = uint(textureSize(albedo, 0).x), hgt = uint(textureSize(albedo, 0).y));
     c.x += float(w + hgt);
     imageStore(debugImage, ivec2(uvec2(w / 2u, hgt / 2u)), c);
-    return (c * tint) * vec4(exposure);
+    return (c * globals.tint) * vec4(globals.exposure);
 }
 
 void main()

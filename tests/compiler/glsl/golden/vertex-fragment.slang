@@ -12,11 +12,13 @@ struct VsOut {
 struct FsOut { float4 color : SV_Target0; float4 normal : SV_Target1; };
 
 cbuffer Frame { float4x4 viewProj; float time; };
+float4 tint;       // loose uniforms: the vertex stage reads tint and scale, the fragment stage tint only
+float scale;
 
 [shader("vertex")]
 VsOut vsMain(VsIn input, uint instance : SV_InstanceID) {
     VsOut o;
-    o.position = mul(viewProj, float4(input.position, 1.0));
+    o.position = mul(viewProj, float4(input.position * scale, 1.0)) + tint;
     o.normal = input.normal;
     o.uv = input.uv + time;
     o.material = instance;
@@ -27,7 +29,7 @@ VsOut vsMain(VsIn input, uint instance : SV_InstanceID) {
 FsOut fsMain(VsOut v, bool front : SV_IsFrontFace, uniform float4 fogColor) {
     FsOut o;
     float3 n = normalize(v.normal) * (front ? 1.0 : -1.0);
-    o.color = float4(v.uv, v.position.z, float(v.material));
+    o.color = float4(v.uv, v.position.z, float(v.material)) * tint;
     o.normal = float4(n * 0.5 + 0.5, 1) + fogColor;
     if (o.color.a < 0.0) discard;
     return o;

@@ -14,6 +14,11 @@ struct VsIn {
     vec2 uv;
 };
 
+layout(std140, set = 0, binding = 0) uniform Globals_vertex {
+    layout(offset = 0) vec4 tint;
+    layout(offset = 16) float scale;
+} globals;
+
 layout(std140, set = 0, binding = 1) uniform Frame {
     layout(offset = 0) mat4 viewProj;
     layout(offset = 64) float time;
@@ -29,7 +34,7 @@ layout(location = 2) flat out uint out_material;
 VsOut vsMain(VsIn input_1, uint instance)
 {
     VsOut o;
-    o.position = (vec4(input_1.position, 1.0) * viewProj);
+    o.position = (vec4(input_1.position * vec3(globals.scale), 1.0) * viewProj) + globals.tint;
     o.normal = input_1.normal;
     o.uv = input_1.uv + vec2(time);
     o.material = instance;
@@ -64,9 +69,10 @@ struct VsOut {
     uint material;
 };
 
-layout(std140, set = 0, binding = 0) uniform Globals {
-    layout(offset = 0) vec4 fogColor;
-};
+layout(std140, set = 0, binding = 0) uniform Globals_fragment {
+    layout(offset = 0) vec4 tint;
+    layout(offset = 32) vec4 fogColor;
+} globals;
 
 layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec2 in_uv;
@@ -78,8 +84,8 @@ FsOut fsMain(VsOut v, bool front)
 {
     FsOut o;
     vec3 n = normalize(v.normal) * vec3(front ? 1.0 : (-1.0));
-    o.color = vec4(v.uv, v.position.z, float(v.material));
-    o.normal = vec4((n * vec3(0.5)) + vec3(0.5), 1.0) + fogColor;
+    o.color = vec4(v.uv, v.position.z, float(v.material)) * globals.tint;
+    o.normal = vec4((n * vec3(0.5)) + vec3(0.5), 1.0) + globals.fogColor;
     if (o.color.w < 0.0) {
         discard;
     }

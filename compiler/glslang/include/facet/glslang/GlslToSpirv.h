@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "facet/common/Result.h"
@@ -13,7 +14,7 @@ namespace facet::glsl {
 enum class Stage { Vertex, Fragment, Compute };
 
 struct CompileOptions {
-    bool optimize = false;        // glslang's size optimizer (runs on GLSL input only with size mode)
+    bool optimize = false;             // glslang's size optimizer (runs on GLSL input only with size mode)
     std::string debugName = "shader";  // used in error messages
 };
 
@@ -25,6 +26,11 @@ Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view s
 /// Compiles and links OpenGL-flavoured GLSL (`#version 450 core`, `binding = N`, combined samplers) the way
 /// glslang does for an OpenGL 4.5 client, without producing code: what a GL driver's compiler would refuse.
 Status checkOpenGlGlsl(Stage stage, std::string_view source, const CompileOptions& options = {});
+
+/// Compiles the stages of one OpenGL program and links them together, as glLinkProgram would: the stage
+/// interfaces and the uniform blocks every stage declares must match. `name` is used in error messages.
+Status checkOpenGlProgram(const std::vector<std::pair<Stage, std::string>>& stages,
+                          const std::string& name = "program");
 
 /// SPIR-V words as assembly text (the format of spirv-dis), for `facetc -target spirv-asm` and for reading.
 Result<std::string> disassembleSpirv(const std::vector<uint32_t>& words);
