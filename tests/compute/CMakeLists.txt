@@ -31,9 +31,8 @@ foreach(source IN LISTS FACET_RUN_ERROR_TESTS)
 endforeach()
 
 # The .expected files are what expected.py computes (it rewrites them; --check only compares).
-find_package(Python3 COMPONENTS Interpreter QUIET)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME compute.expected-files-current
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/expected.py --check)
-  set_tests_properties(compute.expected-files-current PROPERTIES LABELS compute)
-endif()
+# Required (scripts/install-deps.sh installs python3), so the check can never silently drop out of the suite.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME compute.expected-files-current
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/expected.py --check)
+set_tests_properties(compute.expected-files-current PROPERTIES LABELS compute)
