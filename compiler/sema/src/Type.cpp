@@ -14,39 +14,39 @@ const char* scalarName(ScalarKind kind) {
 
 namespace {
 
-// A type's identity as bytes: every field that distinguishes it, pointers included (pointers are canonical).
-template <typename T>
-void put(std::string& key, const T& value) {
-    key.append(reinterpret_cast<const char*>(&value), sizeof(value));
-}
+size_t mix(size_t h, size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2)); }
 
-void putIntVal(std::string& key, const IntVal& v) {
-    put(key, v.kind);
-    put(key, v.value);
-    put(key, v.param);
-}
-
-std::string keyOf(const Type& t) {
-    std::string key;
-    put(key, t.kind);
-    put(key, t.scalar);
-    put(key, t.resource);
-    put(key, t.rows);
-    put(key, t.cols);
-    putIntVal(key, t.count);
-    putIntVal(key, t.symRows);
-    putIntVal(key, t.symCols);
-    put(key, t.element);
-    put(key, t.base);
-    put(key, t.decl);
-    for (const GenericArg& a : t.args) {
-        put(key, a.type);
-        putIntVal(key, a.value);
-    }
-    return key;
+size_t hashIntVal(size_t h, const IntVal& v) {
+    h = mix(h, size_t(v.kind));
+    h = mix(h, size_t(v.value));
+    return mix(h, reinterpret_cast<size_t>(v.param));
 }
 
 }  // namespace
+
+// A type's identity: every field that distinguishes it, pointers included (pointers are canonical). Compared
+// field by field rather than through a byte-string key, which cost an allocation per type asked for.
+size_t TypeContext::IdentityHash::operator()(const Type* t) const {
+    size_t h = size_t(t->kind);
+    h = mix(h, size_t(t->scalar));
+    h = mix(h, size_t(t->resource));
+    h = mix(h, t->rows);
+    h = mix(h, t->cols);
+    h = hashIntVal(h, t->count);
+    h = hashIntVal(h, t->symRows);
+    h = hashIntVal(h, t->symCols);
+    h = mix(h, reinterpret_cast<size_t>(t->element));
+    h = mix(h, reinterpret_cast<size_t>(t->base));
+    h = mix(h, reinterpret_cast<size_t>(t->decl));
+    for (const GenericArg& a : t->args) h = hashIntVal(mix(h, reinterpret_cast<size_t>(a.type)), a.value);
+    return h;
+}
+
+bool TypeContext::IdentityEqual::operator()(const Type* a, const Type* b) const {
+    return a->kind == b->kind && a->scalar == b->scalar && a->resource == b->resource && a->rows == b->rows &&
+           a->cols == b->cols && a->count == b->count && a->symRows == b->symRows && a->symCols == b->symCols &&
+           a->element == b->element && a->base == b->base && a->decl == b->decl && a->args == b->args;
+}
 
 TypeContext::TypeContext() {
     Type proto;
@@ -74,13 +74,12 @@ Type* TypeContext::intern(const Type& proto) {
         ++m_tooDeep;
         return m_error;
     }
-    std::string key = keyOf(proto);
-    auto it = m_byKey.find(key);
-    if (it != m_byKey.end()) return it->second;
+    auto it = m_interned.find(&proto);
+    if (it != m_interned.end()) return const_cast<Type*>(*it);
     m_types.push_back(proto);
     Type* made = &m_types.back();
     made->depth = depth;
-    m_byKey.emplace(std::move(key), made);
+    m_interned.insert(made);
     return made;
 }
 
@@ -197,14 +196,27 @@ Type* TypeContext::substitute(Type* type, const Substitution& subst) {
     if (type == nullptr || subst.empty()) return type;
     // Types are DAGs (a typedef of Pair<T, T> shares its halves): each distinct subtree is substituted once,
     // or nesting aliases that double the type would cost 2^depth (found by the fuzzer).
-    std::unordered_map<Type*, Type*> done;
+    SubstitutionMemo done;
     return substituteShared(type, subst, done);
 }
 
-Type* TypeContext::substituteShared(Type* type, const Substitution& subst, std::unordered_map<Type*, Type*>& done) {
+Type* TypeContext::SubstitutionMemo::find(Type* type) const {
+    for (size_t i = 0; i < m_count; ++i)
+        if (m_inline[i].first == type) return m_inline[i].second;
+    auto it = m_overflow.find(type);
+    return it == m_overflow.end() ? nullptr : it->second;
+}
+
+void TypeContext::SubstitutionMemo::add(Type* type, Type* result) {
+    if (m_count < kInline) m_inline[m_count++] = {type, result};
+    else m_overflow.emplace(type, result);
+}
+
+Type* TypeContext::substituteShared(Type* type, const Substitution& subst, SubstitutionMemo& done) {
     if (type == nullptr) return type;
-    auto known = done.find(type);
-    if (known != done.end()) return known->second;
+    // Leaves are cheaper to substitute than to remember.
+    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Void || type->kind == TypeKind::Error) return type;
+    if (Type* known = done.find(type)) return known;
     Type* result = type;
     switch (type->kind) {
         case TypeKind::GenericParam: {
@@ -248,7 +260,7 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, std::
         }
         default: break;
     }
-    done.emplace(type, result);
+    done.add(type, result);
     return result;
 }
 

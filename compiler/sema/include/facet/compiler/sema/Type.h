@@ -6,6 +6,7 @@
 #include <deque>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "facet/compiler/ast/Decl.h"
@@ -159,10 +160,29 @@ public:
 private:
     Type* intern(const Type& proto);
 
-    Type* substituteShared(Type* type, const Substitution& subst, std::unordered_map<Type*, Type*>& done);
+    /// What one substitution has done so far, by type: a few entries inline (most types are small), a map
+    /// beyond (the shared subtrees of a large type).
+    class SubstitutionMemo {
+    public:
+        Type* find(Type* type) const;
+        void add(Type* type, Type* result);
+
+    private:
+        static constexpr size_t kInline = 16;
+        std::pair<Type*, Type*> m_inline[kInline];
+        size_t m_count = 0;
+        std::unordered_map<Type*, Type*> m_overflow;
+    };
+    Type* substituteShared(Type* type, const Substitution& subst, SubstitutionMemo& done);
 
     std::deque<Type> m_types;
-    std::unordered_map<std::string, Type*> m_byKey;
+    struct IdentityHash {
+        size_t operator()(const Type* t) const;
+    };
+    struct IdentityEqual {
+        bool operator()(const Type* a, const Type* b) const;
+    };
+    std::unordered_set<const Type*, IdentityHash, IdentityEqual> m_interned;
     Type* m_error = nullptr;
     Type* m_void = nullptr;
     Type* m_overloads = nullptr;
