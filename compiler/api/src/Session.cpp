@@ -224,9 +224,9 @@ Result<TypeRef> Session::findType(const Module& module, std::string_view typeExp
     for (ast::ModuleDecl* dep : m_impl->dependencies(*module.decl())) {
         const SourceFile* file = m_impl->sources.fileOf(dep->span.begin);
         if (!file) continue;
-        std::string path = fs::path(file->path).is_absolute() || file->path.find('<') == 0
-                               ? file->path
-                               : fs::absolute(file->path).string();
+        // Files on disk by absolute path (the query's folder is not theirs); in-memory modules by the path
+        // they were registered under, which is how the module finder knows them.
+        std::string path = fs::is_regular_file(file->path) ? fs::absolute(file->path).string() : file->path;
         if (quotable(path)) text += "import \"" + path + "\";\n";
     }
     text += "typealias __facet_type_query = " + std::string(typeExpression) + ";\n";

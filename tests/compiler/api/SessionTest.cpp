@@ -76,6 +76,16 @@ TEST(Session, FindsTypesThroughTheModulesImports) {
     EXPECT_EQ(composite.value().type, again.value().type);
 }
 
+TEST(Session, FindsTypesOfAModuleLoadedFromText) {
+    Session session;
+    auto module = session.loadModuleFromSource("in-memory.slang",
+                                               "struct Pair<T> { T a; T b; };\nstruct Item { float x; };\n");
+    ASSERT_TRUE(module.ok()) << module.message();
+    auto pair = session.findType(*module.value(), "Pair<Item>");
+    ASSERT_TRUE(pair.ok()) << pair.message();
+    EXPECT_EQ(pair.value().name(), "Pair<Item>");
+}
+
 TEST(Session, UnknownTypesAndUnmetBoundsAreErrorsWithALocation) {
     Session session(paperSession());
     auto forward = session.loadModuleFromFile(kPaper + "/forward_pass.slang");
