@@ -130,15 +130,16 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         auto fn = generic.functionOf.find(entry.decl);
         if (fn == generic.functionOf.end() || fn->second == nullptr)
             return makeError("entry point '" + entry.name + "' was not lowered to IR");
-        ir::Function& entryFunction = *fn->second;
-        // A function named with a stage but without [shader]/[numthreads] becomes an entry of that stage.
-        if (entryFunction.stage == ir::Stage::None) entryFunction.stage = irStage(entry.stage);
+        const ir::Function& entryFunction = *fn->second;
         Kernel kernel;
         phase = Clock::now();
         auto specialized = specializeEntryPoint(generic, entryFunction, argsOf[e], checker, m_impl->diagnostics);
         if (!specialized.ok()) return m_impl->failure(specialized.message());
-        const ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
+        ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
         if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
+        // The stage is the request's: a function without [shader] may be an entry of any stage. Set on the
+        // kernel's own copy, so the session's generic IR stays as lowered.
+        specializedEntry->stage = irStage(entry.stage);
         kernel.specializeSeconds = secondsSince(phase);
         phase = Clock::now();
         auto code = targets::emitGlsl(*specialized.value(), *specializedEntry, program->bindings, flavor,
