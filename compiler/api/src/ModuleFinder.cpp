@@ -1,6 +1,8 @@
 #include "facet/compiler/api/ModuleFinder.h"
 
 #include <algorithm>
+#include <functional>
+#include <set>
 
 #include "facet/compiler/Parser.h"
 
@@ -82,6 +84,48 @@ ast::ModuleDecl* ModuleFinder::loadSource(std::string_view path, std::string_vie
     if (same != m_byPath.end()) return same->second;
     FileId file = m_sources.addFile(std::string(path), std::string(source));
     return remember(std::string(path), parseTokens(file));
+}
+
+namespace {
+
+std::string referenceName(const ast::ModuleReferenceDecl& ref) {
+    std::string name(ref.fileName);
+    for (const ast::Identifier& part : ref.path) name += (name.empty() ? "" : ".") + std::string(part.text());
+    return name;
+}
+
+}  // namespace
+
+std::vector<ast::ModuleDecl*> ModuleFinder::filesOf(ast::ModuleDecl& module) {
+    std::vector<ast::ModuleDecl*> files{&module};
+    for (size_t i = 0; i < files.size(); ++i)
+        for (ast::Decl* m : files[i]->members) {
+            auto* inc = m->as<ast::IncludeDecl>();
+            if (!inc) continue;
+            std::string path(inc->fileName);
+            if (path.empty()) {
+                for (const ast::Identifier& part : inc->path) path += (path.empty() ? "" : "/") + std::string(part.text());
+                path += ".slang";
+            }
+            ast::ModuleDecl* part = loadPart(path, inc->span.begin);
+            if (part && std::find(files.begin(), files.end(), part) == files.end()) files.push_back(part);
+        }
+    return files;
+}
+
+std::vector<ast::ModuleDecl*> ModuleFinder::dependencyOrder(ast::ModuleDecl& root) {
+    std::vector<ast::ModuleDecl*> order;
+    std::set<const ast::ModuleDecl*> seen;
+    std::function<void(ast::ModuleDecl*)> visit = [&](ast::ModuleDecl* module) {
+        if (!module || !seen.insert(module).second) return;
+        std::vector<ast::ModuleDecl*> files = filesOf(*module);
+        for (ast::ModuleDecl* file : files)
+            for (ast::Decl* m : file->members)
+                if (auto* imp = m->as<ast::ImportDecl>()) visit(load(referenceName(*imp)));
+        order.insert(order.end(), files.begin(), files.end());
+    };
+    visit(&root);
+    return order;
 }
 
 bool ModuleFinder::isPart(const ast::ModuleDecl* file) const {

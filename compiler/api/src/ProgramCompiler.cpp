@@ -88,7 +88,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
     // The binding layout every stage agrees on: globals of the first entry's module and its imports, then each
     // entry's uniform parameters in entry order (Slang's rule for programs of several entry points).
     std::vector<layout::ShaderParameter> globals;
-    for (ast::ModuleDecl* file : m_impl->filesOf(m_impl->dependencies(*request.entryPoints[0].module->decl()))) {
+    for (ast::ModuleDecl* file : m_impl->programFiles(*request.entryPoints[0].module->decl())) {
         std::vector<layout::ShaderParameter> declared = layout::globalParameters(*file);
         globals.insert(globals.end(), declared.begin(), declared.end());
     }

@@ -61,12 +61,6 @@ bool shaderStageOf(const ast::Decl& decl, Stage& stage) {
     return true;
 }
 
-std::string referenceName(const ast::ModuleReferenceDecl& ref) {
-    std::string name(ref.fileName);
-    for (const ast::Identifier& part : ref.path) name += (name.empty() ? "" : ".") + std::string(part.text());
-    return name;
-}
-
 /// `"` and `\` cannot appear in an import string; paths with them are not importable by a type query.
 bool quotable(const std::string& path) { return path.find_first_of("\"\\\n") == std::string::npos; }
 
@@ -110,40 +104,8 @@ Result<Module*> Session::Impl::adopt(ast::ModuleDecl* decl, const std::string& p
     return result;
 }
 
-std::vector<ast::ModuleDecl*> Session::Impl::dependencies(const ast::ModuleDecl& root) {
-    std::vector<ast::ModuleDecl*> order;
-    std::set<const ast::ModuleDecl*> seen;
-    // Depth first, imports before importers: the order the checker checked them in.
-    std::function<void(ast::ModuleDecl*)> visit = [&](ast::ModuleDecl* module) {
-        if (!module || !seen.insert(module).second) return;
-        for (ast::ModuleDecl* file : filesOf({module}))
-            for (ast::Decl* m : file->members)
-                if (auto* imp = m->as<ast::ImportDecl>()) visit(finder->load(referenceName(*imp)));
-        order.push_back(module);
-    };
-    visit(const_cast<ast::ModuleDecl*>(&root));
-    return order;
-}
-
-std::vector<ast::ModuleDecl*> Session::Impl::filesOf(const std::vector<ast::ModuleDecl*>& primaries) {
-    std::vector<ast::ModuleDecl*> files;
-    for (ast::ModuleDecl* primary : primaries) {
-        size_t first = files.size();
-        files.push_back(primary);
-        for (size_t i = first; i < files.size(); ++i)
-            for (ast::Decl* m : files[i]->members) {
-                auto* inc = m->as<ast::IncludeDecl>();
-                if (!inc) continue;
-                std::string path(inc->fileName);
-                if (path.empty()) {
-                    for (const ast::Identifier& part : inc->path) path += (path.empty() ? "" : "/") + std::string(part.text());
-                    path += ".slang";
-                }
-                ast::ModuleDecl* part = finder->loadPart(path, inc->span.begin);
-                if (part && std::find(files.begin() + first, files.end(), part) == files.end()) files.push_back(part);
-            }
-    }
-    return files;
+std::vector<ast::ModuleDecl*> Session::Impl::programFiles(const ast::ModuleDecl& module) {
+    return finder->dependencyOrder(const_cast<ast::ModuleDecl&>(module));
 }
 
 Result<const ir::Module*> Session::Impl::loweredIr() {
@@ -178,7 +140,7 @@ Result<Module*> Session::loadModuleFromSource(std::string_view path, std::string
 
 std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
     std::vector<EntryPointRef> entries;
-    for (ast::ModuleDecl* file : m_impl->filesOf({module.decl()}))
+    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl()))
         for (ast::Decl* m : file->members) {
             auto* func = m->as<ast::FuncDecl>();
             Stage stage;
@@ -195,7 +157,7 @@ std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name, Stage stage) {
-    for (ast::ModuleDecl* file : m_impl->filesOf({module.decl()}))
+    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl()))
         for (ast::Decl* m : file->members) {
             auto* func = m->as<ast::FuncDecl>();
             if (!func || !func->body || func->name.text() != name) continue;
@@ -221,7 +183,8 @@ Result<TypeRef> Session::findType(const Module& module, std::string_view typeExp
     // The expression is checked as an alias in a small module of its own that imports `module` and everything
     // it imports, so names resolve as they do inside it and a bad name is reported with a location.
     std::string text;
-    for (ast::ModuleDecl* dep : m_impl->dependencies(*module.decl())) {
+    for (ast::ModuleDecl* dep : m_impl->programFiles(*module.decl())) {
+        if (m_impl->finder->isPart(dep)) continue;  // parts are reached through their module
         const SourceFile* file = m_impl->sources.fileOf(dep->span.begin);
         if (!file) continue;
         // Files on disk by absolute path (the query's folder is not theirs); in-memory modules by the path

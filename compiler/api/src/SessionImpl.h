@@ -27,10 +27,8 @@ struct Session::Impl {
     Error failure(const std::string& fallback);
 
     Result<Module*> adopt(ast::ModuleDecl* decl, const std::string& path);
-    /// `module` and every module it imports, transitively, imports first (the order their globals bind in).
-    std::vector<ast::ModuleDecl*> dependencies(const ast::ModuleDecl& module);
-    /// Every file of those modules (their `__include`d parts after each primary file).
-    std::vector<ast::ModuleDecl*> filesOf(const std::vector<ast::ModuleDecl*>& modules);
+    /// The files whose globals a program of `module` binds, in binding order (ModuleFinder::dependencyOrder).
+    std::vector<ast::ModuleDecl*> programFiles(const ast::ModuleDecl& module);
     /// The IR of every loaded module, lowered once per set of loaded modules.
     Result<const ir::Module*> loweredIr();
     /// The (texture, sampler) pairs the loaded code uses, for the GL pairing of block layouts.

@@ -41,7 +41,7 @@ std::string outputPath(const std::string& out, const std::string& entry, size_t 
 
 }  // namespace
 
-std::string emitTarget(const Options& options, std::vector<ast::ModuleDecl*> imports, ast::ModuleDecl& main,
+std::string emitTarget(const Options& options, const std::vector<ast::ModuleDecl*>& modules,
                        const std::vector<ast::GenericArg>& args, SemanticChecker& checker,
                        DiagnosticSink& diagnostics) {
     const Target target = *options.target;
@@ -53,12 +53,11 @@ std::string emitTarget(const Options& options, std::vector<ast::ModuleDecl*> imp
         diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{}, "-target spirv writes binary SPIR-V: give -o FILE");
         return {};
     }
-    std::vector<ast::ModuleDecl*> modules = imports;
-    modules.push_back(&main);
     std::unique_ptr<ir::Module> lowered = lowerToIr(modules, checker, diagnostics);
     if (diagnostics.hasErrors()) return {};
 
-    // The program's layout: every module's globals in load order, then each entry's uniform parameters.
+    // The program's layout: every module's globals in dependency order (as the Session binds them, so
+    // -reflection-json agrees), then each entry's uniform parameters.
     std::vector<layout::ShaderParameter> globals, entryParams;
     for (ast::ModuleDecl* m : modules) {
         std::vector<layout::ShaderParameter> declared = layout::globalParameters(*m);

@@ -9,11 +9,12 @@
 
 namespace facet::compiler::driver {
 
-/// Lowers `imports` + `main`, lays out the program's parameters (globals of every module, then each entry's
+/// Lowers `modules` (ModuleFinder::dependencyOrder of the main module), lays out the program's parameters
+/// (globals of every module in that order, then each entry's
 /// uniform parameters), specializes each -entry with `args` and emits the target. SPIR-V goes through
 /// glslang and spirv-val. Output goes to -o (several entries: the entry's name before the extension,
 /// `out.vsMain.spv`); without -o, text targets are returned for stdout. Problems are diagnostics.
-std::string emitTarget(const Options& options, std::vector<ast::ModuleDecl*> imports, ast::ModuleDecl& main,
+std::string emitTarget(const Options& options, const std::vector<ast::ModuleDecl*>& modules,
                        const std::vector<ast::GenericArg>& args, SemanticChecker& checker, DiagnosticSink& diagnostics);
 
 }  // namespace facet::compiler::driver

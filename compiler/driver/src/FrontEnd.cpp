@@ -147,7 +147,7 @@ FrontEndResult runFrontEnd(const Options& options) {
         }
         if (options.emit == EmitKind::Ir && !diagnostics.hasErrors()) result.output = emitIr(options, modules.loaded(), *module, checker, diagnostics);
         if (options.target && options.emit == EmitKind::None && !diagnostics.hasErrors())
-            result.output = emitTarget(options, modules.loaded(), *module,
+            result.output = emitTarget(options, modules.dependencyOrder(*module),
                                        specializationArgs(*module, options.specializationArguments.size()), checker, diagnostics);
     }
     result.diagnostics = formatDiagnostics(sources, diagnostics);

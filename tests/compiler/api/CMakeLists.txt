@@ -13,3 +13,11 @@ add_test(NAME facetc.ReflectionJsonMatchesTheGolden
                  -DOUT=${CMAKE_BINARY_DIR}/test-output/facetc-compute-buffers.json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFacetcReflection.cmake)
 set_tests_properties(facetc.ReflectionJsonMatchesTheGolden PROPERTIES LABELS compiler)
+
+# facetc's emitted bindings and its reflection agree on a program whose globals come from several modules.
+add_test(NAME facetc.BindingsAgreeWithReflectionAcrossModules
+         COMMAND ${CMAKE_COMMAND} -DFACETC=$<TARGET_FILE:facetc>
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/binding-order/main.slang
+                 -DOUT=${CMAKE_BINARY_DIR}/test-output/binding-order
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBindingOrder.cmake)
+set_tests_properties(facetc.BindingsAgreeWithReflectionAcrossModules PROPERTIES LABELS compiler)

@@ -39,6 +39,13 @@ public:
     const std::vector<ast::ModuleDecl*>& loaded() const { return m_loadOrder; }
     /// The modules among them (not `__include`d parts), in load order.
     const std::vector<ast::ModuleDecl*>& modules() const { return m_moduleOrder; }
+    /// `root` and every module it imports, transitively, imports before importers (depth first, in import
+    /// order), each module followed by its `__include`d parts. This is the one order the program's
+    /// parameters bind in and lowering takes, for facetc and the Session alike. Call after checking `root`.
+    std::vector<ast::ModuleDecl*> dependencyOrder(ast::ModuleDecl& root);
+    /// `module`'s own files: itself, then the parts its `__include`s name (theirs too), each once.
+    std::vector<ast::ModuleDecl*> filesOf(ast::ModuleDecl& module);
+
     /// Whether a parsed file is a module part (`__include`d) rather than a module of its own.
     bool isPart(const ast::ModuleDecl* file) const;
 
