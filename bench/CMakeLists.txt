@@ -2,3 +2,5 @@
 add_subdirectory(rhi-draws)
 add_subdirectory(frontend)
 add_subdirectory(compile)
+add_subdirectory(plot)
+add_subdirectory(render)

@@ -9,7 +9,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools
   libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libglx-mesa0
   libglm-dev libglfw3-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libgtest-dev
-  xvfb xauth python3
+  xvfb xauth python3 assimp-testmodels
 )
 
 missing=()

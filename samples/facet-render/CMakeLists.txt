@@ -1,0 +1,2 @@
+# facet-render: the glTF forward renderer (three shading-system designs).
+add_subdirectory(scene)

@@ -1,0 +1,1 @@
+# The scene model and glTF loader.

@@ -1,0 +1,1 @@
+# Quad light tests.

@@ -1,0 +1,1 @@
+# Scene loading tests.

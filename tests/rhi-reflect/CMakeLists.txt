@@ -1,0 +1,1 @@
+# Block cursor, type IDs and variant cache tests.

@@ -1,0 +1,1 @@
+# Shader library tests.
