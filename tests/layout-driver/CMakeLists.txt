@@ -11,5 +11,6 @@ add_executable(facet_layout_driver_tests
   SpirvDecorations.cpp)
 target_link_libraries(facet_layout_driver_tests PRIVATE facet_compiler_api facet_backend_gl facet_test_main)
 target_compile_definitions(facet_layout_driver_tests PRIVATE
-  FACET_LAYOUT_SHAPES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shapes")
+  FACET_LAYOUT_SHAPES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shapes"
+  FACET_SHADERLIB_DIR="${CMAKE_SOURCE_DIR}/shaderlib")
 facet_add_gtest(facet_layout_driver_tests)

@@ -52,7 +52,7 @@ Result<DriverView> glView(GlDriver& driver, const CompiledShape& compiled) {
 /// A shape the compiler refuses today: the refusal must still come, with its message (a silent acceptance
 /// would leave the shape untested; an acceptance means the directive should go and the shape be compared).
 void expectRefused(const Shape& shape, Target target) {
-    compiler::Session session;
+    compiler::Session session(shapeSessionDesc());
     Result<CompiledShape> compiled = compileShape(session, shape, target);
     ASSERT_FALSE(compiled.ok()) << shape.name << " now compiles for " << compiler::targetName(target)
                                 << ": remove its LAYOUT-DRIVER-UNSUPPORTED line so the drivers check it";
@@ -117,7 +117,7 @@ protected:
         Result<GlDriver*> driver = GlDriver::forBackend(backend);
         ASSERT_TRUE(driver.ok()) << "a requested backend must start: " << driver.message();
         if (!s.unsupported.empty()) return expectRefused(s, Target::GlslOpenGL);
-        compiler::Session session;
+        compiler::Session session(shapeSessionDesc());
         Result<CompiledShape> compiled = compileShape(session, s, Target::GlslOpenGL);
         ASSERT_TRUE(compiled.ok()) << compiled.message();
         Result<DriverView> view = glView(*driver.value(), compiled.value());
@@ -134,7 +134,7 @@ protected:
 TEST_P(LayoutDriver, SpirvDecorations) {
     const Shape& s = shape();
     if (!s.unsupported.empty()) return expectRefused(s, Target::Spirv);
-    compiler::Session session;
+    compiler::Session session(shapeSessionDesc());
     Result<CompiledShape> compiled = compileShape(session, s, Target::Spirv);
     ASSERT_TRUE(compiled.ok()) << compiled.message();
     ASSERT_FALSE(compiled.value().spirv.empty());

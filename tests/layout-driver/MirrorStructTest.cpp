@@ -208,7 +208,7 @@ class MirrorStruct : public ::testing::TestWithParam<MirrorCase> {};
 TEST_P(MirrorStruct, OffsetsAndSizeEqualReflection) {
     const MirrorCase& mirror = GetParam();
     const Shape& shape = shapeNamed(mirror.shape);
-    compiler::Session session;
+    compiler::Session session(shapeSessionDesc());
     Result<CompiledShape> compiled = compileShape(session, shape, compiler::Target::GlslOpenGL);
     ASSERT_TRUE(compiled.ok()) << compiled.message();
     ASSERT_EQ(compiled.value().buffers.size(), 1u) << compiled.value().blocks;

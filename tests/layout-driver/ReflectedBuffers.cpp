@@ -78,6 +78,13 @@ std::string describeBlocks(const layout::ProgramBindingLayout& bindings) {
 
 }  // namespace
 
+SessionDesc shapeSessionDesc() {
+    SessionDesc desc;
+    for (const char* dir : {"brdf", "materials", "lights", "scene"})
+        desc.searchPaths.push_back(std::string(FACET_SHADERLIB_DIR) + "/" + dir);
+    return desc;
+}
+
 Result<CompiledShape> compileShape(Session& session, const Shape& shape, Target target) {
     Result<Module*> module = session.loadModuleFromSource(shape.path, shape.source);
     if (!module.ok()) return module.error();

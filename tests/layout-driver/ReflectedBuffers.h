@@ -35,6 +35,10 @@ struct CompiledShape {
 /// Loads the shape into `session`, specializes its entry point with the shape's type arguments, compiles it
 /// for `target` and collects its data buffers. Storage buffers whose element is not a struct (the output) are
 /// left out: they have no fields to compare.
+/// A session for compiling shapes: the shader library's folders are on its search path, so shapes may import
+/// the library's modules (the shaderlib-* shapes check the blocks the renderer binds).
+compiler::SessionDesc shapeSessionDesc();
+
 Result<CompiledShape> compileShape(compiler::Session& session, const Shape& shape, compiler::Target target);
 
 /// The fields of a struct or array layout by path, flattened the way layout/ flattens a block's uniform data

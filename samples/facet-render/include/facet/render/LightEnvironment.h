@@ -1,0 +1,40 @@
+#pragma once
+// The scene's lights as one shader-library light-environment type, composed from the kinds the scene has
+// (data driven, paper section 6.3): each kind present becomes a LightArray<Kind, count>, ambient terms are summed
+// into one AmbientLight, and the parts nest as LightPair<first, LightPair<second, ...>>. The composition also
+// records where each part sits in the type (its field path), so a block of that type is filled by path.
+#include <string>
+#include <vector>
+
+#include "facet/render/Scene.h"
+#include "facet/rhi/reflect/BlockCursor.h"
+
+namespace facet::render {
+
+/// One part of the environment: every light of one kind.
+struct LightGroup {
+    Light::Type type = Light::Type::Point;
+    std::vector<uint32_t> lights;  // indices into Scene::lights
+    std::string typeExpression;    // "LightArray<PointLight, 4>" or "AmbientLight"
+    std::vector<std::string> path;  // field steps from the environment's root ("tail", "head")
+};
+
+struct LightEnvironment {
+    std::string typeExpression;  // the whole environment type
+    std::vector<LightGroup> groups;
+    bool hasQuadLights = false;  // the quad_light module must be loaded to name the type
+};
+
+/// The environment of a scene's lights (an ambient term of zero when the scene has none at all).
+LightEnvironment composeLightEnvironment(const Scene& scene);
+
+/// The shader library's struct for a light kind ("PointLight", ..., "QuadLight").
+const char* lightTypeName(Light::Type type);
+
+/// Writes one light's fields at `cursor` (a struct of the light's library type).
+Status fillLight(const rhi::reflect::BlockCursor& cursor, const Light& light);
+/// Writes every light of the environment under `root` (a value of environment.typeExpression).
+Status fillLightEnvironment(const rhi::reflect::BlockCursor& root, const LightEnvironment& environment,
+                            const Scene& scene);
+
+}  // namespace facet::render

@@ -1,0 +1,58 @@
+#pragma once
+// The renderer's link to the compiler: one compiler Session over the shader library for the device's target,
+// and the step from a compiled program (kernels + reflected bindings) to an RHI pipeline with the renderer's
+// fixed vertex layout and attachments. Every design compiles through it, so compile times compare.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "facet/compiler/Session.h"
+#include "facet/rhi/Device.h"
+
+namespace facet::render {
+
+/// A pipeline and the block layouts its program was made with (block i = Vulkan set i / GL range i).
+struct CompiledPipeline {
+    rhi::Ref<rhi::Pipeline> pipeline;
+    std::vector<rhi::Ref<rhi::BlockLayout>> blockLayouts;
+    const compiler::CompiledProgram* program = nullptr;  // owned by the session
+};
+
+class ShaderSystem {
+public:
+    /// A session whose search paths are the shader library's folders.
+    explicit ShaderSystem(rhi::Device& device);
+
+    compiler::Session& session() { return *m_session; }
+    rhi::Device& device() { return m_device; }
+    /// Spirv on Vulkan, GlslOpenGL on GL.
+    compiler::Target target() const { return m_target; }
+
+    /// Loads a shader-library module by name (cached by the session).
+    Result<compiler::Module*> module(std::string_view name);
+    /// Finds a (possibly generic-applied) type expression in the scope of a module.
+    Result<compiler::TypeRef> type(const compiler::Module& scope, std::string_view expression);
+
+    /// Compiles vertex + fragment entries with their generic arguments and makes the pipeline.
+    Result<CompiledPipeline> compile(const std::vector<compiler::EntryPointRef>& entries,
+                                     const std::vector<compiler::SpecializationArg>& args, const std::string& label);
+    /// The RHI layout of a reflected block (deduplicated by the device).
+    Result<rhi::Ref<rhi::BlockLayout>> blockLayout(const compiler::layout::BlockBindingLayout& block);
+
+    /// Time spent in compile() (front end excluded: modules load once), and how many pipelines it made.
+    double compileSeconds() const { return m_compileSeconds; }
+    uint32_t pipelinesCompiled() const { return m_pipelinesCompiled; }
+
+private:
+    rhi::Device& m_device;
+    compiler::Target m_target;
+    std::unique_ptr<compiler::Session> m_session;
+    double m_compileSeconds = 0;
+    uint32_t m_pipelinesCompiled = 0;
+};
+
+/// The render targets' formats every pipeline is made for.
+inline constexpr rhi::Format kColorFormat = rhi::Format::RGBA8Unorm;
+inline constexpr rhi::Format kDepthFormat = rhi::Format::Depth32Float;
+
+}  // namespace facet::render

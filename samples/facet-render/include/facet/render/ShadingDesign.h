@@ -1,0 +1,68 @@
+#pragma once
+// One of the three shading-system designs (docs/renderer.md): how a design compiles its variants, keeps its
+// parameters and records a frame's draws. The renderer owns the device, the scene's GPU data, the render pass and
+// the timing; a design only decides what is bound for each draw.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "facet/render/GpuScene.h"
+#include "facet/render/RenderOptions.h"
+#include "facet/render/Scene.h"
+#include "facet/render/ShaderSystem.h"
+
+namespace facet::render {
+
+/// Per-frame view parameters.
+struct FrameView {
+    glm::mat4 viewProj{1.0f};  // world to clip, API y flip applied
+    glm::vec3 cameraPosition{0.0f};
+    float exposure = 1.0f;
+};
+
+/// What a design did in the last frame (for the summary and the benchmarks).
+struct DesignCounters {
+    uint32_t draws = 0;
+    uint32_t pipelineBinds = 0;
+    uint32_t blockBinds = 0;
+    uint32_t blockCommits = 0;    // blocks filled and uploaded during the frame
+    uint64_t variantLookups = 0;  // per-draw variant lookups (string or ID keyed)
+    double variantLookupSeconds = 0;  // time inside them (measured only when asked: see setMeasureLookups)
+};
+
+/// Everything a design reads; owned by the renderer and alive as long as the design.
+struct DesignContext {
+    rhi::Device& device;
+    const Scene& scene;
+    const GpuScene& gpu;
+    ShaderSystem& shaders;
+    std::vector<uint32_t> drawOrder;  // indices into scene.draws, sorted by material then primitive
+};
+
+class ShadingDesign {
+public:
+    virtual ~ShadingDesign() = default;
+    virtual DesignKind kind() const = 0;
+    /// Load time: modules, types, variants the scene needs (compiled here, on first use) and long-lived blocks.
+    virtual Status load() = 0;
+    /// Records the frame's draws into an open render pass. Everything per frame that is CPU work of the design
+    /// (block filling, uploads, variant lookups) happens here, so the renderer's encode time covers it.
+    virtual Status encodeFrame(rhi::CommandEncoder& encoder, const FrameView& view) = 0;
+    const DesignCounters& counters() const { return m_counters; }
+    /// Times every variant lookup with a clock (adds its own cost; for the lookup benchmark only).
+    void setMeasureLookups(bool measure) { m_measureLookups = measure; }
+    /// How many distinct pipeline variants the design compiled.
+    virtual uint32_t variantCount() const = 0;
+
+protected:
+    DesignCounters m_counters;
+    bool m_measureLookups = false;
+};
+
+std::unique_ptr<ShadingDesign> createBlocksDesign(DesignContext& context);
+std::unique_ptr<ShadingDesign> createUberDesign(DesignContext& context);
+std::unique_ptr<ShadingDesign> createPreprocessorDesign(DesignContext& context);
+
+}  // namespace facet::render

@@ -1,0 +1,207 @@
+// The `blocks` design (paper sections 6.1-6.3): the generic forward pass forwardFragment<M : IMaterial,
+// L : ILightEnv> with one ParameterBlock per material, one for the light environment (its type composed from the
+// scene's lights), one per camera and one per draw transform, all built and committed at load. Per draw the
+// design looks the variant up by the small integer IDs of the bound blocks' types and binds handles; nothing is
+// filled or uploaded per draw, and no string is touched.
+#include <chrono>
+#include <optional>
+
+#include "DesignSupport.h"
+#include "facet/render/LightEnvironment.h"
+#include "facet/render/MaterialBinding.h"
+#include "facet/rhi/reflect/TypeIds.h"
+#include "facet/rhi/reflect/VariantCache.h"
+
+namespace facet::render {
+
+using namespace rhi;
+using reflect::BlockCursor;
+using reflect::TypeId;
+namespace fc = compiler;
+
+namespace {
+
+/// A block built from a reflected type, with the layout its cursor needs.
+struct TypedBlock {
+    fc::TypeRef type;
+    TypeId id = reflect::TypeIdRegistry::kInvalid;
+    const fc::layout::BlockBindingLayout* layout = nullptr;
+    Ref<ParameterBlock> block;
+};
+
+class BlocksDesign final : public ShadingDesign {
+public:
+    explicit BlocksDesign(DesignContext& context) : m_context(context) {}
+    DesignKind kind() const override { return DesignKind::Blocks; }
+    uint32_t variantCount() const override { return uint32_t(m_variants.size()); }
+
+    Status load() override {
+        ShaderSystem& shaders = m_context.shaders;
+        const Scene& scene = m_context.scene;
+        m_lights = composeLightEnvironment(scene);
+        std::vector<std::string> imports = materialModules();
+        imports.push_back("forward");
+        imports.push_back("light_composites");
+        if (m_lights.hasQuadLights) imports.push_back("quad_light");  // data driven: only when the scene has them
+        auto scope = makeScopeModule(shaders, "blocks", imports);
+        if (!scope.ok()) return scope.error();
+        auto forward = shaders.module("forward");
+        if (!forward.ok()) return forward.error();
+        auto vertex = shaders.session().findEntryPoint(*forward.value(), "forwardVertex");
+        if (!vertex.ok()) return vertex.error();
+        auto fragment = shaders.session().findEntryPoint(*forward.value(), "forwardFragment");
+        if (!fragment.ok()) return fragment.error();
+        m_entries = {vertex.value(), fragment.value()};
+
+        // Camera and light environment: one block each.
+        FACET_TRY(makeBlock(*scope.value(), "Camera", m_camera));
+        m_cameraViewProj = BlockCursor(*m_camera.block, *m_camera.layout)["viewProj"];
+        m_cameraPosition = BlockCursor(*m_camera.block, *m_camera.layout)["position"];
+        m_cameraExposure = BlockCursor(*m_camera.block, *m_camera.layout)["exposure"];
+        FACET_TRY(makeBlock(*scope.value(), m_lights.typeExpression, m_lightBlock));
+        FACET_TRY(fillLightEnvironment(BlockCursor(*m_lightBlock.block, *m_lightBlock.layout), m_lights, scene));
+        FACET_TRY(m_lightBlock.block->commit());
+
+        // One block per material, of the material's own (specialized) type.
+        m_materials.resize(scene.materials.size());
+        for (size_t i = 0; i < scene.materials.size(); ++i) {
+            const Material& material = scene.materials[i];
+            FACET_TRY(makeBlock(*scope.value(), materialTypeExpression(material), m_materials[i]));
+            Status filled =
+                fillMaterial(BlockCursor(*m_materials[i].block, *m_materials[i].layout), material, m_context.gpu);
+            if (!filled.ok()) return makeError("material '" + material.name + "': " + filled.message());
+            FACET_TRY(m_materials[i].block->commit());
+        }
+
+        // One transform block per draw, filled once: a static scene uploads nothing per frame.
+        TypedBlock transformType;
+        FACET_TRY(makeBlock(*scope.value(), "DrawTransform", transformType));
+        m_draws.resize(scene.draws.size());
+        for (size_t i = 0; i < scene.draws.size(); ++i) {
+            const DrawItem& item = scene.draws[i];
+            auto block = m_context.device.createParameterBlock(transformType.block->layout());
+            if (!block.ok()) return block.error();
+            BlockCursor cursor(*block.value(), *transformType.layout);
+            FACET_TRY(setMatrix(cursor["world"], item.world));
+            FACET_TRY(setMatrix(cursor["normalMatrix"], item.normalMatrix));
+            FACET_TRY(block.value()->commit());
+            const Primitive& primitive = scene.primitives[item.primitive];
+            DrawRecord& record = m_draws[i];
+            record.transform = block.value();
+            record.material = uint32_t(primitive.material);
+            record.primitive = item.primitive;
+            record.key = reflect::VariantKey{m_materials[record.material].id, m_lightBlock.id};
+        }
+
+        // Variants: compiled on first use, which for a static scene is this walk over its draws.
+        for (uint32_t index : m_context.drawOrder) {
+            const DrawRecord& record = m_draws[index];
+            auto variant = m_variants.findOrCreate(record.key, [&]() -> Result<CompiledPipeline> {
+                const TypedBlock& material = m_materials[record.material];
+                return shaders.compile(m_entries,
+                                       {fc::SpecializationArg::ofType(material.type),
+                                        fc::SpecializationArg::ofType(m_lightBlock.type)},
+                                       "forward<" + m_typeIds.nameOf(material.id) + ", " +
+                                           m_typeIds.nameOf(m_lightBlock.id) + ">");
+            });
+            if (!variant.ok()) return variant.error();
+        }
+        return {};
+    }
+
+    Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
+        m_counters = {};
+        FACET_TRY(setMatrix(*m_cameraViewProj, view.viewProj));
+        FACET_TRY(m_cameraPosition->setFloats(&view.cameraPosition.x, 3));
+        FACET_TRY(m_cameraExposure->set(view.exposure));
+        FACET_TRY(m_camera.block->commit());
+        ++m_counters.blockCommits;
+
+        const CompiledPipeline* bound = nullptr;
+        uint32_t boundMaterial = ~0u, boundPrimitive = ~0u;
+        for (uint32_t index : m_context.drawOrder) {
+            const DrawRecord& draw = m_draws[index];
+            const CompiledPipeline* variant = lookup(draw.key);
+            if (!variant) return makeError("no variant for draw " + std::to_string(index));
+            if (variant != bound) {
+                encoder.setPipeline(variant->pipeline);
+                encoder.setBlock(0, m_camera.block);
+                encoder.setBlock(3, m_lightBlock.block);
+                bound = variant;
+                boundMaterial = ~0u;
+                ++m_counters.pipelineBinds;
+                m_counters.blockBinds += 2;
+            }
+            if (draw.material != boundMaterial) {
+                encoder.setBlock(2, m_materials[draw.material].block);
+                boundMaterial = draw.material;
+                ++m_counters.blockBinds;
+            }
+            encoder.setBlock(1, draw.transform);
+            ++m_counters.blockBinds;
+            const GpuPrimitive& primitive = m_context.gpu.primitives()[draw.primitive];
+            if (draw.primitive != boundPrimitive) {
+                encoder.setVertexBuffer(0, primitive.vertices);
+                encoder.setIndexBuffer(primitive.indices, IndexFormat::Uint32);
+                boundPrimitive = draw.primitive;
+            }
+            encoder.drawIndexed(primitive.indexCount);
+            ++m_counters.draws;
+        }
+        return {};
+    }
+
+private:
+    struct DrawRecord {
+        Ref<ParameterBlock> transform;
+        uint32_t material = 0;
+        uint32_t primitive = 0;
+        reflect::VariantKey key;
+    };
+
+    const CompiledPipeline* lookup(const reflect::VariantKey& key) {
+        ++m_counters.variantLookups;
+        if (!m_measureLookups) return m_variants.find(key);
+        auto start = std::chrono::steady_clock::now();
+        const CompiledPipeline* found = m_variants.find(key);
+        m_counters.variantLookupSeconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return found;
+    }
+
+    Status makeBlock(const fc::Module& scope, const std::string& expression, TypedBlock& out) {
+        auto type = m_context.shaders.type(scope, expression);
+        if (!type.ok()) return makeError("type '" + expression + "': " + type.message());
+        auto layout = m_context.shaders.session().parameterBlockLayout(type.value());
+        if (!layout.ok()) return makeError("type '" + expression + "': " + layout.message());
+        auto rhiLayout = m_context.shaders.blockLayout(*layout.value());
+        if (!rhiLayout.ok()) return rhiLayout.error();
+        auto block = m_context.device.createParameterBlock(rhiLayout.value());
+        if (!block.ok()) return block.error();
+        out.type = type.value();
+        out.id = m_typeIds.idOf(type.value());
+        out.layout = layout.value();
+        out.block = block.value();
+        return {};
+    }
+
+    DesignContext& m_context;
+    LightEnvironment m_lights;
+    std::vector<fc::EntryPointRef> m_entries;
+    reflect::TypeIdRegistry m_typeIds;
+    reflect::VariantCache<CompiledPipeline> m_variants;
+    TypedBlock m_camera;
+    // Resolved once at load; written every frame.
+    std::optional<BlockCursor> m_cameraViewProj, m_cameraPosition, m_cameraExposure;
+    TypedBlock m_lightBlock;
+    std::vector<TypedBlock> m_materials;
+    std::vector<DrawRecord> m_draws;
+};
+
+}  // namespace
+
+std::unique_ptr<ShadingDesign> createBlocksDesign(DesignContext& context) {
+    return std::make_unique<BlocksDesign>(context);
+}
+
+}  // namespace facet::render

@@ -1,0 +1,49 @@
+#include "DesignSupport.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+
+#include "facet/shaderlib/ShaderLibrary.h"
+
+namespace facet::render {
+
+std::vector<std::string> materialModules() {
+    return {"standard_material", "lambertian_material", "textured_lambertian", "glossy_material"};
+}
+
+Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::string& name,
+                                          const std::vector<std::string>& imports) {
+    std::string source = "// The scene's types, named in one scope (written by facet-render).\n";
+    for (const std::string& module : imports) source += "import " + module + ";\n";
+    return shaders.session().loadModuleFromSource("facet-render/" + name + "-scope.slang", source);
+}
+
+Result<std::string> findLibraryFile(const std::string& fileName) {
+    for (const std::string& dir : shaderlib::shaderLibrarySearchPaths()) {
+        std::filesystem::path candidate = std::filesystem::path(dir) / fileName;
+        if (std::filesystem::exists(candidate)) return candidate.string();
+    }
+    return makeError("'" + fileName + "' is in none of the shader library's folders");
+}
+
+Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix) {
+    float rows[16];
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) rows[r * 4 + c] = matrix[c][r];
+    return cursor.setFloats(rows, 16);
+}
+
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene) {
+    std::vector<uint32_t> order(scene.draws.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        const Primitive& pa = scene.primitives[scene.draws[a].primitive];
+        const Primitive& pb = scene.primitives[scene.draws[b].primitive];
+        if (pa.material != pb.material) return pa.material < pb.material;
+        return scene.draws[a].primitive < scene.draws[b].primitive;
+    });
+    return order;
+}
+
+}  // namespace facet::render

@@ -1,0 +1,32 @@
+#pragma once
+// Small pieces the three designs share: the scope module that names the scene's types, matrix writes through a
+// cursor, and the material modules of the shader library.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "facet/render/ShaderSystem.h"
+#include "facet/render/ShadingDesign.h"
+#include "facet/rhi/reflect/BlockCursor.h"
+
+namespace facet::render {
+
+/// The shader-library modules that define the material types a scene may use.
+std::vector<std::string> materialModules();
+
+/// An in-memory module that imports `imports`, so type expressions over all of them resolve in its scope
+/// (the renderer composes the import list from the scene: quad_light only when the scene has quad lights).
+Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::string& name,
+                                          const std::vector<std::string>& imports);
+
+/// The path of a file in one of the shader library's folders.
+Result<std::string> findLibraryFile(const std::string& fileName);
+
+/// Writes a glm matrix (column-major) where the shader reads the float4x4 m[row][col].
+Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix);
+
+/// The draws sorted by material then primitive: the order every design records them in.
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene);
+
+}  // namespace facet::render

@@ -1,0 +1,176 @@
+// The `preprocessor` design (paper section 2.2, listing 1): a variant is the text of
+// shaderlib/designs/preprocessor.slang with `#define MATERIAL_TYPE` / `#define LIGHT_ENV_TYPE` lines pasted in
+// front, compiled as a module of its own and kept in a cache keyed by the string of active defines. Its
+// parameters are globals (the implicit block of loose parameters), so every draw fills and uploads the camera,
+// its transform, its material and the whole light environment, found by name, as the original renderer did.
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "DesignSupport.h"
+#include "facet/render/LightEnvironment.h"
+#include "facet/render/MaterialBinding.h"
+#include "facet/shaderlib/ShaderLibrary.h"
+
+namespace facet::render {
+
+using namespace rhi;
+using reflect::BlockCursor;
+namespace fc = compiler;
+
+namespace {
+
+/// One compiled variant and the per-draw blocks made for it (global parameters: a block per draw).
+struct PreprocessorVariant {
+    CompiledPipeline pipeline;
+    const fc::layout::BlockBindingLayout* globals = nullptr;
+    std::vector<Ref<ParameterBlock>> pool;  // one per draw that uses the variant in a frame
+};
+
+Result<std::string> readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return makeError("cannot read '" + path + "'");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+class PreprocessorDesign final : public ShadingDesign {
+public:
+    explicit PreprocessorDesign(DesignContext& context) : m_context(context) {}
+    DesignKind kind() const override { return DesignKind::Preprocessor; }
+    uint32_t variantCount() const override { return uint32_t(m_variants.size()); }
+
+    Status load() override {
+        auto path = findLibraryFile("preprocessor.slang");
+        if (!path.ok()) return path.error();
+        auto source = readFile(path.value());
+        if (!source.ok()) return source.error();
+        m_source = std::move(source.value());
+        m_lights = composeLightEnvironment(m_context.scene);
+        m_lightDefines = "#define LIGHT_ENV_TYPE " + m_lights.typeExpression + "\n";
+        if (m_lights.hasQuadLights) m_lightDefines += "#define USE_QUAD_LIGHTS 1\n";
+        for (const Material& material : m_context.scene.materials)
+            m_materialDefines.push_back("#define MATERIAL_TYPE " + materialTypeExpression(material) + "\n");
+
+        // Compile every variant the scene needs (first use) and give each a block per draw that uses it.
+        std::unordered_map<std::string, uint32_t> drawsPerVariant;
+        for (uint32_t index : m_context.drawOrder) {
+            std::string key = defineKey(index);
+            auto variant = findOrCompile(key);
+            if (!variant.ok()) return variant.error();
+            ++drawsPerVariant[key];
+        }
+        for (auto& [key, count] : drawsPerVariant) {
+            PreprocessorVariant& variant = m_variants.at(key);
+            for (uint32_t i = 0; i < count; ++i) {
+                auto block = m_context.device.createParameterBlock(variant.pipeline.blockLayouts[0]);
+                if (!block.ok()) return block.error();
+                variant.pool.push_back(block.value());
+            }
+        }
+        return {};
+    }
+
+    Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
+        m_counters = {};
+        std::unordered_map<const PreprocessorVariant*, uint32_t> used;  // pool entries taken this frame
+        const PreprocessorVariant* bound = nullptr;
+        uint32_t boundPrimitive = ~0u;
+        for (uint32_t index : m_context.drawOrder) {
+            const DrawItem& item = m_context.scene.draws[index];
+            const Material& material = m_context.scene.materials[materialOf(index)];
+            // The string-keyed lookup of the original renderer: the active defines make the key.
+            PreprocessorVariant* variant = lookup(defineKey(index));
+            if (!variant) return makeError("no variant for draw " + std::to_string(index));
+            uint32_t& taken = used[variant];
+            if (taken >= variant->pool.size()) return makeError("preprocessor design: block pool exhausted");
+            const Ref<ParameterBlock>& block = variant->pool[taken++];
+
+            // Global parameters: everything the shader reads, set by name for this draw.
+            BlockCursor globals(*block, *variant->globals);
+            FACET_TRY(setMatrix(globals["gCamera"]["viewProj"], view.viewProj));
+            FACET_TRY(globals["gCamera"]["position"].setFloats(&view.cameraPosition.x, 3));
+            FACET_TRY(globals["gCamera"]["exposure"].set(view.exposure));
+            FACET_TRY(setMatrix(globals["gDraw"]["world"], item.world));
+            FACET_TRY(setMatrix(globals["gDraw"]["normalMatrix"], item.normalMatrix));
+            FACET_TRY(fillMaterial(globals["gMaterial"], material, m_context.gpu));
+            FACET_TRY(fillLightEnvironment(globals["gLights"], m_lights, m_context.scene));
+            FACET_TRY(block->commit());
+            ++m_counters.blockCommits;
+
+            if (variant != bound) {
+                encoder.setPipeline(variant->pipeline.pipeline);
+                bound = variant;
+                ++m_counters.pipelineBinds;
+            }
+            encoder.setBlock(0, block);
+            ++m_counters.blockBinds;
+            const GpuPrimitive& primitive = m_context.gpu.primitives()[item.primitive];
+            if (item.primitive != boundPrimitive) {
+                encoder.setVertexBuffer(0, primitive.vertices);
+                encoder.setIndexBuffer(primitive.indices, IndexFormat::Uint32);
+                boundPrimitive = item.primitive;
+            }
+            encoder.drawIndexed(primitive.indexCount);
+            ++m_counters.draws;
+        }
+        return {};
+    }
+
+private:
+    uint32_t materialOf(uint32_t drawIndex) const {
+        const DrawItem& item = m_context.scene.draws[drawIndex];
+        return uint32_t(m_context.scene.primitives[item.primitive].material);
+    }
+
+    std::string defineKey(uint32_t drawIndex) const { return m_materialDefines[materialOf(drawIndex)] + m_lightDefines; }
+
+    PreprocessorVariant* lookup(const std::string& key) {
+        ++m_counters.variantLookups;
+        auto start = m_measureLookups ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+        auto found = m_variants.find(key);
+        if (m_measureLookups)
+            m_counters.variantLookupSeconds +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return found == m_variants.end() ? nullptr : &found->second;
+    }
+
+    Result<PreprocessorVariant*> findOrCompile(const std::string& defines) {
+        auto found = m_variants.find(defines);
+        if (found != m_variants.end()) return &found->second;
+        ShaderSystem& shaders = m_context.shaders;
+        const std::string name = "preprocessor/variant" + std::to_string(m_variants.size()) + ".slang";
+        auto module = shaders.session().loadModuleFromSource(name, defines + "#line 1\n" + m_source);
+        if (!module.ok()) return makeError("variant with\n" + defines + module.message());
+        auto vertex = shaders.session().findEntryPoint(*module.value(), "preprocessorVertex");
+        if (!vertex.ok()) return vertex.error();
+        auto fragment = shaders.session().findEntryPoint(*module.value(), "preprocessorFragment");
+        if (!fragment.ok()) return fragment.error();
+        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name);
+        if (!pipeline.ok()) return pipeline.error();
+        const fc::layout::ProgramBindingLayout& bindings = pipeline.value().program->bindings;
+        if (bindings.blocks.size() != 1 || !bindings.blocks[0].loose)
+            return makeError(name + ": expected the global parameters as the program's only block");
+        PreprocessorVariant variant;
+        variant.pipeline = pipeline.value();
+        variant.globals = &bindings.blocks[0].layout;
+        return &m_variants.emplace(defines, std::move(variant)).first->second;
+    }
+
+    DesignContext& m_context;
+    std::string m_source;
+    LightEnvironment m_lights;
+    std::string m_lightDefines;
+    std::vector<std::string> m_materialDefines;
+    std::unordered_map<std::string, PreprocessorVariant> m_variants;
+};
+
+}  // namespace
+
+std::unique_ptr<ShadingDesign> createPreprocessorDesign(DesignContext& context) {
+    return std::make_unique<PreprocessorDesign>(context);
+}
+
+}  // namespace facet::render
