@@ -35,6 +35,7 @@ const ImageTolerance kAgainstReference{3, 0.01};
 struct SceneCase {
     std::string name;
     std::string file;  // under kModels; empty = the built-in scene
+    ImageTolerance acrossBackends = kAcrossBackends;
 };
 
 void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.name; }
@@ -121,7 +122,7 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
     }
     for (auto& [design, images] : byDesign)
         EXPECT_EQ(compareAcrossBackends("render-" + c.name + "-" + std::string(designName(design)), images,
-                                        kAcrossBackends),
+                                        c.acrossBackends),
                   "");
     if (c.file.empty() && !byDesign[DesignKind::Blocks].empty()) {
         const Image& actual = byDesign[DesignKind::Blocks].front().second;
@@ -146,7 +147,10 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
 const SceneCase kScenes[] = {
     {"BuiltIn", ""},
     {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},
-    {"CylinderEngine", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"},
+    // Its threaded parts are interpenetrating, nearly coplanar surfaces: which one wins a pixel depends on the
+    // last bit of a vertex position, where the GL and SPIR-V compilers may contract operations differently
+    // (about 1.3% of its pixels, scattered over the threads; the images are otherwise the same).
+    {"CylinderEngine", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", ImageTolerance{2, 0.025}},
     {"ClearCoat", "ClearCoat-glTF/ClearCoatTest.gltf"},
     {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},
 };

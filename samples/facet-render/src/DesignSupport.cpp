@@ -1,10 +1,7 @@
 #include "DesignSupport.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <numeric>
-
-#include "facet/shaderlib/ShaderLibrary.h"
 
 namespace facet::render {
 
@@ -17,14 +14,6 @@ Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::stri
     std::string source = "// The scene's types, named in one scope (written by facet-render).\n";
     for (const std::string& module : imports) source += "import " + module + ";\n";
     return shaders.session().loadModuleFromSource("facet-render/" + name + "-scope.slang", source);
-}
-
-Result<std::string> findLibraryFile(const std::string& fileName) {
-    for (const std::string& dir : shaderlib::shaderLibrarySearchPaths()) {
-        std::filesystem::path candidate = std::filesystem::path(dir) / fileName;
-        if (std::filesystem::exists(candidate)) return candidate.string();
-    }
-    return makeError("'" + fileName + "' is in none of the shader library's folders");
 }
 
 Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix) {

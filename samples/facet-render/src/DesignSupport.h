@@ -20,9 +20,6 @@ std::vector<std::string> materialModules();
 Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::string& name,
                                           const std::vector<std::string>& imports);
 
-/// The path of a file in one of the shader library's folders.
-Result<std::string> findLibraryFile(const std::string& fileName);
-
 /// Writes a glm matrix (column-major) where the shader reads the float4x4 m[row][col].
 Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix);
 

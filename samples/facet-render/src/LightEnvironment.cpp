@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "facet/shaderlib/ShaderLibrary.h"
+
 namespace facet::render {
 
 using rhi::reflect::BlockCursor;
@@ -17,38 +19,56 @@ const char* lightTypeName(Light::Type type) {
     return "?";
 }
 
-LightEnvironment composeLightEnvironment(const Scene& scene) {
-    LightEnvironment env;
-    // A fixed kind order, so two scenes with the same light counts share one type (and one variant).
-    const Light::Type kinds[] = {Light::Type::Ambient, Light::Type::Directional, Light::Type::Point,
-                                 Light::Type::Spot, Light::Type::Quad};
-    for (Light::Type kind : kinds) {
-        LightGroup group;
-        group.type = kind;
-        for (uint32_t i = 0; i < scene.lights.size(); ++i)
-            if (scene.lights[i].type == kind) group.lights.push_back(i);
-        if (group.lights.empty()) continue;
-        group.typeExpression = kind == Light::Type::Ambient
-                                   ? "AmbientLight"
-                                   : "LightArray<" + std::string(lightTypeName(kind)) + ", " +
-                                         std::to_string(group.lights.size()) + ">";
-        env.hasQuadLights |= kind == Light::Type::Quad;
-        env.groups.push_back(std::move(group));
+namespace {
+
+shaderlib::LightKind kindOf(Light::Type type) {
+    switch (type) {
+        case Light::Type::Directional: return shaderlib::LightKind::Directional;
+        case Light::Type::Point: return shaderlib::LightKind::Point;
+        case Light::Type::Spot: return shaderlib::LightKind::Spot;
+        case Light::Type::Quad: return shaderlib::LightKind::Quad;
+        case Light::Type::Ambient: return shaderlib::LightKind::Ambient;
     }
-    if (env.groups.empty()) {  // no light at all: a black ambient term keeps the type well formed
+    return shaderlib::LightKind::Ambient;
+}
+
+std::vector<std::string> splitPath(const std::string& path) {
+    std::vector<std::string> steps;
+    size_t start = 0;
+    while (start < path.size()) {
+        size_t dot = path.find('.', start);
+        if (dot == std::string::npos) dot = path.size();
+        steps.push_back(path.substr(start, dot - start));
+        start = dot + 1;
+    }
+    return steps;
+}
+
+}  // namespace
+
+LightEnvironment composeLightEnvironment(const Scene& scene) {
+    shaderlib::LightCounts counts;
+    for (const Light& light : scene.lights) switch (light.type) {
+            case Light::Type::Directional: ++counts.directional; break;
+            case Light::Type::Point: ++counts.point; break;
+            case Light::Type::Spot: ++counts.spot; break;
+            case Light::Type::Quad: ++counts.quad; break;
+            case Light::Type::Ambient: counts.ambient = true; break;
+        }
+    LightEnvironment env;
+    env.typeExpression = shaderlib::lightEnvironmentType(counts);
+    env.hasQuadLights = shaderlib::lightEnvironmentUsesQuadLights(counts);
+    for (const shaderlib::LightEnvironmentPart& part : shaderlib::lightEnvironmentParts(counts)) {
         LightGroup group;
         group.type = Light::Type::Ambient;
-        group.typeExpression = "AmbientLight";
+        for (Light::Type t : {Light::Type::Directional, Light::Type::Point, Light::Type::Spot, Light::Type::Quad,
+                              Light::Type::Ambient})
+            if (kindOf(t) == part.kind) group.type = t;
+        for (uint32_t i = 0; i < scene.lights.size(); ++i)
+            if (scene.lights[i].type == group.type) group.lights.push_back(i);
+        group.isArray = part.isArray;
+        group.path = splitPath(part.path);
         env.groups.push_back(std::move(group));
-    }
-    // Right fold: LightPair<g0, LightPair<g1, g2>>; part i sits at tail^i.head, the last at tail^(n-1).
-    const size_t n = env.groups.size();
-    env.typeExpression = env.groups[n - 1].typeExpression;
-    for (size_t i = n - 1; i-- > 0;) env.typeExpression = "LightPair<" + env.groups[i].typeExpression + ", " +
-                                                         env.typeExpression + ">";
-    for (size_t i = 0; i < n; ++i) {
-        env.groups[i].path.assign(i, "tail");
-        if (i + 1 < n) env.groups[i].path.push_back("head");
     }
     return env;
 }
@@ -96,6 +116,10 @@ Status fillLightEnvironment(const BlockCursor& root, const LightEnvironment& env
             glm::vec3 sum(0.0f);  // every ambient light of the scene in one term
             for (uint32_t i : group.lights) sum += scene.lights[i].color * scene.lights[i].intensity;
             FACET_TRY(setVec3(at["color"], sum));
+            continue;
+        }
+        if (!group.isArray) {
+            FACET_TRY(fillLight(at, scene.lights[group.lights.at(0)]));
             continue;
         }
         FACET_TRY(at["count"].set(int32_t(group.lights.size())));

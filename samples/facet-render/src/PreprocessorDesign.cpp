@@ -43,9 +43,7 @@ public:
     uint32_t variantCount() const override { return uint32_t(m_variants.size()); }
 
     Status load() override {
-        auto path = findLibraryFile("preprocessor.slang");
-        if (!path.ok()) return path.error();
-        auto source = readFile(path.value());
+        auto source = readFile(shaderlib::preprocessorDesignPath());
         if (!source.ok()) return source.error();
         m_source = std::move(source.value());
         m_lights = composeLightEnvironment(m_context.scene);

@@ -1,8 +1,9 @@
 #pragma once
 // The scene's lights as one shader-library light-environment type, composed from the kinds the scene has
-// (data driven, paper section 6.3): each kind present becomes a LightArray<Kind, count>, ambient terms are summed
-// into one AmbientLight, and the parts nest as LightPair<first, LightPair<second, ...>>. The composition also
-// records where each part sits in the type (its field path), so a block of that type is filled by path.
+// (data driven, paper section 6.3) by the library's glue (shaderlib::lightEnvironmentParts: one light of a kind
+// is the light itself, more a LightArray, ambient terms are summed into one AmbientLight, the parts nest as
+// LightPair<first, LightPair<second, ...>>), with the scene's lights assigned to the parts, so a block of that
+// type is filled by path.
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace facet::render {
 struct LightGroup {
     Light::Type type = Light::Type::Point;
     std::vector<uint32_t> lights;  // indices into Scene::lights
-    std::string typeExpression;    // "LightArray<PointLight, 4>" or "AmbientLight"
+    bool isArray = false;           // a LightArray (count and lights[i]) rather than one light
     std::vector<std::string> path;  // field steps from the environment's root ("tail", "head")
 };
 
@@ -25,7 +26,7 @@ struct LightEnvironment {
     bool hasQuadLights = false;  // the quad_light module must be loaded to name the type
 };
 
-/// The environment of a scene's lights (an ambient term of zero when the scene has none at all).
+/// The environment of a scene's lights (NoLights when the scene has none at all).
 LightEnvironment composeLightEnvironment(const Scene& scene);
 
 /// The shader library's struct for a light kind ("PointLight", ..., "QuadLight").

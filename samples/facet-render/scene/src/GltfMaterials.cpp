@@ -1,0 +1,172 @@
+// Materials, textures and images. Scene images are created per (glTF image, color space) on first use, so
+// an image used both as color and as data is uploaded twice rather than sampled in the wrong space.
+#include "GltfMaterials.h"
+
+#include <map>
+
+#include <stb_image.h>
+
+namespace facet::render {
+
+namespace {
+
+constexpr int kMaxImageSide = 16384;
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 25;  // 128 MiB of RGBA8 at most per image
+
+class MaterialConverter {
+public:
+    MaterialConverter(const tinygltf::Model& model, Scene& scene) : m_model(model), m_scene(scene) {}
+
+    Status convert() {
+        for (size_t i = 0; i < m_model.materials.size(); ++i) {
+            const tinygltf::Material& src = m_model.materials[i];
+            Material m;
+            m.name = src.name.empty() ? "material " + std::to_string(i) : src.name;
+            m_where = "material '" + m.name + "'";
+            const auto& pbr = src.pbrMetallicRoughness;
+            for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c) m.baseColorFactor[c] = float(pbr.baseColorFactor[c]);
+            m.metallicFactor = float(pbr.metallicFactor);
+            m.roughnessFactor = float(pbr.roughnessFactor);
+            for (int c = 0; c < 3 && c < int(src.emissiveFactor.size()); ++c) m.emissiveFactor[c] = float(src.emissiveFactor[c]);
+            m.normalScale = float(src.normalTexture.scale);
+            m.occlusionStrength = float(src.occlusionTexture.strength);
+            m.doubleSided = src.doubleSided;
+
+            auto base = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions, true, "baseColorTexture", &m.sampler);
+            FACET_TRY(base);
+            m.baseColorTexture = *base;
+            auto mr = texture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, pbr.metallicRoughnessTexture.extensions, false, "metallicRoughnessTexture", nullptr);
+            FACET_TRY(mr);
+            m.metallicRoughnessTexture = *mr;
+            auto normal = texture(src.normalTexture.index, src.normalTexture.texCoord, src.normalTexture.extensions, false, "normalTexture", nullptr);
+            FACET_TRY(normal);
+            m.normalTexture = *normal;
+            auto occlusion = texture(src.occlusionTexture.index, src.occlusionTexture.texCoord, src.occlusionTexture.extensions, false, "occlusionTexture", nullptr);
+            FACET_TRY(occlusion);
+            m.occlusionTexture = *occlusion;
+            auto emissive = texture(src.emissiveTexture.index, src.emissiveTexture.texCoord, src.emissiveTexture.extensions, true, "emissiveTexture", nullptr);
+            FACET_TRY(emissive);
+            m.emissiveTexture = *emissive;
+            // Without a base color texture, the sampler comes from the first texture there is.
+            if (m.baseColorTexture < 0) {
+                for (int t : {pbr.metallicRoughnessTexture.index, src.normalTexture.index, src.occlusionTexture.index,
+                              src.emissiveTexture.index})
+                    if (t >= 0) { m.sampler = samplerOf(t); break; }
+            }
+            if (src.alphaMode == "BLEND" || src.alphaMode == "MASK")
+                warn(m_where + ": alphaMode " + src.alphaMode + " is rendered opaque");
+            for (const auto& [name, value] : src.extensions) {
+                // The one material extension the loader applies: it only scales the emissive factor.
+                if (name == "KHR_materials_emissive_strength" && value.IsObject() && value.Has("emissiveStrength") &&
+                    value.Get("emissiveStrength").IsNumber()) {
+                    m.emissiveFactor *= float(value.Get("emissiveStrength").GetNumberAsDouble());
+                    continue;
+                }
+                warn(m_where + ": extension " + name + " ignored");
+            }
+            m_scene.materials.push_back(std::move(m));
+        }
+        return Status::success();
+    }
+
+private:
+    void warn(const std::string& message) { m_scene.warnings.push_back(message); }
+
+    SamplerSettings samplerOf(int textureIndex) const {
+        SamplerSettings s;
+        int sampler = m_model.textures[size_t(textureIndex)].sampler;
+        if (sampler < 0 || size_t(sampler) >= m_model.samplers.size()) return s;
+        const tinygltf::Sampler& src = m_model.samplers[size_t(sampler)];
+        s.linear = src.magFilter != TINYGLTF_TEXTURE_FILTER_NEAREST;
+        s.mipmaps = src.minFilter >= TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST &&
+                    src.minFilter <= TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        s.repeat = src.wrapS != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+        return s;
+    }
+
+    // The scene image index for a material's texture slot, -1 when absent or unusable.
+    Result<int32_t> texture(int index, int texCoord, const tinygltf::ExtensionMap& extensions, bool srgb,
+                            const char* slot, SamplerSettings* sampler) {
+        if (index < 0) return int32_t(-1);
+        std::string where = m_where + " " + slot;
+        if (size_t(index) >= m_model.textures.size())
+            return makeError("texture " + std::to_string(index) + " does not exist (" + where + ")");
+        for (const auto& [name, value] : extensions) warn(where + ": extension " + name + " ignored");
+        if (texCoord != 0) warn(where + ": TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used");
+        const tinygltf::Texture& tex = m_model.textures[size_t(index)];
+        if (tex.sampler >= 0 && size_t(tex.sampler) >= m_model.samplers.size())
+            return makeError("sampler " + std::to_string(tex.sampler) + " does not exist (" + where + ")");
+        if (tex.source < 0) {
+            warn(where + ": texture " + std::to_string(index) + " has no PNG/JPEG source (extension image?); dropped");
+            return int32_t(-1);
+        }
+        if (size_t(tex.source) >= m_model.images.size())
+            return makeError("image " + std::to_string(tex.source) + " does not exist (" + where + ")");
+        if (sampler) *sampler = samplerOf(index);
+        auto key = std::make_pair(tex.source, srgb);
+        if (auto it = m_images.find(key); it != m_images.end()) return it->second;
+        const tinygltf::Image& src = m_model.images[size_t(tex.source)];
+        std::string name = !src.name.empty() ? src.name : !src.uri.empty() && src.uri.rfind("data:", 0) != 0 ? src.uri : "image " + std::to_string(tex.source);
+        int32_t result = -1;
+        if (src.image.empty() || src.width <= 0 || src.height <= 0 || src.component != 4 || src.bits != 8 ||
+            src.image.size() != size_t(src.width) * size_t(src.height) * 4) {
+            warn(where + ": image '" + name + "' could not be loaded; the material uses its factor alone");
+        } else {
+            ImageData image;
+            image.name = name;
+            image.width = uint32_t(src.width);
+            image.height = uint32_t(src.height);
+            image.rgba8 = src.image;
+            image.srgb = srgb;
+            m_scene.images.push_back(std::move(image));
+            result = int32_t(m_scene.images.size() - 1);
+        }
+        m_images[key] = result;
+        return result;
+    }
+
+    const tinygltf::Model& m_model;
+    Scene& m_scene;
+    std::string m_where;
+    std::map<std::pair<int, bool>, int32_t> m_images;
+};
+
+}  // namespace
+
+bool decodeGltfImage(tinygltf::Image* image, const int imageIndex, std::string* /*error*/, std::string* warning,
+                     int /*requestedWidth*/, int /*requestedHeight*/, const unsigned char* bytes, int size, void*) {
+    auto fail = [&](const std::string& why) {
+        if (warning) *warning += "image " + std::to_string(imageIndex) + " ('" + image->name + "'): " + why + "\n";
+        return true;  // a bad image is not a bad file: the texture is dropped later
+    };
+    int width = 0, height = 0, channels = 0;
+    if (size <= 0 || !stbi_info_from_memory(bytes, size, &width, &height, &channels))
+        return fail(std::string("not a decodable PNG/JPEG (") + (stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")");
+    if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide ||
+        uint64_t(width) * uint64_t(height) > kMaxImagePixels)
+        return fail(std::to_string(width) + "x" + std::to_string(height) + " is larger than supported");
+    stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
+    if (!pixels) return fail(std::string("decoding failed (") + (stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")");
+    image->width = width;
+    image->height = height;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
+    stbi_image_free(pixels);
+    return true;
+}
+
+Status convertMaterials(const tinygltf::Model& model, Scene& scene) {
+    return MaterialConverter(model, scene).convert();
+}
+
+int32_t appendDefaultMaterial(Scene& scene) {
+    Material m;
+    m.name = "default";
+    m.kind = MaterialKind::Standard;
+    scene.materials.push_back(m);
+    return int32_t(scene.materials.size() - 1);
+}
+
+}  // namespace facet::render
