@@ -147,9 +147,9 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
 const SceneCase kScenes[] = {
     {"BuiltIn", ""},
     {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},
-    // Its threaded parts are interpenetrating, nearly coplanar surfaces: which one wins a pixel depends on the
-    // last bit of a vertex position, where the GL and SPIR-V compilers may contract operations differently
-    // (about 1.3% of its pixels, scattered over the threads; the images are otherwise the same).
+    // Vulkan and GL differ in about 1.3% of its pixels, scattered single pixels on the dense, thin triangles of
+    // the threaded parts only; the rest is the same. Not pinned down: most likely depth ties between
+    // near-coincident surfaces that the two shader compilers round differently.
     {"CylinderEngine", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", ImageTolerance{2, 0.025}},
     {"ClearCoat", "ClearCoat-glTF/ClearCoatTest.gltf"},
     {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},
