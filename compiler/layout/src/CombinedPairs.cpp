@@ -28,6 +28,21 @@ Status findSlot(const BlockBindingLayout& block, const Occurrence& at, const std
     return Status::success();
 }
 
+// Whether a use recorded for `owner` applies to the block's type `at`. A use inside a generic struct's method is
+// recorded for the struct's open self type (`StandardMaterialT<kFeatures>`); it applies to every instance, so
+// an argument that is a generic parameter matches any argument, and the others must be equal.
+bool ownerMatches(const ast::Type* at, const ast::Type* owner) {
+    if (at == owner) return true;
+    if (!at || !owner || at->kind != ast::TypeKind::Struct || owner->kind != ast::TypeKind::Struct) return false;
+    if (at->decl != owner->decl || at->args.size() != owner->args.size()) return false;
+    for (size_t i = 0; i < at->args.size(); ++i) {
+        const ast::GenericArg& a = owner->args[i];
+        const bool open = a.type ? a.type->kind == ast::TypeKind::GenericParam : a.value.kind == ast::IntVal::Kind::Param;
+        if (!open && !(a == at->args[i])) return false;
+    }
+    return true;
+}
+
 auto key(const CombinedPair& p) { return std::tie(p.textureSlot, p.textureElement, p.samplerSlot, p.samplerElement); }
 
 }  // namespace
@@ -37,7 +52,7 @@ Result<std::vector<CombinedPair>> combinePairs(const BlockBindingLayout& block, 
     std::vector<CombinedPair> pairs;
     for (const TextureSamplerUse& use : uses)
         for (const Occurrence& at : where) {
-            if (at.type != use.owner) continue;  // a use of another type (or of another block's)
+            if (!ownerMatches(at.type, use.owner)) continue;  // a use of another type (or of another block's)
             uint32_t texSlot = 0, texPer = 0, sampSlot = CombinedPair::kNoSampler, sampPer = 0;
             FACET_TRY(findSlot(block, at, use.texture, SlotKind::SampledTexture, use.textureElement, texSlot, texPer));
             if (!use.sampler.empty())

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 
 namespace facet::compiler {
 
@@ -179,9 +180,18 @@ private:
 
         ir::Stmt* stmt(const ir::Stmt* in) {
             if (!in) return nullptr;
+            ir::Expr* condition = expr(in->expr);
+            if (in->op == StmtOp::If) {
+                // A test of generic values (`(kFeatures & 4) != 0`) is constant once they are known: keep only
+                // the branch taken, so a variant has none of the code (nor the resource uses) of the other.
+                if (std::optional<int64_t> value = constantInteger(condition)) {
+                    if (const ir::Stmt* taken = *value != 0 ? in->body : in->elseBody) return stmt(taken);
+                    return s.m_out->newStmt(StmtOp::Block, in->loc);
+                }
+            }
             ir::Stmt* out = s.m_out->newStmt(in->op, in->loc);
             *out = *in;
-            out->expr = expr(in->expr);
+            out->expr = condition;
             out->step = expr(in->step);
             out->init = stmt(in->init);
             out->body = stmt(in->body);
@@ -221,6 +231,62 @@ private:
                 default: break;
             }
             return out;
+        }
+
+        /// The value of an integer or bool expression made of constants, static consts and operators.
+        static std::optional<int64_t> constantInteger(const ir::Expr* e, int depth = 0) {
+            if (!e || depth > 64 || !e->type || e->type->kind != TypeKind::Scalar || isFloatScalar(e->type->scalar))
+                return std::nullopt;
+            const bool isBool = e->type->scalar == ScalarKind::Bool;
+            auto operand = [&](size_t i) { return i < e->operands.size() ? constantInteger(e->operands[i], depth + 1) : std::nullopt; };
+            switch (e->op) {
+                case ExprOp::ConstInt: return e->intValue;
+                case ExprOp::GlobalRef:
+                    if (e->global && e->global->kind == ir::GlobalKind::StaticConst) return constantInteger(e->global->init, depth + 1);
+                    return std::nullopt;
+                case ExprOp::Convert: {
+                    auto v = operand(0);
+                    if (!v) return std::nullopt;
+                    return isBool ? int64_t(*v != 0) : *v;
+                }
+                case ExprOp::Unary: {
+                    auto v = operand(0);
+                    if (!v) return std::nullopt;
+                    switch (e->unaryOp) {
+                        case ast::UnaryOp::Plus: return *v;
+                        case ast::UnaryOp::Minus: return -*v;
+                        case ast::UnaryOp::Not: return int64_t(*v == 0);
+                        case ast::UnaryOp::BitNot: return ~*v;
+                        default: return std::nullopt;
+                    }
+                }
+                case ExprOp::Binary: {
+                    auto a = operand(0), b = operand(1);
+                    if (!a || !b) return std::nullopt;
+                    switch (e->binaryOp) {
+                        case ast::BinaryOp::Mul: return *a * *b;
+                        case ast::BinaryOp::Add: return *a + *b;
+                        case ast::BinaryOp::Sub: return *a - *b;
+                        case ast::BinaryOp::Div: return *b != 0 ? std::optional<int64_t>(*a / *b) : std::nullopt;
+                        case ast::BinaryOp::Mod: return *b != 0 ? std::optional<int64_t>(*a % *b) : std::nullopt;
+                        case ast::BinaryOp::Shl: return *b >= 0 && *b < 32 ? std::optional<int64_t>(*a << *b) : std::nullopt;
+                        case ast::BinaryOp::Shr: return *b >= 0 && *b < 32 ? std::optional<int64_t>(*a >> *b) : std::nullopt;
+                        case ast::BinaryOp::Less: return int64_t(*a < *b);
+                        case ast::BinaryOp::Greater: return int64_t(*a > *b);
+                        case ast::BinaryOp::LessEqual: return int64_t(*a <= *b);
+                        case ast::BinaryOp::GreaterEqual: return int64_t(*a >= *b);
+                        case ast::BinaryOp::Equal: return int64_t(*a == *b);
+                        case ast::BinaryOp::NotEqual: return int64_t(*a != *b);
+                        case ast::BinaryOp::BitAnd: return *a & *b;
+                        case ast::BinaryOp::BitXor: return *a ^ *b;
+                        case ast::BinaryOp::BitOr: return *a | *b;
+                        case ast::BinaryOp::LogicalAnd: return int64_t(*a != 0 && *b != 0);
+                        case ast::BinaryOp::LogicalOr: return int64_t(*a != 0 || *b != 0);
+                        default: return std::nullopt;
+                    }
+                }
+                default: return std::nullopt;
+            }
         }
 
         std::vector<GenericArg> substituteArgs(const std::vector<GenericArg>& args) {

@@ -93,6 +93,47 @@ TEST(CompileProgram, ThePapersForwardPassSpecializedForEveryTarget) {
     }
 }
 
+TEST(CompileProgram, TexturesOfAGenericStructPairOnOpenGl) {
+    // Sampling inside a method of a generic struct records the use for its open self type
+    // (Layered<kFeatures>); every instance's block must get the pairs, or GL code cannot be emitted.
+    constexpr const char* kSource = R"(
+interface IMaterial { float4 shade(float2 uv); };
+struct Layered<let kFeatures : int> : IMaterial {
+    Texture2D baseTexture;
+    Texture2D detailTexture;
+    SamplerState linearSampler;
+    float4 shade(float2 uv) {
+        return baseTexture.Sample(linearSampler, uv) * detailTexture.Sample(linearSampler, uv * float(kFeatures));
+    }
+};
+[shader("fragment")]
+float4 shadeMain<M : IMaterial>(uniform ParameterBlock<M> material, float2 uv : TEXCOORD) : SV_Target {
+    return material.shade(uv);
+}
+)";
+    Session session;
+    auto module = session.loadModuleFromSource("layered.slang", kSource);
+    ASSERT_TRUE(module.ok()) << module.message();
+    auto entry = session.findEntryPoint(*module.value(), "shadeMain");
+    ASSERT_TRUE(entry.ok()) << entry.message();
+    for (int features : {1, 3}) {
+        auto material = session.findType(*module.value(), "Layered<" + std::to_string(features) + ">");
+        ASSERT_TRUE(material.ok()) << material.message();
+        auto block = session.parameterBlockLayout(material.value());
+        ASSERT_TRUE(block.ok()) << block.message();
+        ASSERT_EQ(block.value()->combinedPairs.size(), 2u);
+        for (const auto& pair : block.value()->combinedPairs) EXPECT_EQ(pair.samplerSlot, 2u);
+        ProgramRequest request;
+        request.entryPoints = {entry.value()};
+        request.args = {SpecializationArg::ofType(material.value())};
+        request.target = Target::GlslOpenGL;
+        auto program = session.compileProgram(request);
+        ASSERT_TRUE(program.ok()) << program.message();
+        EXPECT_NE(program.value()->kernels[0].code.find("material_detailTexture_linearSampler"), std::string::npos)
+            << program.value()->kernels[0].code;
+    }
+}
+
 TEST(CompileProgram, RequestsAreCached) {
     Session session;
     auto module = session.loadModuleFromSource("compute.slang", kCompute);

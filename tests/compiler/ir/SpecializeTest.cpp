@@ -99,6 +99,37 @@ void computeMain() { Leaf l; l.x = 1; outputBuffer[0] = grow(l, 3); }
     EXPECT_NE(r.diagnostics.find("nest deeper than 64"), std::string::npos) << r.diagnostics;
 }
 
+TEST(Specialize, TestsOfGenericValuesFoldToTheTakenBranch) {
+    // A feature bit of a `let` parameter is constant once specialized: only the branch taken survives, so a
+    // variant has none of the code (here: the texture sample) of the other.
+    const char* source = R"(
+struct Material<let kFeatures : int> {
+    Texture2D tex; SamplerState s; float3 color;
+    float3 albedo(float2 uv) {
+        if ((kFeatures & 2) != 0) return color * tex.SampleLevel(s, uv, 0).rgb;
+        else return color * 0.25;
+    }
+};
+static const int kBit = 4;
+RWStructuredBuffer<float> outputBuffer;
+[numthreads(1, 1, 1)]
+void computeMain<let K : int>(uniform ParameterBlock<Material<K> > m) {
+    outputBuffer[0] = m.albedo(float2(0.5, 0.5)).x;
+    if ((K & kBit) == 0) outputBuffer[1] = 7.0;
+}
+)";
+    FrontEndResult on = runSource("fold-on", source, {"-entry", "computeMain", "-specialize", "2"});
+    ASSERT_TRUE(on.succeeded) << on.diagnostics;
+    EXPECT_NE(on.output.find("SampleLevel"), std::string::npos) << on.output;
+    EXPECT_EQ(on.output.find("0.25"), std::string::npos) << on.output;
+    EXPECT_NE(on.output.find("7.0:float"), std::string::npos) << on.output;
+    FrontEndResult off = runSource("fold-off", source, {"-entry", "computeMain", "-specialize", "4"});
+    ASSERT_TRUE(off.succeeded) << off.diagnostics;
+    EXPECT_EQ(off.output.find("SampleLevel"), std::string::npos) << off.output;
+    EXPECT_NE(off.output.find("0.25"), std::string::npos) << off.output;
+    EXPECT_EQ(off.output.find("7.0:float"), std::string::npos) << off.output;
+}
+
 TEST(Specialize, UnknownEntryPointIsAnError) {
     FrontEndResult r = runSource("noentry", kLights, {"-entry", "nothere"});
     EXPECT_FALSE(r.succeeded);

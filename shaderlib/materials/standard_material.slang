@@ -1,0 +1,66 @@
+// glTF 2.0's metallic-roughness material, one struct for every combination of its textures: each term is in
+// or out by a bit of kFeatures, and specialization folds the tests, so a variant without a term has none of
+// its code (its texture fields stay in the layout, so one block layout serves every variant of a scene's
+// material; the renderer binds a 1x1 default texture to the unused ones).
+module standard_material;
+
+__exported import material;
+
+// kFeatures bits of StandardMaterialT.
+static const int kStandardBaseColorTexture = 1;          // baseColorFactor *= baseColorTexture
+static const int kStandardMetallicRoughnessTexture = 2;  // roughness *= .g, metallic *= .b
+static const int kStandardNormalTexture = 4;             // tangent-space normal map, scaled by normalScale
+static const int kStandardOcclusionTexture = 8;          // ambient *= 1 + occlusionStrength * (.r - 1)
+static const int kStandardEmissive = 16;                 // emission = emissiveFactor * emissiveTexture
+static const int kStandardAllFeatures = 31;
+
+// The glTF metallic-roughness material; the pattern is MetallicRoughness.
+struct StandardMaterialT<let kFeatures : int> : IMaterial {
+    float4 baseColorFactor;
+    float metallicFactor;
+    float roughnessFactor;
+    float3 emissiveFactor;
+    float normalScale;
+    float occlusionStrength;
+    Texture2D baseColorTexture;
+    Texture2D metallicRoughnessTexture;
+    Texture2D normalTexture;
+    Texture2D occlusionTexture;
+    Texture2D emissiveTexture;
+    SamplerState materialSampler;
+
+    typedef MetallicRoughness Pattern;
+
+    SurfaceGeometry shadingGeometry(SurfaceGeometry geom) {
+        if ((kFeatures & kStandardNormalTexture) != 0)
+            return perturbNormal(geom, normalTexture.Sample(materialSampler, geom.uv).rgb, normalScale);
+        return geom;
+    }
+
+    MetallicRoughness evalPattern(SurfaceGeometry geom) {
+        MetallicRoughness b;
+        b.baseColor = baseColorFactor.rgb;
+        b.metallic = metallicFactor;
+        b.roughness = roughnessFactor;
+        b.occlusion = 1.0;
+        if ((kFeatures & kStandardBaseColorTexture) != 0)
+            b.baseColor = b.baseColor * baseColorTexture.Sample(materialSampler, geom.uv).rgb;
+        if ((kFeatures & kStandardMetallicRoughnessTexture) != 0) {
+            float4 mr = metallicRoughnessTexture.Sample(materialSampler, geom.uv);
+            b.roughness = b.roughness * mr.g;
+            b.metallic = b.metallic * mr.b;
+        }
+        if ((kFeatures & kStandardOcclusionTexture) != 0)
+            b.occlusion = occlusionFromTexel(occlusionTexture.Sample(materialSampler, geom.uv).r, occlusionStrength);
+        return b;
+    }
+
+    float3 emission(SurfaceGeometry geom) {
+        if ((kFeatures & kStandardEmissive) != 0)
+            return emissiveFactor * emissiveTexture.Sample(materialSampler, geom.uv).rgb;
+        return float3(0.0, 0.0, 0.0);
+    }
+};
+
+// Every term on: the material of a glTF file that uses all five textures.
+typedef StandardMaterialT<31> StandardMaterial;
