@@ -9,11 +9,15 @@ struct LightArray<L : ILightEnv, let N : int> : ILightEnv {
     int count;
     L lights[N];
 
+    // The loop runs to the compile-time N (unrolled) and skips dead entries, so every index into `lights` is a
+    // constant and no driver has to index a by-value copy of the array at run time.
     float3 illuminate<B : IBxDF>(B bxdf, SurfaceGeometry geom, float3 wo) {
         float3 sum = float3(0.0, 0.0, 0.0);
-        int live = min(count, N);
-        for (int i = 0; i < live; i++)
-            sum += lights[i].illuminate(bxdf, geom, wo);
+        [unroll]
+        for (int i = 0; i < N; i++) {
+            if (i < count)
+                sum += lights[i].illuminate(bxdf, geom, wo);
+        }
         return sum;
     }
 };

@@ -109,7 +109,15 @@ void GlslWriter::stmt(const ir::Stmt* s, int indent, std::string& out) {
                 out += p + "}\n";
                 return;
             }
-            out += p + "for (" + initText + "; " + (s->expr ? expr(s->expr) : std::string()) + "; " +
+            // [unroll] reaches SPIR-V as the loop's Unroll control (glslang's [[unroll]]), so the driver unrolls
+            // it and indices into by-value arrays become constants. GL's GLSL has no portable spelling; its
+            // drivers unroll small constant loops themselves.
+            std::string hint;
+            if (vulkan() && s->loopHint == ir::LoopHint::Unroll) {
+                needExtension("GL_EXT_control_flow_attributes");
+                hint = "[[unroll]] ";
+            }
+            out += p + hint + "for (" + initText + "; " + (s->expr ? expr(s->expr) : std::string()) + "; " +
                    (s->step ? expr(s->step) : std::string()) + ") ";
             body(s->body);
             out += "\n";

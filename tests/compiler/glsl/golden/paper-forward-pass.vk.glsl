@@ -1,4 +1,5 @@
 #version 450
+#extension GL_EXT_control_flow_attributes : require
 
 struct DirectionalLight {
     vec3 direction;
@@ -122,7 +123,7 @@ vec3 LightPair_illuminate(LightPair_7560 self, Lambertian bxdf, SurfaceGeometry 
 vec3 LTC_Evaluate(QuadLight light, SurfaceGeometry geom, vec3 wo, mat3 transform)
 {
     float sum = 0.0;
-    for (int i = 0; i < 4; i++) {
+    [[unroll]] for (int i = 0; i < 4; i++) {
         vec3 a = normalize(((light.vertices[i] - geom.position) * transform));
         vec3 b = normalize(((light.vertices[facet_srem(i + 1, 4)] - geom.position) * transform));
         float theta = acos(clamp(dot(a, b), -1.0, 1.0));
