@@ -147,7 +147,7 @@ Status createForwardProgram(Device& device, Backend backend) {
     GraphicsPipelineDesc pipelineDesc;
     pipelineDesc.program = program.value();
     pipelineDesc.label = "forward with a quad light";
-    // forward.slang's VertexInput: one interleaved buffer, stride 48 (docs/issue5-contract.md).
+    // forward.slang's VertexInput: one interleaved buffer, stride 48 (docs/shaderlib.md).
     pipelineDesc.vertexBuffers = {{48, false}};
     pipelineDesc.attributes = {{0, 0, VertexFormat::Float3, 0}, {1, 0, VertexFormat::Float3, 12},
                                {2, 0, VertexFormat::Float2, 24}, {3, 0, VertexFormat::Float4, 32}};
