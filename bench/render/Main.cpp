@@ -76,12 +76,9 @@ Result<Row> measure(rhi::Device& device, const Scene& scene, DesignKind design, 
     row.variants = r.design().variantCount();
     row.uploadsPerFrame = r.design().counters().blockCommits;
     row.pipelineBinds = r.design().counters().pipelineBinds;
-    // The lookup alone, timed per lookup in a frame of its own (the clock reads are not in the figures above).
-    r.design().setMeasureLookups(true);
-    if (auto t = r.renderFrame(); !t.ok()) return t.error();
-    const DesignCounters& c = r.design().counters();
-    row.lookupNs = c.variantLookups ? c.variantLookupSeconds * 1e9 / double(c.variantLookups) : 0;
-    r.design().setMeasureLookups(false);
+    // The lookup alone: every draw's lookup, as encodeFrame does it, repeated (no clock read per lookup).
+    row.lookupNs = r.design().lookupNanoseconds(std::max(1u, 100000u / row.draws));
+
     return row;
 }
 
@@ -164,10 +161,12 @@ int main(int argc, char** argv) {
             const Row& pre = rows[rows.size() - 2];
             const Row& blocks = rows[rows.size() - 1];
             std::printf("%-10s %6u ratios: CPU blocks/uber %.3f (%.0f%% less), blocks/preprocessor %.3f; "
-                        "GPU blocks/uber %.3f, blocks/preprocessor %.3f\n",
+                        "submit-to-idle blocks/uber %.3f, blocks/preprocessor %.3f; "
+                        "GPU timestamps blocks/uber %.3f, blocks/preprocessor %.3f\n",
                         name.c_str(), blocks.draws, blocks.encodeMs / uber.encodeMs,
                         100.0 * (1.0 - blocks.encodeMs / uber.encodeMs), blocks.encodeMs / pre.encodeMs,
-                        blocks.gpuMs / uber.gpuMs, blocks.gpuMs / pre.gpuMs);
+                        blocks.submitMs / uber.submitMs, blocks.submitMs / pre.submitMs, blocks.gpuMs / uber.gpuMs,
+                        blocks.gpuMs / pre.gpuMs);
         }
     }
     std::ofstream(jsonPath) << json(rows);

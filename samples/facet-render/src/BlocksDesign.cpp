@@ -161,12 +161,18 @@ private:
 
     const CompiledPipeline* lookup(const reflect::VariantKey& key) {
         ++m_counters.variantLookups;
-        if (!m_measureLookups) return m_variants.find(key);
-        auto start = std::chrono::steady_clock::now();
-        const CompiledPipeline* found = m_variants.find(key);
-        m_counters.variantLookupSeconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return found;
+        return m_variants.find(key);
+    }
+
+    double lookupNanoseconds(uint32_t repeats) override {
+        const auto start = std::chrono::steady_clock::now();
+        size_t found = 0;
+        for (uint32_t r = 0; r < repeats; ++r)
+            for (uint32_t index : m_context.drawOrder) found += m_variants.find(m_draws[index].key) != nullptr;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const size_t lookups = size_t(repeats) * m_context.drawOrder.size();
+        if (found != lookups) return -1;  // every draw has its variant after load
+        return lookups ? seconds * 1e9 / double(lookups) : 0;
     }
 
     Status makeBlock(const fc::Module& scope, const std::string& expression, TypedBlock& out) {

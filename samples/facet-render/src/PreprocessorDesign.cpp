@@ -127,12 +127,19 @@ private:
 
     PreprocessorVariant* lookup(const std::string& key) {
         ++m_counters.variantLookups;
-        auto start = m_measureLookups ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
         auto found = m_variants.find(key);
-        if (m_measureLookups)
-            m_counters.variantLookupSeconds +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return found == m_variants.end() ? nullptr : &found->second;
+    }
+
+    double lookupNanoseconds(uint32_t repeats) override {
+        const auto start = std::chrono::steady_clock::now();
+        size_t found = 0;
+        for (uint32_t r = 0; r < repeats; ++r)
+            for (uint32_t index : m_context.drawOrder) found += m_variants.count(defineKey(index));
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const size_t lookups = size_t(repeats) * m_context.drawOrder.size();
+        if (found != lookups) return -1;
+        return lookups ? seconds * 1e9 / double(lookups) : 0;
     }
 
     Result<PreprocessorVariant*> findOrCompile(const std::string& defines) {

@@ -63,6 +63,7 @@ public:
     explicit UberDesign(DesignContext& context) : m_context(context) {}
     DesignKind kind() const override { return DesignKind::Uber; }
     uint32_t variantCount() const override { return m_pipeline.pipeline ? 1 : 0; }
+    double lookupNanoseconds(uint32_t) override { return -1; }  // one shader: nothing to look up
 
     Status load() override {
         const Scene& scene = m_context.scene;

@@ -29,7 +29,6 @@ struct DesignCounters {
     uint32_t blockBinds = 0;
     uint32_t blockCommits = 0;    // blocks filled and uploaded during the frame
     uint64_t variantLookups = 0;  // per-draw variant lookups (string or ID keyed)
-    double variantLookupSeconds = 0;  // time inside them (measured only when asked: see setMeasureLookups)
 };
 
 /// Everything a design reads; owned by the renderer and alive as long as the design.
@@ -51,14 +50,14 @@ public:
     /// (block filling, uploads, variant lookups) happens here, so the renderer's encode time covers it.
     virtual Status encodeFrame(rhi::CommandEncoder& encoder, const FrameView& view) = 0;
     const DesignCounters& counters() const { return m_counters; }
-    /// Times every variant lookup with a clock (adds its own cost; for the lookup benchmark only).
-    void setMeasureLookups(bool measure) { m_measureLookups = measure; }
+    /// The mean time of one per-draw variant lookup, as encodeFrame does it (key building included), over
+    /// `repeats` passes across the frame's draws; -1 for a design that looks nothing up (uber).
+    virtual double lookupNanoseconds(uint32_t repeats) = 0;
     /// How many distinct pipeline variants the design compiled.
     virtual uint32_t variantCount() const = 0;
 
 protected:
     DesignCounters m_counters;
-    bool m_measureLookups = false;
 };
 
 std::unique_ptr<ShadingDesign> createBlocksDesign(DesignContext& context);
