@@ -139,13 +139,7 @@ public:
             }
             encoder.setBlock(1, draw.transform);
             ++m_counters.blockBinds;
-            const GpuPrimitive& primitive = m_context.gpu.primitives()[draw.primitive];
-            if (draw.primitive != boundPrimitive) {
-                encoder.setVertexBuffer(0, primitive.vertices);
-                encoder.setIndexBuffer(primitive.indices, IndexFormat::Uint32);
-                boundPrimitive = draw.primitive;
-            }
-            encoder.drawIndexed(primitive.indexCount);
+            drawPrimitive(encoder, m_context.gpu, draw.primitive, boundPrimitive);
             ++m_counters.draws;
         }
         return {};

@@ -23,6 +23,16 @@ Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matri
     return cursor.setFloats(rows, 16);
 }
 
+void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t primitive, uint32_t& boundPrimitive) {
+    const GpuPrimitive& p = gpu.primitives()[primitive];
+    if (primitive != boundPrimitive) {
+        encoder.setVertexBuffer(0, p.vertices);
+        encoder.setIndexBuffer(p.indices, rhi::IndexFormat::Uint32);
+        boundPrimitive = primitive;
+    }
+    encoder.drawIndexed(p.indexCount);
+}
+
 std::vector<uint32_t> sortedDrawOrder(const Scene& scene) {
     std::vector<uint32_t> order(scene.draws.size());
     std::iota(order.begin(), order.end(), 0u);

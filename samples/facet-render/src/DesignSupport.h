@@ -23,6 +23,9 @@ Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::stri
 /// Writes a glm matrix (column-major) where the shader reads the float4x4 m[row][col].
 Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix);
 
+/// Binds a primitive's buffers unless `boundPrimitive` already is it, then draws it indexed.
+void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t primitive, uint32_t& boundPrimitive);
+
 /// The draws sorted by material then primitive: the order every design records them in.
 std::vector<uint32_t> sortedDrawOrder(const Scene& scene);
 

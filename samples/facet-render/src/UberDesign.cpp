@@ -114,13 +114,7 @@ public:
             ++m_counters.blockCommits;
             encoder.setBlock(0, block);
             ++m_counters.blockBinds;
-            const GpuPrimitive& primitive = m_context.gpu.primitives()[item.primitive];
-            if (item.primitive != boundPrimitive) {
-                encoder.setVertexBuffer(0, primitive.vertices);
-                encoder.setIndexBuffer(primitive.indices, IndexFormat::Uint32);
-                boundPrimitive = item.primitive;
-            }
-            encoder.drawIndexed(primitive.indexCount);
+            drawPrimitive(encoder, m_context.gpu, item.primitive, boundPrimitive);
             ++m_counters.draws;
         }
         return {};
