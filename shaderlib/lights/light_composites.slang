@@ -9,14 +9,13 @@ struct LightArray<L : ILightEnv, let N : int> : ILightEnv {
     int count;
     L lights[N];
 
-    // The loop runs to the compile-time N (unrolled) and skips dead entries, so every index into `lights` is a
-    // constant and no driver has to index a by-value copy of the array at run time.
+    // The loop runs to the compile-time N (unrolled) and weighs dead entries by 0, so every index into `lights`
+    // is a constant and no branch depends on the block's `count` (see rangeWindow in lights.slang for why).
     float3 illuminate<B : IBxDF>(B bxdf, SurfaceGeometry geom, float3 wo) {
         float3 sum = float3(0.0, 0.0, 0.0);
         [unroll]
         for (int i = 0; i < N; i++) {
-            if (i < count)
-                sum += lights[i].illuminate(bxdf, geom, wo);
+            sum += (i < count ? 1.0 : 0.0) * lights[i].illuminate(bxdf, geom, wo);
         }
         return sum;
     }

@@ -11,13 +11,13 @@ interface ILightEnv {
 };
 
 // KHR_lights_punctual's range window: clamp(1 - (d / range)^4, 0, 1)^2, or 1 for an unlimited range (<= 0).
+// A select, not a branch on the block's value: with branches on light-block values, lavapipe (Mesa 22.3) spent
+// about 40% more per draw on the blocks design (docs/renderer.md, "lavapipe"); the cause is not pinned down.
 float rangeWindow(float distance, float range) {
-    if (range <= 0.0)
-        return 1.0;
-    float ratio = distance / range;
+    float ratio = distance / max(range, 1e-6);
     float ratio2 = ratio * ratio;
     float window = saturate(1.0 - ratio2 * ratio2);
-    return window * window;
+    return range <= 0.0 ? 1.0 : window * window;
 }
 
 // The radiant falloff of a point-like light at distance d: 1 / d^2 (d clamped away from zero) times the window.
