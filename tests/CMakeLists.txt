@@ -73,10 +73,15 @@ find_program(FACET_XVFB_RUN xvfb-run)
 if(FACET_XVFB_RUN)
   # A display number from the shell's pid: two runs started at once (two build trees) would otherwise both
   # take :99 with -a, and the first to finish would take the X server away from the other.
-  add_test(NAME RhiDemo.WindowUnderXvfb
-           COMMAND sh -c "exec ${FACET_XVFB_RUN} -a -n $((100 + $$ % 20000)) \"$0\" --window --validation --frames 5 --output-dir \"$1\""
-                   $<TARGET_FILE:facet-rhi-demo> ${CMAKE_BINARY_DIR}/test-output/rhi-demo-window)
-  set_tests_properties(RhiDemo.WindowUnderXvfb PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
+  # One backend per X server: with both in one run, the display was gone after the Vulkan window closed in about
+  # half the runs on a loaded machine ("X11: Failed to open display" for the gl-egl window); cause not pinned down.
+  foreach(backend vulkan gl-egl)
+    add_test(NAME RhiDemo.WindowUnderXvfb.${backend}
+             COMMAND sh -c "exec ${FACET_XVFB_RUN} -a -n $((100 + $$ % 20000)) \"$0\" --backend $2 --window --validation --frames 5 --output-dir \"$1\""
+                     $<TARGET_FILE:facet-rhi-demo> ${CMAKE_BINARY_DIR}/test-output/rhi-demo-window-${backend} ${backend})
+    set_tests_properties(RhiDemo.WindowUnderXvfb.${backend} PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}"
+                         RESOURCE_LOCK xvfb)
+  endforeach()
 else()
   message(WARNING "xvfb-run not found: the window test is not built (scripts/install-deps.sh installs xvfb)")
 endif()

@@ -39,3 +39,15 @@ foreach(bad ${FACET_BAD_SCENES})
                    ${CMAKE_BINARY_DIR}/test-output/must-not-exist-${name}.png)
   set_tests_properties(FacetRender.RejectsMalformed.${name} PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}")
 endforeach()
+
+# --window: the frames shown in a GLFW window on a virtual X display (Vulkan swapchain, GL through EGL).
+if(FACET_XVFB_RUN)
+  foreach(backend vulkan gl-egl)
+    add_test(NAME FacetRender.WindowUnderXvfb.${backend}
+             COMMAND sh -c "exec ${FACET_XVFB_RUN} -a -n $((100 + $$ % 20000)) \"$0\" --window --backend $1 --objects 8 --width 320 --height 180 --frames 3 --validation --output \"\""
+                     $<TARGET_FILE:facet-render> ${backend})
+    # One virtual display at a time: two xvfb-run started together can pick the same display number.
+    set_tests_properties(FacetRender.WindowUnderXvfb.${backend} PROPERTIES ENVIRONMENT "${FACET_DRIVER_ENV}"
+                         RESOURCE_LOCK xvfb)
+  endforeach()
+endif()

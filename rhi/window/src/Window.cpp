@@ -7,7 +7,10 @@ namespace facet::rhi {
 namespace {
 int g_glfwUsers = 0;  // windows alive; GLFW is terminated when the last one closes
 
+std::string g_glfwError;  // GLFW's last error, for the message of a failed open
+
 bool initGlfw() {
+    glfwSetErrorCallback([](int code, const char* text) { g_glfwError = std::to_string(code) + ": " + text; });
     if (g_glfwUsers == 0 && !glfwInit()) return false;
     ++g_glfwUsers;
     return true;
@@ -27,7 +30,8 @@ bool Window::displayAvailable() {
 Result<Window> Window::open(Backend backend, uint32_t width, uint32_t height, const std::string& title) {
     if (backend == Backend::GlOsmesa)
         return makeError("window: gl-osmesa renders off screen only; use --backend gl-egl or vulkan for a window");
-    if (!initGlfw()) return makeError("window: glfwInit failed (no display; run under xvfb-run or set DISPLAY)");
+    if (!initGlfw()) return makeError("window: glfwInit failed (no display; run under xvfb-run or set DISPLAY): GLFW error " +
+                         g_glfwError);
     glfwDefaultWindowHints();
     glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
     if (backend == Backend::Vulkan) {
