@@ -6,7 +6,8 @@
 // the compile time of all the scene's variants. Prints a table, and writes it as JSON and as a PNG bar chart.
 //
 // usage: facet-bench-render [--backends vulkan,gl-egl,gl-osmesa] [--draws 100,1000,10000] [--frames N]
-//                           [--width W --height H] [--json FILE] [--plot FILE.png]
+//                           [--warmup N] [--width W --height H] [--json FILE] [--plot FILE.png]
+// Medians over --frames frames (half as many at 10,000 draws) after --warmup frames (default 10 and 2).
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -44,8 +45,8 @@ std::vector<std::string> split(const std::string& text) {
     return parts;
 }
 
-Result<Row> measure(rhi::Device& device, const Scene& scene, DesignKind design, uint32_t frames, uint32_t width,
-                    uint32_t height) {
+Result<Row> measure(rhi::Device& device, const Scene& scene, DesignKind design, uint32_t warmup, uint32_t frames,
+                    uint32_t width, uint32_t height) {
     RenderOptions options;
     options.backend = device.backend();
     options.design = design;
@@ -54,7 +55,7 @@ Result<Row> measure(rhi::Device& device, const Scene& scene, DesignKind design, 
     auto renderer = Renderer::create(device, scene, options);
     if (!renderer.ok()) return renderer.error();
     Renderer& r = *renderer.value();
-    for (int warm = 0; warm < 2; ++warm)
+    for (uint32_t warm = 0; warm < warmup; ++warm)
         if (auto t = r.renderFrame(); !t.ok()) return t.error();
     std::vector<double> encode, submit, gpu;
     for (uint32_t f = 0; f < frames; ++f) {
@@ -104,7 +105,7 @@ std::string json(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
     std::vector<std::string> backends = {"vulkan", "gl-egl", "gl-osmesa"};
     std::vector<uint32_t> drawCounts = {100, 1000, 10000};
-    uint32_t frames = 10, width = 640, height = 360;
+    uint32_t frames = 10, warmup = 2, width = 640, height = 360;
     std::string jsonPath = "render-bench.json", plotPath = "render-bench.png";
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
         else if (arg == "--plot") plotPath = value, ++i;
         else {
             std::fprintf(stderr, "usage: facet-bench-render [--backends LIST] [--draws LIST] [--frames N] "
-                                 "[--width W] [--height H] [--json FILE] [--plot FILE.png]\n");
+                                 "[--warmup N] [--width W] [--height H] [--json FILE] [--plot FILE.png]\n");
             return 2;
         }
     }
@@ -142,8 +143,8 @@ int main(int argc, char** argv) {
         for (uint32_t draws : drawCounts) {
             Scene scene = builtInScene(BuiltInSceneOptions{draws > 1 ? draws - 1 : 1, 1});  // + the ground plane
             for (DesignKind design : {DesignKind::Uber, DesignKind::Preprocessor, DesignKind::Blocks}) {
-                uint32_t n = draws >= 10000 ? std::max(3u, frames / 2) : frames;
-                auto row = measure(*device.value(), scene, design, n, width, height);
+                uint32_t n = draws >= 10000 ? std::max(1u, frames / 2) : frames;
+                auto row = measure(*device.value(), scene, design, warmup, n, width, height);
                 if (!row.ok()) {
                     std::fprintf(stderr, "%s %u %s: %s\n", name.c_str(), draws, std::string(designName(design)).c_str(),
                                  row.message().c_str());
