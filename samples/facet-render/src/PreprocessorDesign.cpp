@@ -26,6 +26,7 @@ struct PreprocessorVariant {
     CompiledPipeline pipeline;
     const fc::layout::BlockBindingLayout* globals = nullptr;
     std::vector<Ref<ParameterBlock>> pool;  // one per draw that uses the variant in a frame
+    uint32_t taken = 0;                     // pool entries used so far this frame
 };
 
 Result<std::string> readFile(const std::string& path) {
@@ -73,7 +74,7 @@ public:
 
     Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
         m_counters = {};
-        std::unordered_map<const PreprocessorVariant*, uint32_t> used;  // pool entries taken this frame
+        for (auto& entry : m_variants) entry.second.taken = 0;
         const PreprocessorVariant* bound = nullptr;
         uint32_t boundPrimitive = ~0u;
         for (uint32_t index : m_context.drawOrder) {
@@ -82,9 +83,8 @@ public:
             // The string-keyed lookup of the original renderer: the active defines make the key.
             PreprocessorVariant* variant = lookup(defineKey(index));
             if (!variant) return makeError("no variant for draw " + std::to_string(index));
-            uint32_t& taken = used[variant];
-            if (taken >= variant->pool.size()) return makeError("preprocessor design: block pool exhausted");
-            const Ref<ParameterBlock>& block = variant->pool[taken++];
+            if (variant->taken >= variant->pool.size()) return makeError("preprocessor design: block pool exhausted");
+            const Ref<ParameterBlock>& block = variant->pool[variant->taken++];
 
             // Global parameters: everything the shader reads, set by name for this draw.
             BlockCursor globals(*block, *variant->globals);
