@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
             drawCounts.clear();
             for (const std::string& d : split(value)) drawCounts.push_back(uint32_t(std::stoul(d)));
             ++i;
-        } else if (arg == "--frames") frames = uint32_t(std::stoul(value)), ++i;
+        } else if (arg == "--frames") frames = std::max(1u, uint32_t(std::stoul(value))), ++i;
+        else if (arg == "--warmup") warmup = uint32_t(std::stoul(value)), ++i;
         else if (arg == "--width") width = uint32_t(std::stoul(value)), ++i;
         else if (arg == "--height") height = uint32_t(std::stoul(value)), ++i;
         else if (arg == "--json") jsonPath = value, ++i;
