@@ -2,9 +2,9 @@
 // L : ILightEnv> with one ParameterBlock per material, one for the light environment (its type composed from the
 // scene's lights), one per camera and one per draw transform, all built and committed at load. Per draw the
 // design looks the variant up by the small integer IDs of the bound blocks' types and binds handles; nothing is
-// filled or uploaded per draw, and no string is touched.
+// filled or uploaded per draw (per frame only when the view moved), and no string is touched.
 #include <chrono>
-#include <optional>
+#include <cstring>
 
 #include "DesignSupport.h"
 #include "facet/render/LightEnvironment.h"
@@ -53,11 +53,16 @@ public:
         if (!fragment.ok()) return fragment.error();
         m_entries = {vertex.value(), fragment.value()};
 
-        // Camera and light environment: one block each.
+        // One block per camera, filled once; the frame binds the active one.
         FACET_TRY(makeBlock(*scope.value(), "Camera", m_camera));
-        m_cameraViewProj = BlockCursor(*m_camera.block, *m_camera.layout)["viewProj"];
-        m_cameraPosition = BlockCursor(*m_camera.block, *m_camera.layout)["position"];
-        m_cameraExposure = BlockCursor(*m_camera.block, *m_camera.layout)["exposure"];
+        for (const FrameView& view : m_context.cameraViews) {
+            auto block = m_cameraBlocks.empty() ? Result<Ref<ParameterBlock>>(m_camera.block)
+                                                : m_context.device.createParameterBlock(m_camera.block->layout());
+            if (!block.ok()) return block.error();
+            m_cameraBlocks.push_back(block.value());
+            m_cameraViews.push_back(view);
+            FACET_TRY(writeCamera(*block.value(), view));
+        }
         FACET_TRY(makeBlock(*scope.value(), m_lights.typeExpression, m_lightBlock));
         FACET_TRY(fillLightEnvironment(BlockCursor(*m_lightBlock.block, *m_lightBlock.layout), m_lights, scene));
         FACET_TRY(m_lightBlock.block->commit());
@@ -111,11 +116,14 @@ public:
 
     Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
         m_counters = {};
-        FACET_TRY(setMatrix(*m_cameraViewProj, view.viewProj));
-        FACET_TRY(m_cameraPosition->setFloats(&view.cameraPosition.x, 3));
-        FACET_TRY(m_cameraExposure->set(view.exposure));
-        FACET_TRY(m_camera.block->commit());
-        ++m_counters.blockCommits;
+        const uint32_t active = m_context.activeCamera;
+        if (active >= m_cameraBlocks.size()) return makeError("no camera block " + std::to_string(active));
+        const Ref<ParameterBlock>& camera = m_cameraBlocks[active];
+        if (std::memcmp(&m_cameraViews[active], &view, sizeof view) != 0) {  // the view moved: upload it
+            FACET_TRY(writeCamera(*camera, view));
+            m_cameraViews[active] = view;
+            ++m_counters.blockCommits;
+        }
 
         const CompiledPipeline* bound = nullptr;
         uint32_t boundMaterial = ~0u, boundPrimitive = ~0u;
@@ -125,7 +133,7 @@ public:
             if (!variant) return makeError("no variant for draw " + std::to_string(index));
             if (variant != bound) {
                 encoder.setPipeline(variant->pipeline);
-                encoder.setBlock(0, m_camera.block);
+                encoder.setBlock(0, camera);
                 encoder.setBlock(3, m_lightBlock.block);
                 bound = variant;
                 boundMaterial = ~0u;
@@ -169,6 +177,14 @@ private:
         return lookups ? seconds * 1e9 / double(lookups) : 0;
     }
 
+    Status writeCamera(ParameterBlock& block, const FrameView& view) {
+        BlockCursor camera(block, *m_camera.layout);
+        FACET_TRY(setMatrix(camera["viewProj"], view.viewProj));
+        FACET_TRY(camera["position"].setFloats(&view.cameraPosition.x, 3));
+        FACET_TRY(camera["exposure"].set(view.exposure));
+        return block.commit();
+    }
+
     Status makeBlock(const fc::Module& scope, const std::string& expression, TypedBlock& out) {
         auto type = m_context.shaders.type(scope, expression);
         if (!type.ok()) return makeError("type '" + expression + "': " + type.message());
@@ -190,9 +206,9 @@ private:
     std::vector<fc::EntryPointRef> m_entries;
     reflect::TypeIdRegistry m_typeIds;
     reflect::VariantCache<CompiledPipeline> m_variants;
-    TypedBlock m_camera;
-    // Resolved once at load; written every frame.
-    std::optional<BlockCursor> m_cameraViewProj, m_cameraPosition, m_cameraExposure;
+    TypedBlock m_camera;                            // the Camera type's layout (and the first camera's block)
+    std::vector<Ref<ParameterBlock>> m_cameraBlocks;  // one per camera of the context
+    std::vector<FrameView> m_cameraViews;             // what each camera block holds
     TypedBlock m_lightBlock;
     std::vector<TypedBlock> m_materials;
     std::vector<DrawRecord> m_draws;

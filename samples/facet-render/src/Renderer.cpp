@@ -57,6 +57,10 @@ Status Renderer::initialize(const RenderOptions& options) {
     auto camera = chooseCamera(m_scene, options.camera);
     if (!camera.ok()) return camera.error();
     m_view = frameViewOf(camera.value(), m_width, m_height);
+    std::vector<FrameView> cameraViews;  // every camera of the scene, for designs that keep one block per camera
+    for (const Camera& c : m_scene.cameras) cameraViews.push_back(frameViewOf(c, m_width, m_height));
+    if (cameraViews.empty()) cameraViews.push_back(m_view);
+    const uint32_t activeCamera = options.camera >= 0 ? uint32_t(options.camera) : 0;
 
     auto gpu = GpuScene::upload(m_device, m_scene);
     if (!gpu.ok()) return gpu.error();
@@ -87,7 +91,8 @@ Status Renderer::initialize(const RenderOptions& options) {
 
     m_shaders = std::make_unique<ShaderSystem>(m_device);
     m_context = std::unique_ptr<DesignContext>(
-        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene)});
+        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene), std::move(cameraViews),
+                          activeCamera});
     switch (options.design) {
         case DesignKind::Uber: m_design = createUberDesign(*m_context); break;
         case DesignKind::Preprocessor: m_design = createPreprocessorDesign(*m_context); break;

@@ -153,6 +153,7 @@ int run(const RenderOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines and errors in the order they happen, piped too
     std::vector<std::string> args(argv + 1, argv + argc);
     bool help = false;
     auto options = parseRenderOptions(args, help);

@@ -21,6 +21,7 @@ struct FrameView {
     glm::vec3 cameraPosition{0.0f};
     float exposure = 1.0f;
 };
+static_assert(sizeof(FrameView) == 80, "FrameView is compared bytewise (no padding)");
 
 /// What a design did in the last frame (for the summary and the benchmarks).
 struct DesignCounters {
@@ -38,6 +39,8 @@ struct DesignContext {
     const GpuScene& gpu;
     ShaderSystem& shaders;
     std::vector<uint32_t> drawOrder;  // indices into scene.draws, sorted by material then primitive
+    std::vector<FrameView> cameraViews;  // one per scene camera (or the default view when it has none)
+    uint32_t activeCamera = 0;           // the one being rendered
 };
 
 class ShadingDesign {
