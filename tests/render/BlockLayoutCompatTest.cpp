@@ -57,7 +57,7 @@ std::vector<std::string> blocksOf(fc::Target target, const std::string& material
 
 TEST(BlockLayoutCompat, SameUniformLayoutForVulkanAndOpenGl) {
     const std::string lights = render::composeLightEnvironment(render::builtInScene({16, 1})).typeExpression;
-    for (const std::string material : {shaderlib::standardMaterialType(31), shaderlib::standardMaterialType(0),
+    for (const std::string& material : {shaderlib::standardMaterialType(31), shaderlib::standardMaterialType(0),
                                        std::string("TexturedLambertian"), std::string("LambertianMaterial"),
                                        std::string("GlossyMaterial")}) {
         SCOPED_TRACE(material);

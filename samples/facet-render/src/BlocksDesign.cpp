@@ -39,10 +39,9 @@ public:
         ShaderSystem& shaders = m_context.shaders;
         const Scene& scene = m_context.scene;
         m_lights = composeLightEnvironment(scene);
-        std::vector<std::string> imports = materialModules();
-        imports.push_back("forward");
-        imports.push_back("light_composites");
-        if (m_lights.hasQuadLights) imports.push_back("quad_light");  // data driven: only when the scene has them
+        // forward names every library type; quad_light is data driven: only when the scene has quad lights.
+        std::vector<std::string> imports = {"forward"};
+        if (m_lights.hasQuadLights) imports.push_back("quad_light");
         auto scope = makeScopeModule(shaders, "blocks", imports);
         if (!scope.ok()) return scope.error();
         auto forward = shaders.module("forward");

@@ -5,10 +5,6 @@
 
 namespace facet::render {
 
-std::vector<std::string> materialModules() {
-    return {"standard_material", "lambertian_material", "textured_lambertian", "glossy_material"};
-}
-
 Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::string& name,
                                           const std::vector<std::string>& imports) {
     std::string source = "// The scene's types, named in one scope (written by facet-render).\n";

@@ -12,13 +12,13 @@
 
 namespace facet::render {
 
-/// The shader-library modules that define the material types a scene may use.
-std::vector<std::string> materialModules();
-
 /// An in-memory module that imports `imports`, so type expressions over all of them resolve in its scope
 /// (the renderer composes the import list from the scene: quad_light only when the scene has quad lights).
 Result<compiler::Module*> makeScopeModule(ShaderSystem& shaders, const std::string& name,
                                           const std::vector<std::string>& imports);
+
+/// Writes a float3 field.
+inline Status setVec3(const rhi::reflect::BlockCursor& cursor, const glm::vec3& v) { return cursor.setFloats(&v.x, 3); }
 
 /// Writes a glm matrix (column-major) where the shader reads the float4x4 m[row][col].
 Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matrix);

@@ -2,34 +2,24 @@
 
 #include <cmath>
 
+#include "DesignSupport.h"
 #include "facet/shaderlib/ShaderLibrary.h"
 
 namespace facet::render {
 
 using rhi::reflect::BlockCursor;
 
-const char* lightTypeName(Light::Type type) {
-    switch (type) {
-        case Light::Type::Directional: return "DirectionalLight";
-        case Light::Type::Point: return "PointLight";
-        case Light::Type::Spot: return "SpotLight";
-        case Light::Type::Quad: return "QuadLight";
-        case Light::Type::Ambient: return "AmbientLight";
-    }
-    return "?";
-}
-
 namespace {
 
-shaderlib::LightKind kindOf(Light::Type type) {
-    switch (type) {
-        case Light::Type::Directional: return shaderlib::LightKind::Directional;
-        case Light::Type::Point: return shaderlib::LightKind::Point;
-        case Light::Type::Spot: return shaderlib::LightKind::Spot;
-        case Light::Type::Quad: return shaderlib::LightKind::Quad;
-        case Light::Type::Ambient: return shaderlib::LightKind::Ambient;
+Light::Type typeOf(shaderlib::LightKind kind) {
+    switch (kind) {
+        case shaderlib::LightKind::Directional: return Light::Type::Directional;
+        case shaderlib::LightKind::Point: return Light::Type::Point;
+        case shaderlib::LightKind::Spot: return Light::Type::Spot;
+        case shaderlib::LightKind::Quad: return Light::Type::Quad;
+        case shaderlib::LightKind::Ambient: return Light::Type::Ambient;
     }
-    return shaderlib::LightKind::Ambient;
+    return Light::Type::Ambient;
 }
 
 std::vector<std::string> splitPath(const std::string& path) {
@@ -60,10 +50,7 @@ LightEnvironment composeLightEnvironment(const Scene& scene) {
     env.hasQuadLights = shaderlib::lightEnvironmentUsesQuadLights(counts);
     for (const shaderlib::LightEnvironmentPart& part : shaderlib::lightEnvironmentParts(counts)) {
         LightGroup group;
-        group.type = Light::Type::Ambient;
-        for (Light::Type t : {Light::Type::Directional, Light::Type::Point, Light::Type::Spot, Light::Type::Quad,
-                              Light::Type::Ambient})
-            if (kindOf(t) == part.kind) group.type = t;
+        group.type = typeOf(part.kind);
         for (uint32_t i = 0; i < scene.lights.size(); ++i)
             if (scene.lights[i].type == group.type) group.lights.push_back(i);
         group.isArray = part.isArray;
@@ -75,7 +62,6 @@ LightEnvironment composeLightEnvironment(const Scene& scene) {
 
 namespace {
 
-Status setVec3(const BlockCursor& c, const glm::vec3& v) { return c.setFloats(&v.x, 3); }
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "facet/render/MaterialBinding.h"
 
+#include "DesignSupport.h"
 #include "facet/shaderlib/ShaderLibrary.h"
 
 namespace facet::render {
@@ -18,7 +19,6 @@ std::string materialTypeExpression(const Material& material) {
 
 namespace {
 
-Status setVec3(const BlockCursor& c, const glm::vec3& v) { return c.setFloats(&v.x, 3); }
 
 }  // namespace
 

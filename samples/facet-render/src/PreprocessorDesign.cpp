@@ -1,11 +1,10 @@
 // The `preprocessor` design (paper section 2.2, listing 1): a variant is the text of
 // shaderlib/designs/preprocessor.slang with `#define MATERIAL_TYPE` / `#define LIGHT_ENV_TYPE` lines pasted in
-// front, compiled as a module of its own and kept in a cache keyed by the string of active defines. Its
-// parameters are globals (the implicit block of loose parameters), so every draw fills and uploads the camera,
-// its transform, its material and the whole light environment, found by name, as the original renderer did.
+// front (shaderlib::preprocessorSource), compiled as a module of its own and kept in a cache keyed by the
+// string of active defines. Its parameters are globals (the implicit block of loose parameters), so every draw
+// fills and uploads the camera, its transform, its material and the whole light environment, found by name, as
+// the original renderer did.
 #include <chrono>
-#include <fstream>
-#include <sstream>
 #include <unordered_map>
 
 #include "DesignSupport.h"
@@ -29,14 +28,6 @@ struct PreprocessorVariant {
     uint32_t taken = 0;                     // pool entries used so far this frame
 };
 
-Result<std::string> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError("cannot read '" + path + "'");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 class PreprocessorDesign final : public ShadingDesign {
 public:
     explicit PreprocessorDesign(DesignContext& context) : m_context(context) {}
@@ -44,22 +35,16 @@ public:
     uint32_t variantCount() const override { return uint32_t(m_variants.size()); }
 
     Status load() override {
-        auto source = readFile(shaderlib::preprocessorDesignPath());
-        if (!source.ok()) return source.error();
-        m_source = std::move(source.value());
         m_lights = composeLightEnvironment(m_context.scene);
-        m_lightDefines = "#define LIGHT_ENV_TYPE " + m_lights.typeExpression + "\n";
-        if (m_lights.hasQuadLights) m_lightDefines += "#define USE_QUAD_LIGHTS 1\n";
         for (const Material& material : m_context.scene.materials)
-            m_materialDefines.push_back("#define MATERIAL_TYPE " + materialTypeExpression(material) + "\n");
+            m_materialTypes.push_back(materialTypeExpression(material));
 
         // Compile every variant the scene needs (first use) and give each a block per draw that uses it.
         std::unordered_map<std::string, uint32_t> drawsPerVariant;
         for (uint32_t index : m_context.drawOrder) {
-            std::string key = defineKey(index);
-            auto variant = findOrCompile(key);
+            auto variant = findOrCompile(index);
             if (!variant.ok()) return variant.error();
-            ++drawsPerVariant[key];
+            ++drawsPerVariant[defineKey(index)];
         }
         for (auto& [key, count] : drawsPerVariant) {
             PreprocessorVariant& variant = m_variants.at(key);
@@ -117,7 +102,10 @@ private:
         return uint32_t(m_context.scene.primitives[item.primitive].material);
     }
 
-    std::string defineKey(uint32_t drawIndex) const { return m_materialDefines[materialOf(drawIndex)] + m_lightDefines; }
+    /// The active defines of a draw, as the original renderer keyed its variants: each subsystem's part joined.
+    std::string defineKey(uint32_t drawIndex) const {
+        return "MATERIAL_TYPE=" + m_materialTypes[materialOf(drawIndex)] + ";LIGHT_ENV_TYPE=" + m_lights.typeExpression;
+    }
 
     PreprocessorVariant* lookup(const std::string& key) {
         ++m_counters.variantLookups;
@@ -136,13 +124,17 @@ private:
         return lookups ? seconds * 1e9 / double(lookups) : 0;
     }
 
-    Result<PreprocessorVariant*> findOrCompile(const std::string& defines) {
+    Result<PreprocessorVariant*> findOrCompile(uint32_t drawIndex) {
+        const std::string defines = defineKey(drawIndex);
         auto found = m_variants.find(defines);
         if (found != m_variants.end()) return &found->second;
         ShaderSystem& shaders = m_context.shaders;
+        auto source = shaderlib::preprocessorSource(m_materialTypes[materialOf(drawIndex)], m_lights.typeExpression,
+                                                    m_lights.hasQuadLights);
+        if (!source.ok()) return source.error();
         const std::string name = "preprocessor/variant" + std::to_string(m_variants.size()) + ".slang";
-        auto module = shaders.session().loadModuleFromSource(name, defines + "#line 1\n" + m_source);
-        if (!module.ok()) return makeError("variant with\n" + defines + module.message());
+        auto module = shaders.session().loadModuleFromSource(name, source.value());
+        if (!module.ok()) return makeError("variant " + defines + ": " + module.message());
         auto vertex = shaders.session().findEntryPoint(*module.value(), "preprocessorVertex");
         if (!vertex.ok()) return vertex.error();
         auto fragment = shaders.session().findEntryPoint(*module.value(), "preprocessorFragment");
@@ -159,10 +151,8 @@ private:
     }
 
     DesignContext& m_context;
-    std::string m_source;
     LightEnvironment m_lights;
-    std::string m_lightDefines;
-    std::vector<std::string> m_materialDefines;
+    std::vector<std::string> m_materialTypes;  // per scene material
     std::unordered_map<std::string, PreprocessorVariant> m_variants;
 };
 

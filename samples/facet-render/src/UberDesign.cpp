@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "DesignSupport.h"
+#include "facet/shaderlib/ShaderLibrary.h"
 
 namespace facet::render {
 
@@ -14,10 +15,11 @@ namespace fc = compiler;
 
 namespace {
 
-// The tags and capacities of uber.slang.
-constexpr int32_t kLayerLambertian = 0, kLayerGgxSpecular = 1, kLayerMetallicRoughness = 2;
-constexpr int32_t kLightDirectional = 0, kLightPoint = 1, kLightSpot = 2, kLightAmbient = 3, kLightQuad = 4;
-constexpr uint32_t kMaxLayers = 4, kMaxLights = 32;
+using shaderlib::kMaxUberLayers;
+using shaderlib::kMaxUberLights;
+using shaderlib::kUberLayerGgxSpecular;
+using shaderlib::kUberLayerLambertian;
+using shaderlib::kUberLayerMetallicRoughness;
 
 struct Layer {
     int32_t tag;
@@ -37,26 +39,25 @@ UberMaterial uberMaterialOf(const Material& m) {
     UberMaterial u;
     switch (m.kind) {
         case MaterialKind::Standard:
-            u.layers.push_back({kLayerMetallicRoughness, base, m.roughnessFactor, m.metallicFactor});
+            u.layers.push_back({kUberLayerMetallicRoughness, base, m.roughnessFactor, m.metallicFactor});
             u.flags = int32_t(m.features());
             break;
         case MaterialKind::Lambertian:
-            u.layers.push_back({kLayerLambertian, base});
+            u.layers.push_back({kUberLayerLambertian, base});
             break;
         case MaterialKind::TexturedLambertian:
-            u.layers.push_back({kLayerLambertian, base});
+            u.layers.push_back({kUberLayerLambertian, base});
             u.flags = int32_t(kFeatureBaseColorTexture);
             break;
         case MaterialKind::Glossy:
-            u.layers.push_back({kLayerLambertian, base * (1.0f - m.metallicFactor)});
+            u.layers.push_back({kUberLayerLambertian, base * (1.0f - m.metallicFactor)});
             u.layers.push_back(
-                {kLayerGgxSpecular, glm::mix(glm::vec3(0.04f), base, m.metallicFactor), m.roughnessFactor});
+                {kUberLayerGgxSpecular, glm::mix(glm::vec3(0.04f), base, m.metallicFactor), m.roughnessFactor});
             break;
     }
     return u;
 }
 
-Status setVec3(const BlockCursor& c, const glm::vec3& v) { return c.setFloats(&v.x, 3); }
 
 class UberDesign final : public ShadingDesign {
 public:
@@ -67,8 +68,8 @@ public:
 
     Status load() override {
         const Scene& scene = m_context.scene;
-        if (scene.lights.size() > kMaxLights)
-            return makeError("the uber shader holds at most " + std::to_string(kMaxLights) + " lights; the scene has " +
+        if (scene.lights.size() > kMaxUberLights)
+            return makeError("the uber shader holds at most " + std::to_string(kMaxUberLights) + " lights; the scene has " +
                              std::to_string(scene.lights.size()));
         ShaderSystem& shaders = m_context.shaders;
         auto module = shaders.module("uber");
@@ -85,7 +86,7 @@ public:
         m_layout = &m_pipeline.program->bindings.blocks[0].layout;
         for (const Material& material : scene.materials) {
             m_materials.push_back(uberMaterialOf(material));
-            if (m_materials.back().layers.size() > kMaxLayers) return makeError("uber: too many layers");
+            if (m_materials.back().layers.size() > kMaxUberLayers) return makeError("uber: too many layers");
         }
         // One block per draw: a frame fills all of them, and none may be rewritten while the GPU reads it.
         for (size_t i = 0; i < scene.draws.size(); ++i) {
@@ -163,13 +164,13 @@ private:
         for (uint32_t j = 0; j < lights.size(); ++j) {
             const Light& light = lights[j];
             BlockCursor u = params["lights"][j];
-            int32_t tag = kLightDirectional;
+            int32_t tag = shaderlib::kUberLightDirectional;
             switch (light.type) {
-                case Light::Type::Directional: tag = kLightDirectional; break;
-                case Light::Type::Point: tag = kLightPoint; break;
-                case Light::Type::Spot: tag = kLightSpot; break;
-                case Light::Type::Ambient: tag = kLightAmbient; break;
-                case Light::Type::Quad: tag = kLightQuad; break;
+                case Light::Type::Directional: tag = shaderlib::kUberLightDirectional; break;
+                case Light::Type::Point: tag = shaderlib::kUberLightPoint; break;
+                case Light::Type::Spot: tag = shaderlib::kUberLightSpot; break;
+                case Light::Type::Ambient: tag = shaderlib::kUberLightAmbient; break;
+                case Light::Type::Quad: tag = shaderlib::kUberLightQuad; break;
             }
             FACET_TRY(u["tag"].set(tag));
             FACET_TRY(setVec3(u["position"], light.position));

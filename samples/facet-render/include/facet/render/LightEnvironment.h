@@ -29,9 +29,6 @@ struct LightEnvironment {
 /// The environment of a scene's lights (NoLights when the scene has none at all).
 LightEnvironment composeLightEnvironment(const Scene& scene);
 
-/// The shader library's struct for a light kind ("PointLight", ..., "QuadLight").
-const char* lightTypeName(Light::Type type);
-
 /// Writes one light's fields at `cursor` (a struct of the light's library type).
 Status fillLight(const rhi::reflect::BlockCursor& cursor, const Light& light);
 /// Writes every light of the environment under `root` (a value of environment.typeExpression).
