@@ -10,7 +10,7 @@ struct LightArray<L : ILightEnv, let N : int> : ILightEnv {
     L lights[N];
 
     // The loop runs to the compile-time N (unrolled) and weighs dead entries by 0, so every index into `lights`
-    // is a constant and no branch depends on the block's `count` (see rangeWindow in lights.slang for why).
+    // is a constant and no branch depends on the block's `count` (docs/shaderlib.md, "Branches on block data").
     float3 illuminate<B : IBxDF>(B bxdf, SurfaceGeometry geom, float3 wo) {
         float3 sum = float3(0.0, 0.0, 0.0);
         [unroll]

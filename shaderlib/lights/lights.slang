@@ -11,8 +11,8 @@ interface ILightEnv {
 };
 
 // KHR_lights_punctual's range window: clamp(1 - (d / range)^4, 0, 1)^2, or 1 for an unlimited range (<= 0).
-// A select, not a branch on the block's value: with branches on light-block values, lavapipe (Mesa 22.3) spent
-// about 40% more per draw on the blocks design (docs/renderer.md, "lavapipe"); the cause is not pinned down.
+// A select, not a branch on the block's value alone: no library shader branches on block data alone
+// (docs/shaderlib.md, "Branches on block data"; tests/shaderlib/BlockBranchTest.cpp).
 float rangeWindow(float distance, float range) {
     float ratio = distance / max(range, 1e-6);
     float ratio2 = ratio * ratio;

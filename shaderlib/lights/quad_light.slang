@@ -427,201 +427,203 @@ static const float4 kLtcMagnitude[256] = {
 // Tent weight of grid line k at grid coordinate t (bilinear interpolation as a weighted sum).
 float ltcTent(float t, float k) { return max(1.0 - abs(t - k), 0.0); }
 // The tables at grid coordinates (x along roughness, y along the view cosine), both in [0, kLtcSize - 1].
+// Only columns (y) of non-zero weight are read, and the branch is on y alone: x is often a block constant,
+// and a branch on block values alone makes lavapipe recompile the shader per draw (docs/quad-light.md).
 void ltcBilinear(float x, float y, out float4 inverse, out float4 magnitude) {
-    float y0 = ltcTent(y, 0.0);
-    float y1 = ltcTent(y, 1.0);
-    float y2 = ltcTent(y, 2.0);
-    float y3 = ltcTent(y, 3.0);
-    float y4 = ltcTent(y, 4.0);
-    float y5 = ltcTent(y, 5.0);
-    float y6 = ltcTent(y, 6.0);
-    float y7 = ltcTent(y, 7.0);
-    float y8 = ltcTent(y, 8.0);
-    float y9 = ltcTent(y, 9.0);
-    float y10 = ltcTent(y, 10.0);
-    float y11 = ltcTent(y, 11.0);
-    float y12 = ltcTent(y, 12.0);
-    float y13 = ltcTent(y, 13.0);
-    float y14 = ltcTent(y, 14.0);
-    float y15 = ltcTent(y, 15.0);
+    float x0 = ltcTent(x, 0.0);
+    float x1 = ltcTent(x, 1.0);
+    float x2 = ltcTent(x, 2.0);
+    float x3 = ltcTent(x, 3.0);
+    float x4 = ltcTent(x, 4.0);
+    float x5 = ltcTent(x, 5.0);
+    float x6 = ltcTent(x, 6.0);
+    float x7 = ltcTent(x, 7.0);
+    float x8 = ltcTent(x, 8.0);
+    float x9 = ltcTent(x, 9.0);
+    float x10 = ltcTent(x, 10.0);
+    float x11 = ltcTent(x, 11.0);
+    float x12 = ltcTent(x, 12.0);
+    float x13 = ltcTent(x, 13.0);
+    float x14 = ltcTent(x, 14.0);
+    float x15 = ltcTent(x, 15.0);
     inverse = float4(0, 0, 0, 0);
     magnitude = float4(0, 0, 0, 0);
     float w;
-    w = ltcTent(x, 0.0);
+    w = ltcTent(y, 0.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[0] + y1 * kLtcInverse[1] + y2 * kLtcInverse[2] + y3 * kLtcInverse[3] +
-            y4 * kLtcInverse[4] + y5 * kLtcInverse[5] + y6 * kLtcInverse[6] + y7 * kLtcInverse[7] +
-            y8 * kLtcInverse[8] + y9 * kLtcInverse[9] + y10 * kLtcInverse[10] + y11 * kLtcInverse[11] +
-            y12 * kLtcInverse[12] + y13 * kLtcInverse[13] + y14 * kLtcInverse[14] + y15 * kLtcInverse[15]);
-        magnitude += w * (y0 * kLtcMagnitude[0] + y1 * kLtcMagnitude[1] + y2 * kLtcMagnitude[2] + y3 * kLtcMagnitude[3] +
-            y4 * kLtcMagnitude[4] + y5 * kLtcMagnitude[5] + y6 * kLtcMagnitude[6] + y7 * kLtcMagnitude[7] +
-            y8 * kLtcMagnitude[8] + y9 * kLtcMagnitude[9] + y10 * kLtcMagnitude[10] + y11 * kLtcMagnitude[11] +
-            y12 * kLtcMagnitude[12] + y13 * kLtcMagnitude[13] + y14 * kLtcMagnitude[14] + y15 * kLtcMagnitude[15]);
+        inverse += w * (x0 * kLtcInverse[0] + x1 * kLtcInverse[16] + x2 * kLtcInverse[32] + x3 * kLtcInverse[48] +
+            x4 * kLtcInverse[64] + x5 * kLtcInverse[80] + x6 * kLtcInverse[96] + x7 * kLtcInverse[112] +
+            x8 * kLtcInverse[128] + x9 * kLtcInverse[144] + x10 * kLtcInverse[160] + x11 * kLtcInverse[176] +
+            x12 * kLtcInverse[192] + x13 * kLtcInverse[208] + x14 * kLtcInverse[224] + x15 * kLtcInverse[240]);
+        magnitude += w * (x0 * kLtcMagnitude[0] + x1 * kLtcMagnitude[16] + x2 * kLtcMagnitude[32] + x3 * kLtcMagnitude[48] +
+            x4 * kLtcMagnitude[64] + x5 * kLtcMagnitude[80] + x6 * kLtcMagnitude[96] + x7 * kLtcMagnitude[112] +
+            x8 * kLtcMagnitude[128] + x9 * kLtcMagnitude[144] + x10 * kLtcMagnitude[160] + x11 * kLtcMagnitude[176] +
+            x12 * kLtcMagnitude[192] + x13 * kLtcMagnitude[208] + x14 * kLtcMagnitude[224] + x15 * kLtcMagnitude[240]);
     }
-    w = ltcTent(x, 1.0);
+    w = ltcTent(y, 1.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[16] + y1 * kLtcInverse[17] + y2 * kLtcInverse[18] + y3 * kLtcInverse[19] +
-            y4 * kLtcInverse[20] + y5 * kLtcInverse[21] + y6 * kLtcInverse[22] + y7 * kLtcInverse[23] +
-            y8 * kLtcInverse[24] + y9 * kLtcInverse[25] + y10 * kLtcInverse[26] + y11 * kLtcInverse[27] +
-            y12 * kLtcInverse[28] + y13 * kLtcInverse[29] + y14 * kLtcInverse[30] + y15 * kLtcInverse[31]);
-        magnitude += w * (y0 * kLtcMagnitude[16] + y1 * kLtcMagnitude[17] + y2 * kLtcMagnitude[18] + y3 * kLtcMagnitude[19] +
-            y4 * kLtcMagnitude[20] + y5 * kLtcMagnitude[21] + y6 * kLtcMagnitude[22] + y7 * kLtcMagnitude[23] +
-            y8 * kLtcMagnitude[24] + y9 * kLtcMagnitude[25] + y10 * kLtcMagnitude[26] + y11 * kLtcMagnitude[27] +
-            y12 * kLtcMagnitude[28] + y13 * kLtcMagnitude[29] + y14 * kLtcMagnitude[30] + y15 * kLtcMagnitude[31]);
+        inverse += w * (x0 * kLtcInverse[1] + x1 * kLtcInverse[17] + x2 * kLtcInverse[33] + x3 * kLtcInverse[49] +
+            x4 * kLtcInverse[65] + x5 * kLtcInverse[81] + x6 * kLtcInverse[97] + x7 * kLtcInverse[113] +
+            x8 * kLtcInverse[129] + x9 * kLtcInverse[145] + x10 * kLtcInverse[161] + x11 * kLtcInverse[177] +
+            x12 * kLtcInverse[193] + x13 * kLtcInverse[209] + x14 * kLtcInverse[225] + x15 * kLtcInverse[241]);
+        magnitude += w * (x0 * kLtcMagnitude[1] + x1 * kLtcMagnitude[17] + x2 * kLtcMagnitude[33] + x3 * kLtcMagnitude[49] +
+            x4 * kLtcMagnitude[65] + x5 * kLtcMagnitude[81] + x6 * kLtcMagnitude[97] + x7 * kLtcMagnitude[113] +
+            x8 * kLtcMagnitude[129] + x9 * kLtcMagnitude[145] + x10 * kLtcMagnitude[161] + x11 * kLtcMagnitude[177] +
+            x12 * kLtcMagnitude[193] + x13 * kLtcMagnitude[209] + x14 * kLtcMagnitude[225] + x15 * kLtcMagnitude[241]);
     }
-    w = ltcTent(x, 2.0);
+    w = ltcTent(y, 2.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[32] + y1 * kLtcInverse[33] + y2 * kLtcInverse[34] + y3 * kLtcInverse[35] +
-            y4 * kLtcInverse[36] + y5 * kLtcInverse[37] + y6 * kLtcInverse[38] + y7 * kLtcInverse[39] +
-            y8 * kLtcInverse[40] + y9 * kLtcInverse[41] + y10 * kLtcInverse[42] + y11 * kLtcInverse[43] +
-            y12 * kLtcInverse[44] + y13 * kLtcInverse[45] + y14 * kLtcInverse[46] + y15 * kLtcInverse[47]);
-        magnitude += w * (y0 * kLtcMagnitude[32] + y1 * kLtcMagnitude[33] + y2 * kLtcMagnitude[34] + y3 * kLtcMagnitude[35] +
-            y4 * kLtcMagnitude[36] + y5 * kLtcMagnitude[37] + y6 * kLtcMagnitude[38] + y7 * kLtcMagnitude[39] +
-            y8 * kLtcMagnitude[40] + y9 * kLtcMagnitude[41] + y10 * kLtcMagnitude[42] + y11 * kLtcMagnitude[43] +
-            y12 * kLtcMagnitude[44] + y13 * kLtcMagnitude[45] + y14 * kLtcMagnitude[46] + y15 * kLtcMagnitude[47]);
+        inverse += w * (x0 * kLtcInverse[2] + x1 * kLtcInverse[18] + x2 * kLtcInverse[34] + x3 * kLtcInverse[50] +
+            x4 * kLtcInverse[66] + x5 * kLtcInverse[82] + x6 * kLtcInverse[98] + x7 * kLtcInverse[114] +
+            x8 * kLtcInverse[130] + x9 * kLtcInverse[146] + x10 * kLtcInverse[162] + x11 * kLtcInverse[178] +
+            x12 * kLtcInverse[194] + x13 * kLtcInverse[210] + x14 * kLtcInverse[226] + x15 * kLtcInverse[242]);
+        magnitude += w * (x0 * kLtcMagnitude[2] + x1 * kLtcMagnitude[18] + x2 * kLtcMagnitude[34] + x3 * kLtcMagnitude[50] +
+            x4 * kLtcMagnitude[66] + x5 * kLtcMagnitude[82] + x6 * kLtcMagnitude[98] + x7 * kLtcMagnitude[114] +
+            x8 * kLtcMagnitude[130] + x9 * kLtcMagnitude[146] + x10 * kLtcMagnitude[162] + x11 * kLtcMagnitude[178] +
+            x12 * kLtcMagnitude[194] + x13 * kLtcMagnitude[210] + x14 * kLtcMagnitude[226] + x15 * kLtcMagnitude[242]);
     }
-    w = ltcTent(x, 3.0);
+    w = ltcTent(y, 3.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[48] + y1 * kLtcInverse[49] + y2 * kLtcInverse[50] + y3 * kLtcInverse[51] +
-            y4 * kLtcInverse[52] + y5 * kLtcInverse[53] + y6 * kLtcInverse[54] + y7 * kLtcInverse[55] +
-            y8 * kLtcInverse[56] + y9 * kLtcInverse[57] + y10 * kLtcInverse[58] + y11 * kLtcInverse[59] +
-            y12 * kLtcInverse[60] + y13 * kLtcInverse[61] + y14 * kLtcInverse[62] + y15 * kLtcInverse[63]);
-        magnitude += w * (y0 * kLtcMagnitude[48] + y1 * kLtcMagnitude[49] + y2 * kLtcMagnitude[50] + y3 * kLtcMagnitude[51] +
-            y4 * kLtcMagnitude[52] + y5 * kLtcMagnitude[53] + y6 * kLtcMagnitude[54] + y7 * kLtcMagnitude[55] +
-            y8 * kLtcMagnitude[56] + y9 * kLtcMagnitude[57] + y10 * kLtcMagnitude[58] + y11 * kLtcMagnitude[59] +
-            y12 * kLtcMagnitude[60] + y13 * kLtcMagnitude[61] + y14 * kLtcMagnitude[62] + y15 * kLtcMagnitude[63]);
+        inverse += w * (x0 * kLtcInverse[3] + x1 * kLtcInverse[19] + x2 * kLtcInverse[35] + x3 * kLtcInverse[51] +
+            x4 * kLtcInverse[67] + x5 * kLtcInverse[83] + x6 * kLtcInverse[99] + x7 * kLtcInverse[115] +
+            x8 * kLtcInverse[131] + x9 * kLtcInverse[147] + x10 * kLtcInverse[163] + x11 * kLtcInverse[179] +
+            x12 * kLtcInverse[195] + x13 * kLtcInverse[211] + x14 * kLtcInverse[227] + x15 * kLtcInverse[243]);
+        magnitude += w * (x0 * kLtcMagnitude[3] + x1 * kLtcMagnitude[19] + x2 * kLtcMagnitude[35] + x3 * kLtcMagnitude[51] +
+            x4 * kLtcMagnitude[67] + x5 * kLtcMagnitude[83] + x6 * kLtcMagnitude[99] + x7 * kLtcMagnitude[115] +
+            x8 * kLtcMagnitude[131] + x9 * kLtcMagnitude[147] + x10 * kLtcMagnitude[163] + x11 * kLtcMagnitude[179] +
+            x12 * kLtcMagnitude[195] + x13 * kLtcMagnitude[211] + x14 * kLtcMagnitude[227] + x15 * kLtcMagnitude[243]);
     }
-    w = ltcTent(x, 4.0);
+    w = ltcTent(y, 4.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[64] + y1 * kLtcInverse[65] + y2 * kLtcInverse[66] + y3 * kLtcInverse[67] +
-            y4 * kLtcInverse[68] + y5 * kLtcInverse[69] + y6 * kLtcInverse[70] + y7 * kLtcInverse[71] +
-            y8 * kLtcInverse[72] + y9 * kLtcInverse[73] + y10 * kLtcInverse[74] + y11 * kLtcInverse[75] +
-            y12 * kLtcInverse[76] + y13 * kLtcInverse[77] + y14 * kLtcInverse[78] + y15 * kLtcInverse[79]);
-        magnitude += w * (y0 * kLtcMagnitude[64] + y1 * kLtcMagnitude[65] + y2 * kLtcMagnitude[66] + y3 * kLtcMagnitude[67] +
-            y4 * kLtcMagnitude[68] + y5 * kLtcMagnitude[69] + y6 * kLtcMagnitude[70] + y7 * kLtcMagnitude[71] +
-            y8 * kLtcMagnitude[72] + y9 * kLtcMagnitude[73] + y10 * kLtcMagnitude[74] + y11 * kLtcMagnitude[75] +
-            y12 * kLtcMagnitude[76] + y13 * kLtcMagnitude[77] + y14 * kLtcMagnitude[78] + y15 * kLtcMagnitude[79]);
+        inverse += w * (x0 * kLtcInverse[4] + x1 * kLtcInverse[20] + x2 * kLtcInverse[36] + x3 * kLtcInverse[52] +
+            x4 * kLtcInverse[68] + x5 * kLtcInverse[84] + x6 * kLtcInverse[100] + x7 * kLtcInverse[116] +
+            x8 * kLtcInverse[132] + x9 * kLtcInverse[148] + x10 * kLtcInverse[164] + x11 * kLtcInverse[180] +
+            x12 * kLtcInverse[196] + x13 * kLtcInverse[212] + x14 * kLtcInverse[228] + x15 * kLtcInverse[244]);
+        magnitude += w * (x0 * kLtcMagnitude[4] + x1 * kLtcMagnitude[20] + x2 * kLtcMagnitude[36] + x3 * kLtcMagnitude[52] +
+            x4 * kLtcMagnitude[68] + x5 * kLtcMagnitude[84] + x6 * kLtcMagnitude[100] + x7 * kLtcMagnitude[116] +
+            x8 * kLtcMagnitude[132] + x9 * kLtcMagnitude[148] + x10 * kLtcMagnitude[164] + x11 * kLtcMagnitude[180] +
+            x12 * kLtcMagnitude[196] + x13 * kLtcMagnitude[212] + x14 * kLtcMagnitude[228] + x15 * kLtcMagnitude[244]);
     }
-    w = ltcTent(x, 5.0);
+    w = ltcTent(y, 5.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[80] + y1 * kLtcInverse[81] + y2 * kLtcInverse[82] + y3 * kLtcInverse[83] +
-            y4 * kLtcInverse[84] + y5 * kLtcInverse[85] + y6 * kLtcInverse[86] + y7 * kLtcInverse[87] +
-            y8 * kLtcInverse[88] + y9 * kLtcInverse[89] + y10 * kLtcInverse[90] + y11 * kLtcInverse[91] +
-            y12 * kLtcInverse[92] + y13 * kLtcInverse[93] + y14 * kLtcInverse[94] + y15 * kLtcInverse[95]);
-        magnitude += w * (y0 * kLtcMagnitude[80] + y1 * kLtcMagnitude[81] + y2 * kLtcMagnitude[82] + y3 * kLtcMagnitude[83] +
-            y4 * kLtcMagnitude[84] + y5 * kLtcMagnitude[85] + y6 * kLtcMagnitude[86] + y7 * kLtcMagnitude[87] +
-            y8 * kLtcMagnitude[88] + y9 * kLtcMagnitude[89] + y10 * kLtcMagnitude[90] + y11 * kLtcMagnitude[91] +
-            y12 * kLtcMagnitude[92] + y13 * kLtcMagnitude[93] + y14 * kLtcMagnitude[94] + y15 * kLtcMagnitude[95]);
+        inverse += w * (x0 * kLtcInverse[5] + x1 * kLtcInverse[21] + x2 * kLtcInverse[37] + x3 * kLtcInverse[53] +
+            x4 * kLtcInverse[69] + x5 * kLtcInverse[85] + x6 * kLtcInverse[101] + x7 * kLtcInverse[117] +
+            x8 * kLtcInverse[133] + x9 * kLtcInverse[149] + x10 * kLtcInverse[165] + x11 * kLtcInverse[181] +
+            x12 * kLtcInverse[197] + x13 * kLtcInverse[213] + x14 * kLtcInverse[229] + x15 * kLtcInverse[245]);
+        magnitude += w * (x0 * kLtcMagnitude[5] + x1 * kLtcMagnitude[21] + x2 * kLtcMagnitude[37] + x3 * kLtcMagnitude[53] +
+            x4 * kLtcMagnitude[69] + x5 * kLtcMagnitude[85] + x6 * kLtcMagnitude[101] + x7 * kLtcMagnitude[117] +
+            x8 * kLtcMagnitude[133] + x9 * kLtcMagnitude[149] + x10 * kLtcMagnitude[165] + x11 * kLtcMagnitude[181] +
+            x12 * kLtcMagnitude[197] + x13 * kLtcMagnitude[213] + x14 * kLtcMagnitude[229] + x15 * kLtcMagnitude[245]);
     }
-    w = ltcTent(x, 6.0);
+    w = ltcTent(y, 6.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[96] + y1 * kLtcInverse[97] + y2 * kLtcInverse[98] + y3 * kLtcInverse[99] +
-            y4 * kLtcInverse[100] + y5 * kLtcInverse[101] + y6 * kLtcInverse[102] + y7 * kLtcInverse[103] +
-            y8 * kLtcInverse[104] + y9 * kLtcInverse[105] + y10 * kLtcInverse[106] + y11 * kLtcInverse[107] +
-            y12 * kLtcInverse[108] + y13 * kLtcInverse[109] + y14 * kLtcInverse[110] + y15 * kLtcInverse[111]);
-        magnitude += w * (y0 * kLtcMagnitude[96] + y1 * kLtcMagnitude[97] + y2 * kLtcMagnitude[98] + y3 * kLtcMagnitude[99] +
-            y4 * kLtcMagnitude[100] + y5 * kLtcMagnitude[101] + y6 * kLtcMagnitude[102] + y7 * kLtcMagnitude[103] +
-            y8 * kLtcMagnitude[104] + y9 * kLtcMagnitude[105] + y10 * kLtcMagnitude[106] + y11 * kLtcMagnitude[107] +
-            y12 * kLtcMagnitude[108] + y13 * kLtcMagnitude[109] + y14 * kLtcMagnitude[110] + y15 * kLtcMagnitude[111]);
+        inverse += w * (x0 * kLtcInverse[6] + x1 * kLtcInverse[22] + x2 * kLtcInverse[38] + x3 * kLtcInverse[54] +
+            x4 * kLtcInverse[70] + x5 * kLtcInverse[86] + x6 * kLtcInverse[102] + x7 * kLtcInverse[118] +
+            x8 * kLtcInverse[134] + x9 * kLtcInverse[150] + x10 * kLtcInverse[166] + x11 * kLtcInverse[182] +
+            x12 * kLtcInverse[198] + x13 * kLtcInverse[214] + x14 * kLtcInverse[230] + x15 * kLtcInverse[246]);
+        magnitude += w * (x0 * kLtcMagnitude[6] + x1 * kLtcMagnitude[22] + x2 * kLtcMagnitude[38] + x3 * kLtcMagnitude[54] +
+            x4 * kLtcMagnitude[70] + x5 * kLtcMagnitude[86] + x6 * kLtcMagnitude[102] + x7 * kLtcMagnitude[118] +
+            x8 * kLtcMagnitude[134] + x9 * kLtcMagnitude[150] + x10 * kLtcMagnitude[166] + x11 * kLtcMagnitude[182] +
+            x12 * kLtcMagnitude[198] + x13 * kLtcMagnitude[214] + x14 * kLtcMagnitude[230] + x15 * kLtcMagnitude[246]);
     }
-    w = ltcTent(x, 7.0);
+    w = ltcTent(y, 7.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[112] + y1 * kLtcInverse[113] + y2 * kLtcInverse[114] + y3 * kLtcInverse[115] +
-            y4 * kLtcInverse[116] + y5 * kLtcInverse[117] + y6 * kLtcInverse[118] + y7 * kLtcInverse[119] +
-            y8 * kLtcInverse[120] + y9 * kLtcInverse[121] + y10 * kLtcInverse[122] + y11 * kLtcInverse[123] +
-            y12 * kLtcInverse[124] + y13 * kLtcInverse[125] + y14 * kLtcInverse[126] + y15 * kLtcInverse[127]);
-        magnitude += w * (y0 * kLtcMagnitude[112] + y1 * kLtcMagnitude[113] + y2 * kLtcMagnitude[114] + y3 * kLtcMagnitude[115] +
-            y4 * kLtcMagnitude[116] + y5 * kLtcMagnitude[117] + y6 * kLtcMagnitude[118] + y7 * kLtcMagnitude[119] +
-            y8 * kLtcMagnitude[120] + y9 * kLtcMagnitude[121] + y10 * kLtcMagnitude[122] + y11 * kLtcMagnitude[123] +
-            y12 * kLtcMagnitude[124] + y13 * kLtcMagnitude[125] + y14 * kLtcMagnitude[126] + y15 * kLtcMagnitude[127]);
+        inverse += w * (x0 * kLtcInverse[7] + x1 * kLtcInverse[23] + x2 * kLtcInverse[39] + x3 * kLtcInverse[55] +
+            x4 * kLtcInverse[71] + x5 * kLtcInverse[87] + x6 * kLtcInverse[103] + x7 * kLtcInverse[119] +
+            x8 * kLtcInverse[135] + x9 * kLtcInverse[151] + x10 * kLtcInverse[167] + x11 * kLtcInverse[183] +
+            x12 * kLtcInverse[199] + x13 * kLtcInverse[215] + x14 * kLtcInverse[231] + x15 * kLtcInverse[247]);
+        magnitude += w * (x0 * kLtcMagnitude[7] + x1 * kLtcMagnitude[23] + x2 * kLtcMagnitude[39] + x3 * kLtcMagnitude[55] +
+            x4 * kLtcMagnitude[71] + x5 * kLtcMagnitude[87] + x6 * kLtcMagnitude[103] + x7 * kLtcMagnitude[119] +
+            x8 * kLtcMagnitude[135] + x9 * kLtcMagnitude[151] + x10 * kLtcMagnitude[167] + x11 * kLtcMagnitude[183] +
+            x12 * kLtcMagnitude[199] + x13 * kLtcMagnitude[215] + x14 * kLtcMagnitude[231] + x15 * kLtcMagnitude[247]);
     }
-    w = ltcTent(x, 8.0);
+    w = ltcTent(y, 8.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[128] + y1 * kLtcInverse[129] + y2 * kLtcInverse[130] + y3 * kLtcInverse[131] +
-            y4 * kLtcInverse[132] + y5 * kLtcInverse[133] + y6 * kLtcInverse[134] + y7 * kLtcInverse[135] +
-            y8 * kLtcInverse[136] + y9 * kLtcInverse[137] + y10 * kLtcInverse[138] + y11 * kLtcInverse[139] +
-            y12 * kLtcInverse[140] + y13 * kLtcInverse[141] + y14 * kLtcInverse[142] + y15 * kLtcInverse[143]);
-        magnitude += w * (y0 * kLtcMagnitude[128] + y1 * kLtcMagnitude[129] + y2 * kLtcMagnitude[130] + y3 * kLtcMagnitude[131] +
-            y4 * kLtcMagnitude[132] + y5 * kLtcMagnitude[133] + y6 * kLtcMagnitude[134] + y7 * kLtcMagnitude[135] +
-            y8 * kLtcMagnitude[136] + y9 * kLtcMagnitude[137] + y10 * kLtcMagnitude[138] + y11 * kLtcMagnitude[139] +
-            y12 * kLtcMagnitude[140] + y13 * kLtcMagnitude[141] + y14 * kLtcMagnitude[142] + y15 * kLtcMagnitude[143]);
+        inverse += w * (x0 * kLtcInverse[8] + x1 * kLtcInverse[24] + x2 * kLtcInverse[40] + x3 * kLtcInverse[56] +
+            x4 * kLtcInverse[72] + x5 * kLtcInverse[88] + x6 * kLtcInverse[104] + x7 * kLtcInverse[120] +
+            x8 * kLtcInverse[136] + x9 * kLtcInverse[152] + x10 * kLtcInverse[168] + x11 * kLtcInverse[184] +
+            x12 * kLtcInverse[200] + x13 * kLtcInverse[216] + x14 * kLtcInverse[232] + x15 * kLtcInverse[248]);
+        magnitude += w * (x0 * kLtcMagnitude[8] + x1 * kLtcMagnitude[24] + x2 * kLtcMagnitude[40] + x3 * kLtcMagnitude[56] +
+            x4 * kLtcMagnitude[72] + x5 * kLtcMagnitude[88] + x6 * kLtcMagnitude[104] + x7 * kLtcMagnitude[120] +
+            x8 * kLtcMagnitude[136] + x9 * kLtcMagnitude[152] + x10 * kLtcMagnitude[168] + x11 * kLtcMagnitude[184] +
+            x12 * kLtcMagnitude[200] + x13 * kLtcMagnitude[216] + x14 * kLtcMagnitude[232] + x15 * kLtcMagnitude[248]);
     }
-    w = ltcTent(x, 9.0);
+    w = ltcTent(y, 9.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[144] + y1 * kLtcInverse[145] + y2 * kLtcInverse[146] + y3 * kLtcInverse[147] +
-            y4 * kLtcInverse[148] + y5 * kLtcInverse[149] + y6 * kLtcInverse[150] + y7 * kLtcInverse[151] +
-            y8 * kLtcInverse[152] + y9 * kLtcInverse[153] + y10 * kLtcInverse[154] + y11 * kLtcInverse[155] +
-            y12 * kLtcInverse[156] + y13 * kLtcInverse[157] + y14 * kLtcInverse[158] + y15 * kLtcInverse[159]);
-        magnitude += w * (y0 * kLtcMagnitude[144] + y1 * kLtcMagnitude[145] + y2 * kLtcMagnitude[146] + y3 * kLtcMagnitude[147] +
-            y4 * kLtcMagnitude[148] + y5 * kLtcMagnitude[149] + y6 * kLtcMagnitude[150] + y7 * kLtcMagnitude[151] +
-            y8 * kLtcMagnitude[152] + y9 * kLtcMagnitude[153] + y10 * kLtcMagnitude[154] + y11 * kLtcMagnitude[155] +
-            y12 * kLtcMagnitude[156] + y13 * kLtcMagnitude[157] + y14 * kLtcMagnitude[158] + y15 * kLtcMagnitude[159]);
+        inverse += w * (x0 * kLtcInverse[9] + x1 * kLtcInverse[25] + x2 * kLtcInverse[41] + x3 * kLtcInverse[57] +
+            x4 * kLtcInverse[73] + x5 * kLtcInverse[89] + x6 * kLtcInverse[105] + x7 * kLtcInverse[121] +
+            x8 * kLtcInverse[137] + x9 * kLtcInverse[153] + x10 * kLtcInverse[169] + x11 * kLtcInverse[185] +
+            x12 * kLtcInverse[201] + x13 * kLtcInverse[217] + x14 * kLtcInverse[233] + x15 * kLtcInverse[249]);
+        magnitude += w * (x0 * kLtcMagnitude[9] + x1 * kLtcMagnitude[25] + x2 * kLtcMagnitude[41] + x3 * kLtcMagnitude[57] +
+            x4 * kLtcMagnitude[73] + x5 * kLtcMagnitude[89] + x6 * kLtcMagnitude[105] + x7 * kLtcMagnitude[121] +
+            x8 * kLtcMagnitude[137] + x9 * kLtcMagnitude[153] + x10 * kLtcMagnitude[169] + x11 * kLtcMagnitude[185] +
+            x12 * kLtcMagnitude[201] + x13 * kLtcMagnitude[217] + x14 * kLtcMagnitude[233] + x15 * kLtcMagnitude[249]);
     }
-    w = ltcTent(x, 10.0);
+    w = ltcTent(y, 10.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[160] + y1 * kLtcInverse[161] + y2 * kLtcInverse[162] + y3 * kLtcInverse[163] +
-            y4 * kLtcInverse[164] + y5 * kLtcInverse[165] + y6 * kLtcInverse[166] + y7 * kLtcInverse[167] +
-            y8 * kLtcInverse[168] + y9 * kLtcInverse[169] + y10 * kLtcInverse[170] + y11 * kLtcInverse[171] +
-            y12 * kLtcInverse[172] + y13 * kLtcInverse[173] + y14 * kLtcInverse[174] + y15 * kLtcInverse[175]);
-        magnitude += w * (y0 * kLtcMagnitude[160] + y1 * kLtcMagnitude[161] + y2 * kLtcMagnitude[162] + y3 * kLtcMagnitude[163] +
-            y4 * kLtcMagnitude[164] + y5 * kLtcMagnitude[165] + y6 * kLtcMagnitude[166] + y7 * kLtcMagnitude[167] +
-            y8 * kLtcMagnitude[168] + y9 * kLtcMagnitude[169] + y10 * kLtcMagnitude[170] + y11 * kLtcMagnitude[171] +
-            y12 * kLtcMagnitude[172] + y13 * kLtcMagnitude[173] + y14 * kLtcMagnitude[174] + y15 * kLtcMagnitude[175]);
+        inverse += w * (x0 * kLtcInverse[10] + x1 * kLtcInverse[26] + x2 * kLtcInverse[42] + x3 * kLtcInverse[58] +
+            x4 * kLtcInverse[74] + x5 * kLtcInverse[90] + x6 * kLtcInverse[106] + x7 * kLtcInverse[122] +
+            x8 * kLtcInverse[138] + x9 * kLtcInverse[154] + x10 * kLtcInverse[170] + x11 * kLtcInverse[186] +
+            x12 * kLtcInverse[202] + x13 * kLtcInverse[218] + x14 * kLtcInverse[234] + x15 * kLtcInverse[250]);
+        magnitude += w * (x0 * kLtcMagnitude[10] + x1 * kLtcMagnitude[26] + x2 * kLtcMagnitude[42] + x3 * kLtcMagnitude[58] +
+            x4 * kLtcMagnitude[74] + x5 * kLtcMagnitude[90] + x6 * kLtcMagnitude[106] + x7 * kLtcMagnitude[122] +
+            x8 * kLtcMagnitude[138] + x9 * kLtcMagnitude[154] + x10 * kLtcMagnitude[170] + x11 * kLtcMagnitude[186] +
+            x12 * kLtcMagnitude[202] + x13 * kLtcMagnitude[218] + x14 * kLtcMagnitude[234] + x15 * kLtcMagnitude[250]);
     }
-    w = ltcTent(x, 11.0);
+    w = ltcTent(y, 11.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[176] + y1 * kLtcInverse[177] + y2 * kLtcInverse[178] + y3 * kLtcInverse[179] +
-            y4 * kLtcInverse[180] + y5 * kLtcInverse[181] + y6 * kLtcInverse[182] + y7 * kLtcInverse[183] +
-            y8 * kLtcInverse[184] + y9 * kLtcInverse[185] + y10 * kLtcInverse[186] + y11 * kLtcInverse[187] +
-            y12 * kLtcInverse[188] + y13 * kLtcInverse[189] + y14 * kLtcInverse[190] + y15 * kLtcInverse[191]);
-        magnitude += w * (y0 * kLtcMagnitude[176] + y1 * kLtcMagnitude[177] + y2 * kLtcMagnitude[178] + y3 * kLtcMagnitude[179] +
-            y4 * kLtcMagnitude[180] + y5 * kLtcMagnitude[181] + y6 * kLtcMagnitude[182] + y7 * kLtcMagnitude[183] +
-            y8 * kLtcMagnitude[184] + y9 * kLtcMagnitude[185] + y10 * kLtcMagnitude[186] + y11 * kLtcMagnitude[187] +
-            y12 * kLtcMagnitude[188] + y13 * kLtcMagnitude[189] + y14 * kLtcMagnitude[190] + y15 * kLtcMagnitude[191]);
+        inverse += w * (x0 * kLtcInverse[11] + x1 * kLtcInverse[27] + x2 * kLtcInverse[43] + x3 * kLtcInverse[59] +
+            x4 * kLtcInverse[75] + x5 * kLtcInverse[91] + x6 * kLtcInverse[107] + x7 * kLtcInverse[123] +
+            x8 * kLtcInverse[139] + x9 * kLtcInverse[155] + x10 * kLtcInverse[171] + x11 * kLtcInverse[187] +
+            x12 * kLtcInverse[203] + x13 * kLtcInverse[219] + x14 * kLtcInverse[235] + x15 * kLtcInverse[251]);
+        magnitude += w * (x0 * kLtcMagnitude[11] + x1 * kLtcMagnitude[27] + x2 * kLtcMagnitude[43] + x3 * kLtcMagnitude[59] +
+            x4 * kLtcMagnitude[75] + x5 * kLtcMagnitude[91] + x6 * kLtcMagnitude[107] + x7 * kLtcMagnitude[123] +
+            x8 * kLtcMagnitude[139] + x9 * kLtcMagnitude[155] + x10 * kLtcMagnitude[171] + x11 * kLtcMagnitude[187] +
+            x12 * kLtcMagnitude[203] + x13 * kLtcMagnitude[219] + x14 * kLtcMagnitude[235] + x15 * kLtcMagnitude[251]);
     }
-    w = ltcTent(x, 12.0);
+    w = ltcTent(y, 12.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[192] + y1 * kLtcInverse[193] + y2 * kLtcInverse[194] + y3 * kLtcInverse[195] +
-            y4 * kLtcInverse[196] + y5 * kLtcInverse[197] + y6 * kLtcInverse[198] + y7 * kLtcInverse[199] +
-            y8 * kLtcInverse[200] + y9 * kLtcInverse[201] + y10 * kLtcInverse[202] + y11 * kLtcInverse[203] +
-            y12 * kLtcInverse[204] + y13 * kLtcInverse[205] + y14 * kLtcInverse[206] + y15 * kLtcInverse[207]);
-        magnitude += w * (y0 * kLtcMagnitude[192] + y1 * kLtcMagnitude[193] + y2 * kLtcMagnitude[194] + y3 * kLtcMagnitude[195] +
-            y4 * kLtcMagnitude[196] + y5 * kLtcMagnitude[197] + y6 * kLtcMagnitude[198] + y7 * kLtcMagnitude[199] +
-            y8 * kLtcMagnitude[200] + y9 * kLtcMagnitude[201] + y10 * kLtcMagnitude[202] + y11 * kLtcMagnitude[203] +
-            y12 * kLtcMagnitude[204] + y13 * kLtcMagnitude[205] + y14 * kLtcMagnitude[206] + y15 * kLtcMagnitude[207]);
+        inverse += w * (x0 * kLtcInverse[12] + x1 * kLtcInverse[28] + x2 * kLtcInverse[44] + x3 * kLtcInverse[60] +
+            x4 * kLtcInverse[76] + x5 * kLtcInverse[92] + x6 * kLtcInverse[108] + x7 * kLtcInverse[124] +
+            x8 * kLtcInverse[140] + x9 * kLtcInverse[156] + x10 * kLtcInverse[172] + x11 * kLtcInverse[188] +
+            x12 * kLtcInverse[204] + x13 * kLtcInverse[220] + x14 * kLtcInverse[236] + x15 * kLtcInverse[252]);
+        magnitude += w * (x0 * kLtcMagnitude[12] + x1 * kLtcMagnitude[28] + x2 * kLtcMagnitude[44] + x3 * kLtcMagnitude[60] +
+            x4 * kLtcMagnitude[76] + x5 * kLtcMagnitude[92] + x6 * kLtcMagnitude[108] + x7 * kLtcMagnitude[124] +
+            x8 * kLtcMagnitude[140] + x9 * kLtcMagnitude[156] + x10 * kLtcMagnitude[172] + x11 * kLtcMagnitude[188] +
+            x12 * kLtcMagnitude[204] + x13 * kLtcMagnitude[220] + x14 * kLtcMagnitude[236] + x15 * kLtcMagnitude[252]);
     }
-    w = ltcTent(x, 13.0);
+    w = ltcTent(y, 13.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[208] + y1 * kLtcInverse[209] + y2 * kLtcInverse[210] + y3 * kLtcInverse[211] +
-            y4 * kLtcInverse[212] + y5 * kLtcInverse[213] + y6 * kLtcInverse[214] + y7 * kLtcInverse[215] +
-            y8 * kLtcInverse[216] + y9 * kLtcInverse[217] + y10 * kLtcInverse[218] + y11 * kLtcInverse[219] +
-            y12 * kLtcInverse[220] + y13 * kLtcInverse[221] + y14 * kLtcInverse[222] + y15 * kLtcInverse[223]);
-        magnitude += w * (y0 * kLtcMagnitude[208] + y1 * kLtcMagnitude[209] + y2 * kLtcMagnitude[210] + y3 * kLtcMagnitude[211] +
-            y4 * kLtcMagnitude[212] + y5 * kLtcMagnitude[213] + y6 * kLtcMagnitude[214] + y7 * kLtcMagnitude[215] +
-            y8 * kLtcMagnitude[216] + y9 * kLtcMagnitude[217] + y10 * kLtcMagnitude[218] + y11 * kLtcMagnitude[219] +
-            y12 * kLtcMagnitude[220] + y13 * kLtcMagnitude[221] + y14 * kLtcMagnitude[222] + y15 * kLtcMagnitude[223]);
+        inverse += w * (x0 * kLtcInverse[13] + x1 * kLtcInverse[29] + x2 * kLtcInverse[45] + x3 * kLtcInverse[61] +
+            x4 * kLtcInverse[77] + x5 * kLtcInverse[93] + x6 * kLtcInverse[109] + x7 * kLtcInverse[125] +
+            x8 * kLtcInverse[141] + x9 * kLtcInverse[157] + x10 * kLtcInverse[173] + x11 * kLtcInverse[189] +
+            x12 * kLtcInverse[205] + x13 * kLtcInverse[221] + x14 * kLtcInverse[237] + x15 * kLtcInverse[253]);
+        magnitude += w * (x0 * kLtcMagnitude[13] + x1 * kLtcMagnitude[29] + x2 * kLtcMagnitude[45] + x3 * kLtcMagnitude[61] +
+            x4 * kLtcMagnitude[77] + x5 * kLtcMagnitude[93] + x6 * kLtcMagnitude[109] + x7 * kLtcMagnitude[125] +
+            x8 * kLtcMagnitude[141] + x9 * kLtcMagnitude[157] + x10 * kLtcMagnitude[173] + x11 * kLtcMagnitude[189] +
+            x12 * kLtcMagnitude[205] + x13 * kLtcMagnitude[221] + x14 * kLtcMagnitude[237] + x15 * kLtcMagnitude[253]);
     }
-    w = ltcTent(x, 14.0);
+    w = ltcTent(y, 14.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[224] + y1 * kLtcInverse[225] + y2 * kLtcInverse[226] + y3 * kLtcInverse[227] +
-            y4 * kLtcInverse[228] + y5 * kLtcInverse[229] + y6 * kLtcInverse[230] + y7 * kLtcInverse[231] +
-            y8 * kLtcInverse[232] + y9 * kLtcInverse[233] + y10 * kLtcInverse[234] + y11 * kLtcInverse[235] +
-            y12 * kLtcInverse[236] + y13 * kLtcInverse[237] + y14 * kLtcInverse[238] + y15 * kLtcInverse[239]);
-        magnitude += w * (y0 * kLtcMagnitude[224] + y1 * kLtcMagnitude[225] + y2 * kLtcMagnitude[226] + y3 * kLtcMagnitude[227] +
-            y4 * kLtcMagnitude[228] + y5 * kLtcMagnitude[229] + y6 * kLtcMagnitude[230] + y7 * kLtcMagnitude[231] +
-            y8 * kLtcMagnitude[232] + y9 * kLtcMagnitude[233] + y10 * kLtcMagnitude[234] + y11 * kLtcMagnitude[235] +
-            y12 * kLtcMagnitude[236] + y13 * kLtcMagnitude[237] + y14 * kLtcMagnitude[238] + y15 * kLtcMagnitude[239]);
+        inverse += w * (x0 * kLtcInverse[14] + x1 * kLtcInverse[30] + x2 * kLtcInverse[46] + x3 * kLtcInverse[62] +
+            x4 * kLtcInverse[78] + x5 * kLtcInverse[94] + x6 * kLtcInverse[110] + x7 * kLtcInverse[126] +
+            x8 * kLtcInverse[142] + x9 * kLtcInverse[158] + x10 * kLtcInverse[174] + x11 * kLtcInverse[190] +
+            x12 * kLtcInverse[206] + x13 * kLtcInverse[222] + x14 * kLtcInverse[238] + x15 * kLtcInverse[254]);
+        magnitude += w * (x0 * kLtcMagnitude[14] + x1 * kLtcMagnitude[30] + x2 * kLtcMagnitude[46] + x3 * kLtcMagnitude[62] +
+            x4 * kLtcMagnitude[78] + x5 * kLtcMagnitude[94] + x6 * kLtcMagnitude[110] + x7 * kLtcMagnitude[126] +
+            x8 * kLtcMagnitude[142] + x9 * kLtcMagnitude[158] + x10 * kLtcMagnitude[174] + x11 * kLtcMagnitude[190] +
+            x12 * kLtcMagnitude[206] + x13 * kLtcMagnitude[222] + x14 * kLtcMagnitude[238] + x15 * kLtcMagnitude[254]);
     }
-    w = ltcTent(x, 15.0);
+    w = ltcTent(y, 15.0);
     if (w > 0.0) {
-        inverse += w * (y0 * kLtcInverse[240] + y1 * kLtcInverse[241] + y2 * kLtcInverse[242] + y3 * kLtcInverse[243] +
-            y4 * kLtcInverse[244] + y5 * kLtcInverse[245] + y6 * kLtcInverse[246] + y7 * kLtcInverse[247] +
-            y8 * kLtcInverse[248] + y9 * kLtcInverse[249] + y10 * kLtcInverse[250] + y11 * kLtcInverse[251] +
-            y12 * kLtcInverse[252] + y13 * kLtcInverse[253] + y14 * kLtcInverse[254] + y15 * kLtcInverse[255]);
-        magnitude += w * (y0 * kLtcMagnitude[240] + y1 * kLtcMagnitude[241] + y2 * kLtcMagnitude[242] + y3 * kLtcMagnitude[243] +
-            y4 * kLtcMagnitude[244] + y5 * kLtcMagnitude[245] + y6 * kLtcMagnitude[246] + y7 * kLtcMagnitude[247] +
-            y8 * kLtcMagnitude[248] + y9 * kLtcMagnitude[249] + y10 * kLtcMagnitude[250] + y11 * kLtcMagnitude[251] +
-            y12 * kLtcMagnitude[252] + y13 * kLtcMagnitude[253] + y14 * kLtcMagnitude[254] + y15 * kLtcMagnitude[255]);
+        inverse += w * (x0 * kLtcInverse[15] + x1 * kLtcInverse[31] + x2 * kLtcInverse[47] + x3 * kLtcInverse[63] +
+            x4 * kLtcInverse[79] + x5 * kLtcInverse[95] + x6 * kLtcInverse[111] + x7 * kLtcInverse[127] +
+            x8 * kLtcInverse[143] + x9 * kLtcInverse[159] + x10 * kLtcInverse[175] + x11 * kLtcInverse[191] +
+            x12 * kLtcInverse[207] + x13 * kLtcInverse[223] + x14 * kLtcInverse[239] + x15 * kLtcInverse[255]);
+        magnitude += w * (x0 * kLtcMagnitude[15] + x1 * kLtcMagnitude[31] + x2 * kLtcMagnitude[47] + x3 * kLtcMagnitude[63] +
+            x4 * kLtcMagnitude[79] + x5 * kLtcMagnitude[95] + x6 * kLtcMagnitude[111] + x7 * kLtcMagnitude[127] +
+            x8 * kLtcMagnitude[143] + x9 * kLtcMagnitude[159] + x10 * kLtcMagnitude[175] + x11 * kLtcMagnitude[191] +
+            x12 * kLtcMagnitude[207] + x13 * kLtcMagnitude[223] + x14 * kLtcMagnitude[239] + x15 * kLtcMagnitude[255]);
     }
 }
 // END GENERATED LTC TABLE

@@ -38,24 +38,29 @@ void appendArray(std::string& out, const char* name, const std::vector<std::arra
 
 /// The bilinear lookup, written out with constant indices only: a dynamic index into a constant array
 /// makes glslang copy the whole array into a local variable per access, which lavapipe compiles for
-/// minutes. The sum of tent weights max(1 - |t - k|, 0) over the grid lines is bilinear interpolation;
-/// rows whose weight is zero are skipped.
+/// minutes. The sum of tent weights max(1 - |t - k|, 0) over the grid lines is bilinear interpolation.
+/// Columns (view cosine) whose weight is zero are skipped; rows (roughness) are always summed. The branch
+/// must be on the view cosine, which varies per pixel: roughness is often a material block's constant, and
+/// lavapipe (Mesa 22.3) recompiles a shader at every descriptor bind when a branch on block values alone
+/// would remove most of its code (its "inlinable uniforms"), which cost 10 ms per draw in facet-render.
 void appendBilinear(std::string& out, int size) {
     out += "// Tent weight of grid line k at grid coordinate t (bilinear interpolation as a weighted sum).\n";
     out += "float ltcTent(float t, float k) { return max(1.0 - abs(t - k), 0.0); }\n";
     out += "// The tables at grid coordinates (x along roughness, y along the view cosine), both in [0, kLtcSize - 1].\n";
+    out += "// Only columns (y) of non-zero weight are read, and the branch is on y alone: x is often a block constant,\n";
+    out += "// and a branch on block values alone makes lavapipe recompile the shader per draw (docs/quad-light.md).\n";
     out += "void ltcBilinear(float x, float y, out float4 inverse, out float4 magnitude) {\n";
-    for (int c = 0; c < size; ++c)
-        out += "    float y" + std::to_string(c) + " = ltcTent(y, " + std::to_string(c) + ".0);\n";
+    for (int r = 0; r < size; ++r)
+        out += "    float x" + std::to_string(r) + " = ltcTent(x, " + std::to_string(r) + ".0);\n";
     out += "    inverse = float4(0, 0, 0, 0);\n    magnitude = float4(0, 0, 0, 0);\n    float w;\n";
-    for (int r = 0; r < size; ++r) {
-        out += "    w = ltcTent(x, " + std::to_string(r) + ".0);\n    if (w > 0.0) {\n";
+    for (int c = 0; c < size; ++c) {
+        out += "    w = ltcTent(y, " + std::to_string(c) + ".0);\n    if (w > 0.0) {\n";
         for (const char* name : {"inverse", "magnitude"}) {
             std::string table = std::string(name) == "inverse" ? "kLtcInverse" : "kLtcMagnitude";
             out += "        " + std::string(name) + " += w * (";
-            for (int c = 0; c < size; ++c) {
-                if (c > 0) out += (c % 4 == 0) ? " +\n            " : " + ";
-                out += "y" + std::to_string(c) + " * " + table + "[" + std::to_string(r * size + c) + "]";
+            for (int r = 0; r < size; ++r) {
+                if (r > 0) out += (r % 4 == 0) ? " +\n            " : " + ";
+                out += "x" + std::to_string(r) + " * " + table + "[" + std::to_string(r * size + c) + "]";
             }
             out += ");\n";
         }

@@ -1,14 +1,18 @@
 # Shader library tests: every module checks cleanly, a matrix of specializations of the three designs compiles
 # for Vulkan (SPIR-V, spirv-val) and OpenGL (GLSL linked by glslang), specialization removes the terms a
-# variant leaves out, the glue's type expressions resolve, and the C++ mirrors match reflection.
+# variant leaves out, the glue's type expressions resolve, the C++ mirrors match reflection, and no blocks-design
+# fragment branches on block data alone.
 add_executable(facet_shaderlib_tests
   ShaderlibTestUtil.cpp
   ModulesTest.cpp
   VariantMatrixTest.cpp
   SpecializationTest.cpp
   MirrorLayoutTest.cpp
-  GlueTest.cpp)
-target_link_libraries(facet_shaderlib_tests PRIVATE facet_compiler_api facet_shaderlib facet_test_main)
+  GlueTest.cpp
+  BlockBranchAnalysis.cpp
+  BlockBranchTest.cpp)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)  # the optimizer the branch analysis runs first
+target_link_libraries(facet_shaderlib_tests PRIVATE facet_compiler_api facet_shaderlib facet_test_main SPIRV-Tools-opt)
 target_compile_definitions(facet_shaderlib_tests PRIVATE FACETC_PATH="$<TARGET_FILE:facetc>")
 add_dependencies(facet_shaderlib_tests facetc)
 facet_add_gtest(facet_shaderlib_tests)
