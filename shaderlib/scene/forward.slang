@@ -23,10 +23,7 @@ VertexOutput forwardVertex(VertexInput input) {
 float4 forwardFragment<M : IMaterial, L : ILightEnv>(uniform ParameterBlock<M> material,
                                                      uniform ParameterBlock<L> lights,
                                                      SurfaceGeometry geom) : SV_Target {
-    // shadeSurface's steps, spelled out: a ParameterBlock<M> is not an M argument (only its members deref).
-    SurfaceGeometry g = material.shadingGeometry(fragmentGeometry(geom));
-    float3 wo = viewDirection(g, gCamera.position);
-    M.Pattern pattern = material.evalPattern(g);
-    float3 color = lights.illuminate(pattern, g, wo) + material.emission(g);
+    // The blocks read as their M and L: the same shadeSurface as the other designs.
+    float3 color = shadeSurface(material, lights, geom, gCamera.position);
     return float4(encodeOutput(color, gCamera.exposure), 1.0);
 }

@@ -678,6 +678,11 @@ def case_parameter_block_generic_material():
     return floats([(t + 0.5) * 4 for t in range(4)])
 
 
+def case_parameter_block_as_value():
+    values = [1, 2, 3, 4]
+    return ints([v * 3 + v * 3 * 100 + 10 * 1000 + 10 + 3 * 100000 for v in values])
+
+
 def case_parameter_block_nested_struct_buffers():
     return ints([v << 2 for v in [9, 8, 7, 6]])
 

@@ -55,6 +55,8 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
         w->operands.push_back(operand);
         return w;
     };
+    // A ParameterBlock<T> or ConstantBuffer<T> read as the T it holds (sema's block-to-element conversion).
+    if (isBlock(from) && from->element == to) return wrap(ExprOp::Deref, e, to);
     // A scalar widened to a vector whose size is a generic value parameter (`vector<float, N> * s`) is a
     // Splat of that symbolic type; specialization makes it concrete. Same-shape element conversions too.
     const bool symbolicShape = (to->kind == TypeKind::Vector || to->kind == TypeKind::Matrix) && to->hasSymbolicDims();

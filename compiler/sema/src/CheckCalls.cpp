@@ -199,6 +199,14 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             if (owns(param->decl) && !subst.find(param->decl)) {
                 GenericArg a;
                 a.type = arg;
+                // A block argument for a parameter bounded by interfaces stands for its element (the block
+                // converts to it): `shade(material)` with a ParameterBlock<M> material infers M. No block
+                // type conforms to an interface, so this never hides a valid inference.
+                if (arg->kind == TypeKind::Resource && isBlockResource(arg->resource) && arg->element)
+                    if (auto* tp = param->decl->as<GenericTypeParamDecl>()) {
+                        resolveHeader(tp);
+                        if (!info(tp).bases.empty()) a.type = arg->element;
+                    }
                 subst.map.push_back({param->decl, a});
             }
             return true;

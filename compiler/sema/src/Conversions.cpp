@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "facet/compiler/sema/Builtins.h"
+
 namespace facet::compiler::sema {
 
 using ast::ScalarKind;
@@ -42,6 +44,9 @@ int conversionCost(const Type* from, const Type* to) {
         }
         return kNoConversion;
     }
+    // A ParameterBlock<T> or ConstantBuffer<T> is a T wherever a T value is wanted (as in Slang): reading the
+    // whole block. Dearer than the same type, so an overload taking the block itself wins.
+    if (from->kind == TypeKind::Resource && isBlockResource(from->resource) && from->element == to) return 1;
     // An enum converts to its integers (HLSL enums are weakly typed).
     if (from->kind == TypeKind::Enum && to->kind == TypeKind::Scalar && ast::isIntegerScalar(to->scalar)) return 30;
     if (from->kind == TypeKind::Array && to->kind == TypeKind::Array && from->element == to->element &&

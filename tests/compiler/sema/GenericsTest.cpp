@@ -284,5 +284,47 @@ float3 lit<B : IBxDF>(B b, QuadLight q) { return b.acceptQuadLight(q); }
     EXPECT_EQ(c->diagnostics(), "");
 }
 
+// Slang reads a ParameterBlock<T> or ConstantBuffer<T> as its T: initializers, arguments, and the inference of
+// a bounded generic parameter, which takes the element (no block type conforms to an interface).
+TEST(Blocks, ConvertToTheirElementAndInferItForBoundedParameters) {
+    auto c = checkSource(R"(
+interface IShade { float shade(); };
+struct Flat : IShade { float v; float shade() { return v; } };
+struct Other { float w; };
+ParameterBlock<Flat> gFlat;
+ConstantBuffer<Other> gOther;
+float takesFlat(Flat f) { return f.v; }
+float takesAny<S : IShade>(S s) { return s.shade(); }
+float takesUnbounded<T>(T t) { return 0.0; }
+float use() {
+    Flat copy = gFlat;
+    Other other = gOther;
+    float inferred = takesAny(gFlat);
+    return copy.v + other.w + takesFlat(gFlat) + inferred + takesUnbounded(gFlat);
+}
+)");
+    EXPECT_EQ(c->diagnostics(), "");
+    EXPECT_EQ(initType(*c, "copy"), "ParameterBlock<Flat>");
+    EXPECT_EQ(declType(*c, "copy"), "Flat");
+    EXPECT_EQ(c->untypedExprs(), 0u);
+}
+
+TEST(Blocks, DoNotConvertToAnotherType) {
+    auto c = checkSource(R"(
+struct Flat { float v; };
+struct Other { float w; };
+ParameterBlock<Flat> gFlat;
+float takesOther(Other o) { return o.w; }
+float use() {
+    Other wrong = gFlat;
+    return takesOther(gFlat);
+}
+)");
+    EXPECT_EQ(c->codes(), "E0304 E0306") << c->diagnostics();
+    EXPECT_NE(c->diagnostics().find("cannot convert 'ParameterBlock<Flat>' to 'Other' in initializer"),
+              std::string::npos)
+        << c->diagnostics();
+}
+
 }  // namespace
 }  // namespace facet::compiler::testing

@@ -1,7 +1,8 @@
 #pragma once
 // HLSL's implicit conversions, as costs for overload resolution: 0 for the same type, small for widening
 // (int -> float, scalar -> vector splat), larger for the narrowing HLSL still allows implicitly (float -> int,
-// vector truncation), kNoConversion when there is none. The error type converts to everything at cost 0 so
+// vector truncation), small for reading a ParameterBlock<T> or ConstantBuffer<T> as its T, kNoConversion when
+// there is none. The error type converts to everything at cost 0 so
 // that one error is never followed by another about the same value.
 #include "facet/compiler/sema/Type.h"
 
