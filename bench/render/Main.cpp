@@ -7,6 +7,7 @@
 //
 // usage: facet-bench-render [--backends vulkan,gl-egl,gl-osmesa] [--draws 100,1000,10000] [--frames N]
 //                           [--warmup N] [--width W --height H] [--json FILE] [--plot FILE.png]
+// --plot writes FILE.png (CPU encode time) and FILE-submit.png (submit-to-idle time).
 // Medians over --frames frames (half as many at 10,000 draws) after --warmup frames (default 10 and 2).
 #include <algorithm>
 #include <cstdio>
@@ -100,6 +101,34 @@ std::string json(const std::vector<Row>& rows) {
     return out + "]\n";
 }
 
+/// A bar chart of one figure per design, grouped by backend and draw count; false (with a message) on failure.
+template <typename Metric>
+bool writeChart(const std::vector<Row>& rows, const std::string& path, const std::string& title, Metric metric) {
+    bench::BarChart chart;
+    chart.title = title;
+    chart.yLabel = "ms (log scale)";
+    chart.logScale = true;
+    std::map<std::string, size_t> group;
+    for (const Row& r : rows) {
+        std::string g = r.backend + " " + std::to_string(r.draws);
+        if (!group.count(g)) {
+            group[g] = chart.groups.size();
+            chart.groups.push_back(g);
+        }
+    }
+    for (const char* design : {"uber", "preprocessor", "blocks"}) {
+        bench::BarSeries series{design, std::vector<double>(chart.groups.size(), 0.0)};
+        for (const Row& r : rows)
+            if (r.design == design) series.values[group[r.backend + " " + std::to_string(r.draws)]] = metric(r);
+        chart.series.push_back(series);
+    }
+    if (Status s = bench::writeBarChartPng(path, chart); !s.ok()) {
+        std::fprintf(stderr, "%s\n", s.message().c_str());
+        return false;
+    }
+    std::printf("wrote %s\n", path.c_str());
+    return true;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,28 +203,14 @@ int main(int argc, char** argv) {
     std::ofstream(jsonPath) << json(rows);
     std::printf("wrote %s\n", jsonPath.c_str());
 
-    bench::BarChart chart;
-    chart.title = "CPU time to encode a frame (median), per design";
-    chart.yLabel = "ms (log scale)";
-    chart.logScale = true;
-    std::map<std::string, size_t> group;
-    for (const Row& r : rows) {
-        std::string g = r.backend + " " + std::to_string(r.draws);
-        if (!group.count(g)) {
-            group[g] = chart.groups.size();
-            chart.groups.push_back(g);
-        }
-    }
-    for (const char* design : {"uber", "preprocessor", "blocks"}) {
-        bench::BarSeries series{design, std::vector<double>(chart.groups.size(), 0.0)};
-        for (const Row& r : rows)
-            if (r.design == design) series.values[group[r.backend + " " + std::to_string(r.draws)]] = r.encodeMs;
-        chart.series.push_back(series);
-    }
-    if (Status s = bench::writeBarChartPng(plotPath, chart); !s.ok()) {
-        std::fprintf(stderr, "%s\n", s.message().c_str());
-        return 1;
-    }
-    std::printf("wrote %s\n", plotPath.c_str());
-    return 0;
+    // Two charts: the CPU figure, and submit-to-idle (where these software drivers do the device's work).
+    std::string submitPath = plotPath;
+    const size_t dot = submitPath.rfind(".png");
+    submitPath.insert(dot == std::string::npos ? submitPath.size() : dot, "-submit");
+    const bool written = writeChart(rows, plotPath, "CPU time to encode a frame (median), per design",
+                                    [](const Row& r) { return r.encodeMs; }) &&
+                         writeChart(rows, submitPath, "Submit-to-idle time of a frame (median), per design",
+                                    [](const Row& r) { return r.submitMs; });
+    return written ? 0 : 1;
 }
+
