@@ -1,11 +1,12 @@
 # Scene loading tests.
 # The scene model: the built-in scene, glTF files from assimp-testmodels (real and deliberately malformed),
-# files corrupted on purpose, and the benchmark plot writer. Pure CPU.
+# files corrupted on purpose, the mip chain, and the benchmark plot writer. Pure CPU.
 add_executable(facet_render_scene_tests
   BuiltInSceneTest.cpp
   GltfLoaderTest.cpp
   MalformedGltfTest.cpp
   PlotTest.cpp
+  MipChainTest.cpp
   TestFiles.cpp
   Corruption.cpp)
 find_package(nlohmann_json 3 CONFIG REQUIRED)  # the tests read glTF JSON themselves to count independently

@@ -9,6 +9,7 @@ add_library(facet_render_scene STATIC
   src/MeshUtil.cpp
   src/MeshGen.cpp
   src/ProceduralTextures.cpp
+  src/MipChain.cpp
   src/BuiltInScene.cpp
   src/DefaultView.cpp
   src/GlbContainer.cpp

@@ -78,8 +78,9 @@ private:
         if (sampler < 0 || size_t(sampler) >= m_model.samplers.size()) return s;
         const tinygltf::Sampler& src = m_model.samplers[size_t(sampler)];
         s.linear = src.magFilter != TINYGLTF_TEXTURE_FILTER_NEAREST;
-        s.mipmaps = src.minFilter >= TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST &&
-                    src.minFilter <= TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        // An undefined minFilter (-1) is glTF's "auto": mipmapped. NEAREST and LINEAR read the base level only.
+        s.mipmaps = src.minFilter < 0 || (src.minFilter >= TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST &&
+                                          src.minFilter <= TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR);
         s.repeat = src.wrapS != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
         return s;
     }

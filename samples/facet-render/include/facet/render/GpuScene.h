@@ -1,7 +1,8 @@
 #pragma once
-// A Scene's data on the device: one vertex and one index buffer per primitive, one texture per image, the
-// default textures materials without a map bind instead, and one sampler per distinct SamplerSettings. Shared
-// by every design, so they differ only in how they bind parameters.
+// A Scene's data on the device: one vertex and one index buffer per primitive, one texture per image (with its
+// full mip chain, made on the CPU: MipChain.h), the default textures materials without a map bind instead, and
+// one sampler per distinct SamplerSettings. Shared by every design, so they differ only in how they bind
+// parameters.
 #include <array>
 #include <vector>
 
@@ -37,11 +38,14 @@ public:
     size_t geometryBytes() const { return m_geometryBytes; }
 
 private:
-    static size_t samplerIndex(const SamplerSettings& s) { return (s.linear ? 1 : 0) | (s.repeat ? 2 : 0); }
+    static constexpr size_t kLinearBit = 1, kRepeatBit = 2, kMipmapsBit = 4;
+    static size_t samplerIndex(const SamplerSettings& s) {
+        return (s.linear ? kLinearBit : 0) | (s.repeat ? kRepeatBit : 0) | (s.mipmaps ? kMipmapsBit : 0);
+    }
     std::vector<GpuPrimitive> m_primitives;
     std::vector<rhi::Ref<rhi::Texture>> m_textures;
     std::array<rhi::Ref<rhi::Texture>, size_t(DefaultTexture::Count)> m_defaults;
-    std::array<rhi::Ref<rhi::Sampler>, 4> m_samplers;
+    std::array<rhi::Ref<rhi::Sampler>, 8> m_samplers;
     size_t m_textureBytes = 0;
     size_t m_geometryBytes = 0;
 };

@@ -51,7 +51,7 @@ enum class MaterialKind {
 /// How a material's textures are sampled (one sampler per material, from its base color texture's sampler).
 struct SamplerSettings {
     bool linear = true;    ///< linear magnification/minification filtering (false: nearest)
-    bool mipmaps = false;  ///< the file asked for a mipmapped minification filter
+    bool mipmaps = true;   ///< mipmapped minification: a *_MIPMAP_* filter, or none given (glTF's "auto")
     bool repeat = true;    ///< repeat wrapping (false: clamp to edge; mirrored repeat is loaded as repeat)
 };
 
