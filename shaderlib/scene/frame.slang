@@ -41,7 +41,10 @@ VertexOutput transformVertex(VertexInput input, float4x4 viewProj, float4x4 worl
     o.geom.position = worldPosition.xyz;
     o.geom.normal = safeNormalize(mul(normalMatrix, float4(input.normal, 0.0)).xyz);
     o.geom.uv = input.uv;
-    o.geom.tangent = float4(safeNormalize(mul(world, float4(input.tangent.xyz, 0.0)).xyz), input.tangent.w);
+    // A mirroring world matrix reverses cross(normal, tangent): flip the handedness with it (the bitangent
+    // is cross(n, t) * w in world space), so mirrored normal maps bump the same way.
+    float mirrored = dot(cross(world[0].xyz, world[1].xyz), world[2].xyz) < 0.0 ? -1.0 : 1.0;
+    o.geom.tangent = float4(safeNormalize(mul(world, float4(input.tangent.xyz, 0.0)).xyz), input.tangent.w * mirrored);
     return o;
 }
 

@@ -1,6 +1,6 @@
 # facet-render: every scene x design x backend renders the same image (and the built-in scene matches its
 # stored reference); the command line renders the built-in scene and refuses malformed scenes cleanly.
-add_executable(facet_render_image_tests RenderImageTest.cpp BlockLayoutCompatTest.cpp)
+add_executable(facet_render_image_tests RenderImageTest.cpp BlockLayoutCompatTest.cpp FaceCullingTest.cpp)
 target_link_libraries(facet_render_image_tests PRIVATE facet_render facet_test_harness facet_test_main)
 target_compile_definitions(facet_render_image_tests PRIVATE FACET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 facet_add_gtest(facet_render_image_tests)

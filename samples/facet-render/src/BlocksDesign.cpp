@@ -97,16 +97,20 @@ public:
             record.key = reflect::VariantKey{m_materials[record.material].id, m_lightBlock.id};
         }
 
-        // Variants: compiled on first use, which for a static scene is this walk over its draws.
+        // Variants: compiled on first use, which for a static scene is this walk over its draws; each with a
+        // pipeline for every face culling of the draws that share its key.
         for (uint32_t index : m_context.drawOrder) {
             const DrawRecord& record = m_draws[index];
             auto variant = m_variants.findOrCreate(record.key, [&]() -> Result<CompiledPipeline> {
                 const TypedBlock& material = m_materials[record.material];
+                const FaceCullingSet cullings =
+                    faceCullingsOf(m_context, [&](uint32_t other) { return m_draws[other].key == record.key; });
                 return shaders.compile(m_entries,
                                        {fc::SpecializationArg::ofType(material.type),
                                         fc::SpecializationArg::ofType(m_lightBlock.type)},
                                        "forward<" + m_typeIds.nameOf(material.id) + ", " +
-                                           m_typeIds.nameOf(m_lightBlock.id) + ">");
+                                           m_typeIds.nameOf(m_lightBlock.id) + ">",
+                                       cullings);
             });
             if (!variant.ok()) return variant.error();
         }
@@ -124,17 +128,17 @@ public:
             ++m_counters.blockCommits;
         }
 
-        const CompiledPipeline* bound = nullptr;
+        const Pipeline* bound = nullptr;
         uint32_t boundMaterial = ~0u, boundPrimitive = ~0u;
         for (uint32_t index : m_context.drawOrder) {
             const DrawRecord& draw = m_draws[index];
             const CompiledPipeline* variant = lookup(draw.key);
             if (!variant) return makeError("no variant for draw " + std::to_string(index));
-            if (variant != bound) {
-                encoder.setPipeline(variant->pipeline);
+            const Ref<Pipeline>& pipeline = variant->pipeline(m_context.faceCulling[index]);
+            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            if (bindPipeline(encoder, pipeline, bound)) {
                 encoder.setBlock(0, camera);
                 encoder.setBlock(3, m_lightBlock.block);
-                bound = variant;
                 boundMaterial = ~0u;
                 ++m_counters.pipelineBinds;
                 m_counters.blockBinds += 2;

@@ -41,4 +41,22 @@ std::vector<uint32_t> sortedDrawOrder(const Scene& scene) {
     return order;
 }
 
+std::vector<FaceCulling> faceCullingOfDraws(const Scene& scene, bool cullFaces) {
+    std::vector<FaceCulling> cullings;
+    cullings.reserve(scene.draws.size());
+    for (const DrawItem& draw : scene.draws) {
+        const Material& material = scene.materials[size_t(scene.primitives[draw.primitive].material)];
+        if (material.doubleSided || !cullFaces) cullings.push_back(FaceCulling::None);
+        else cullings.push_back(glm::determinant(glm::mat3(draw.world)) < 0.0f ? FaceCulling::BackMirrored : FaceCulling::Back);
+    }
+    return cullings;
+}
+
+bool bindPipeline(rhi::CommandEncoder& encoder, const rhi::Ref<rhi::Pipeline>& pipeline, const rhi::Pipeline*& bound) {
+    if (pipeline.get() == bound) return false;
+    encoder.setPipeline(pipeline);
+    bound = pipeline.get();
+    return true;
+}
+
 }  // namespace facet::render

@@ -29,4 +29,20 @@ void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t p
 /// The draws sorted by material then primitive: the order every design records them in.
 std::vector<uint32_t> sortedDrawOrder(const Scene& scene);
 
+/// The face culling of each of the scene's draws (its material's doubleSided, its world matrix's handedness);
+/// FaceCulling::None for every draw when `cullFaces` is false.
+std::vector<FaceCulling> faceCullingOfDraws(const Scene& scene, bool cullFaces);
+
+/// The face cullings of the draws in `order` for which `selected(drawIndex)` holds.
+template <typename Selected>
+FaceCullingSet faceCullingsOf(const DesignContext& context, Selected&& selected) {
+    FaceCullingSet set = 0;
+    for (uint32_t index : context.drawOrder)
+        if (selected(index)) set |= faceCullingBit(context.faceCulling[index]);
+    return set;
+}
+
+/// Binds `pipeline` unless it is bound already; true when it bound (the caller rebinds its blocks).
+bool bindPipeline(rhi::CommandEncoder& encoder, const rhi::Ref<rhi::Pipeline>& pipeline, const rhi::Pipeline*& bound);
+
 }  // namespace facet::render

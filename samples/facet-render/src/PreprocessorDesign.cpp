@@ -60,7 +60,7 @@ public:
     Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
         m_counters = {};
         for (auto& entry : m_variants) entry.second.taken = 0;
-        const PreprocessorVariant* bound = nullptr;
+        const Pipeline* bound = nullptr;
         uint32_t boundPrimitive = ~0u;
         for (uint32_t index : m_context.drawOrder) {
             const DrawItem& item = m_context.scene.draws[index];
@@ -83,11 +83,9 @@ public:
             FACET_TRY(block->commit());
             ++m_counters.blockCommits;
 
-            if (variant != bound) {
-                encoder.setPipeline(variant->pipeline.pipeline);
-                bound = variant;
-                ++m_counters.pipelineBinds;
-            }
+            const Ref<Pipeline>& pipeline = variant->pipeline.pipeline(m_context.faceCulling[index]);
+            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            if (bindPipeline(encoder, pipeline, bound)) ++m_counters.pipelineBinds;
             encoder.setBlock(0, block);
             ++m_counters.blockBinds;
             drawPrimitive(encoder, m_context.gpu, item.primitive, boundPrimitive);
@@ -139,7 +137,10 @@ private:
         if (!vertex.ok()) return vertex.error();
         auto fragment = shaders.session().findEntryPoint(*module.value(), "preprocessorFragment");
         if (!fragment.ok()) return fragment.error();
-        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name);
+        // Every face culling of the draws with these defines.
+        const FaceCullingSet cullings =
+            faceCullingsOf(m_context, [&](uint32_t other) { return defineKey(other) == defines; });
+        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name, cullings);
         if (!pipeline.ok()) return pipeline.error();
         const fc::layout::ProgramBindingLayout& bindings = pipeline.value().program->bindings;
         if (bindings.blocks.size() != 1 || !bindings.blocks[0].loose)

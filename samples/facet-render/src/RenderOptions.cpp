@@ -38,6 +38,7 @@ usage: facet-render [options]
   --camera N                   the scene camera to use (default: the first, else a view that frames the scene)
   --window                     show the frames in a window (needs a display; not with gl-osmesa)
   --validation                 Vulkan validation layer / GL debug output; any message fails the run
+  --no-culling                 draw both faces of every triangle (single-sided glTF materials cull back faces)
   --quiet                      print only errors
   --help                       this text
 )";
@@ -103,6 +104,8 @@ Result<RenderOptions> parseRenderOptions(const std::vector<std::string>& args, b
             options.window = true;
         } else if (arg == "--validation") {
             options.validation = true;
+        } else if (arg == "--no-culling") {
+            options.cullFaces = false;
         } else if (arg == "--quiet") {
             options.quiet = true;
         } else {

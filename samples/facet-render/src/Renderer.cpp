@@ -91,8 +91,8 @@ Status Renderer::initialize(const RenderOptions& options) {
 
     m_shaders = std::make_unique<ShaderSystem>(m_device);
     m_context = std::unique_ptr<DesignContext>(
-        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene), std::move(cameraViews),
-                          activeCamera});
+        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene), faceCullingOfDraws(m_scene, options.cullFaces),
+                          std::move(cameraViews), activeCamera});
     switch (options.design) {
         case DesignKind::Uber: m_design = createUberDesign(*m_context); break;
         case DesignKind::Preprocessor: m_design = createPreprocessorDesign(*m_context); break;

@@ -32,7 +32,8 @@ Result<Ref<BlockLayout>> ShaderSystem::blockLayout(const fc::layout::BlockBindin
 
 Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointRef>& entries,
                                                const std::vector<fc::SpecializationArg>& args,
-                                               const std::string& label) {
+                                               const std::string& label, FaceCullingSet cullings) {
+    if (cullings == 0) return makeError(label + ": no face culling asked for");
     auto start = std::chrono::steady_clock::now();
     fc::ProgramRequest request;
     request.entryPoints = entries;
@@ -77,10 +78,18 @@ Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointR
     pipeline.depth = {true, true, CompareOp::Less};
     pipeline.depthFormat = kDepthFormat;
     pipeline.colorFormats = {kColorFormat};
-    pipeline.raster.cull = CullMode::None;  // glTF double-sided materials and the built-in planes need both faces
-    auto created = m_device.createGraphicsPipeline(pipeline);
-    if (!created.ok()) return makeError(label + ": " + created.message());
-    out.pipeline = created.value();
+    // One pipeline per face culling the draws need; they share the program (same shaders, other raster state).
+    for (size_t i = 0; i < kFaceCullingCount; ++i) {
+        const FaceCulling culling = FaceCulling(i);
+        if (!(cullings & faceCullingBit(culling))) continue;
+        pipeline.raster.cull = culling == FaceCulling::None ? CullMode::None : CullMode::Back;
+        pipeline.raster.frontFace = culling == FaceCulling::BackMirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+        pipeline.label = label + (culling == FaceCulling::None ? " (no culling)"
+                                  : culling == FaceCulling::BackMirrored ? " (mirrored)" : "");
+        auto created = m_device.createGraphicsPipeline(pipeline);
+        if (!created.ok()) return makeError(pipeline.label + ": " + created.message());
+        out.pipelines[i] = created.value();
+    }
     m_compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++m_pipelinesCompiled;
     return out;

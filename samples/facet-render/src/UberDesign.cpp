@@ -63,7 +63,7 @@ class UberDesign final : public ShadingDesign {
 public:
     explicit UberDesign(DesignContext& context) : m_context(context) {}
     DesignKind kind() const override { return DesignKind::Uber; }
-    uint32_t variantCount() const override { return m_pipeline.pipeline ? 1 : 0; }
+    uint32_t variantCount() const override { return m_pipeline.program ? 1 : 0; }
     double lookupNanoseconds(uint32_t) override { return -1; }  // one shader: nothing to look up
 
     Status load() override {
@@ -78,7 +78,8 @@ public:
         if (!vertex.ok()) return vertex.error();
         auto fragment = shaders.session().findEntryPoint(*module.value(), "uberFragment");
         if (!fragment.ok()) return fragment.error();
-        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, "uber");
+        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, "uber",
+                                        faceCullingsOf(m_context, [](uint32_t) { return true; }));
         if (!pipeline.ok()) return pipeline.error();
         m_pipeline = pipeline.value();
         if (m_pipeline.program->bindings.blocks.size() != 1)
@@ -100,11 +101,14 @@ public:
     Status encodeFrame(CommandEncoder& encoder, const FrameView& view) override {
         m_counters = {};
         const Scene& scene = m_context.scene;
-        encoder.setPipeline(m_pipeline.pipeline);
-        ++m_counters.pipelineBinds;
+        const Pipeline* bound = nullptr;
         uint32_t boundPrimitive = ~0u, poolIndex = 0;
         for (uint32_t index : m_context.drawOrder) {
             const DrawItem& item = scene.draws[index];
+            // One shader, but the raster state follows the draw's face culling.
+            const Ref<Pipeline>& pipeline = m_pipeline.pipeline(m_context.faceCulling[index]);
+            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            if (bindPipeline(encoder, pipeline, bound)) ++m_counters.pipelineBinds;
             const uint32_t materialIndex = uint32_t(scene.primitives[item.primitive].material);
             const Ref<ParameterBlock>& block = m_pool[poolIndex++];
             BlockCursor params(*block, *m_layout);

@@ -228,7 +228,9 @@ Scene builtInScene(const BuiltInSceneOptions& options) {
         glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(x, shapes[shape].restHeight * scale, z));
         world = glm::rotate(world, yaw, glm::vec3(0, 1, 0));
         if (shape == 2) world = glm::rotate(world, glm::radians(60.0f), glm::vec3(1, 0, 0));  // stand the torus up
-        world = glm::scale(world, glm::vec3(scale));
+        // Every fifth object is mirrored (x negated): the renderer must flip its front face to cull it right.
+        const float mirror = i % 5 == 4 ? -1.0f : 1.0f;
+        world = glm::scale(world, glm::vec3(scale * mirror, scale, scale));
         scene.draws.push_back({uint32_t(prim), world, normalMatrixOf(world)});
     }
     computeBounds(scene);

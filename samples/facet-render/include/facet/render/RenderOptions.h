@@ -31,6 +31,7 @@ struct RenderOptions {
     bool window = false;
     int32_t camera = -1;               // index into the scene's cameras; -1: the first, or a default view
     bool validation = false;           // Vulkan validation layer / GL debug output; any message fails the run
+    bool cullFaces = true;             // false: no face culling at all (debugging; the culling test's baseline)
     bool quiet = false;                // no progress lines (tests, benchmarks)
 };
 

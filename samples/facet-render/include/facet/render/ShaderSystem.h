@@ -2,6 +2,7 @@
 // The renderer's link to the compiler: one compiler Session over the shader library for the device's target,
 // and the step from a compiled program (kernels + reflected bindings) to an RHI pipeline with the renderer's
 // fixed vertex layout and attachments. Every design compiles through it, so compile times compare.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,11 +12,22 @@
 
 namespace facet::render {
 
-/// A pipeline and the block layouts its program was made with (block i = Vulkan set i / GL range i).
+/// Which faces a draw culls. glTF: a single-sided material culls back faces, front faces being
+/// counter-clockwise, or clockwise where the draw's world matrix mirrors (negative determinant); a double-sided
+/// material culls nothing.
+enum class FaceCulling : uint8_t { Back, BackMirrored, None };
+inline constexpr size_t kFaceCullingCount = 3;
+/// A set of FaceCulling values, one bit each.
+using FaceCullingSet = uint8_t;
+inline constexpr FaceCullingSet faceCullingBit(FaceCulling f) { return FaceCullingSet(1u << uint32_t(f)); }
+
+/// A program's pipelines, one per face culling its draws need, and the block layouts the program was made with
+/// (block i = Vulkan set i / GL range i).
 struct CompiledPipeline {
-    rhi::Ref<rhi::Pipeline> pipeline;
+    std::array<rhi::Ref<rhi::Pipeline>, kFaceCullingCount> pipelines;  // null for a culling nobody asked for
     std::vector<rhi::Ref<rhi::BlockLayout>> blockLayouts;
     const compiler::CompiledProgram* program = nullptr;  // owned by the session
+    const rhi::Ref<rhi::Pipeline>& pipeline(FaceCulling culling) const { return pipelines[size_t(culling)]; }
 };
 
 class ShaderSystem {
@@ -33,9 +45,11 @@ public:
     /// Finds a (possibly generic-applied) type expression in the scope of a module.
     Result<compiler::TypeRef> type(const compiler::Module& scope, std::string_view expression);
 
-    /// Compiles vertex + fragment entries with their generic arguments and makes the pipeline.
+    /// Compiles vertex + fragment entries with their generic arguments and makes a pipeline for each face
+    /// culling in `cullings` (at least one).
     Result<CompiledPipeline> compile(const std::vector<compiler::EntryPointRef>& entries,
-                                     const std::vector<compiler::SpecializationArg>& args, const std::string& label);
+                                     const std::vector<compiler::SpecializationArg>& args, const std::string& label,
+                                     FaceCullingSet cullings);
     /// The RHI layout of a reflected block (deduplicated by the device).
     Result<rhi::Ref<rhi::BlockLayout>> blockLayout(const compiler::layout::BlockBindingLayout& block);
 

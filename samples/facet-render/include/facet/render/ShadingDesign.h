@@ -39,6 +39,7 @@ struct DesignContext {
     const GpuScene& gpu;
     ShaderSystem& shaders;
     std::vector<uint32_t> drawOrder;  // indices into scene.draws, sorted by material then primitive
+    std::vector<FaceCulling> faceCulling;  // per scene draw (not in draw order)
     std::vector<FrameView> cameraViews;  // one per scene camera (or the default view when it has none)
     uint32_t activeCamera = 0;           // the one being rendered
 };
