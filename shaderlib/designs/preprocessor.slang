@@ -37,6 +37,5 @@ VertexOutput preprocessorVertex(VertexInput input) {
 // gMaterial under gLights, tone mapped.
 [shader("fragment")]
 float4 preprocessorFragment(SurfaceGeometry geom) : SV_Target {
-    float3 color = shadeSurface(gMaterial, gLights, geom, gCamera.position);
-    return float4(encodeOutput(color, gCamera.exposure), 1.0);
+    return shadePixel(gMaterial, gLights, geom, gCamera.position, gCamera.exposure);
 }

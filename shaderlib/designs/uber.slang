@@ -32,6 +32,8 @@ static const int kUberMetallicRoughnessTexture = 2;
 static const int kUberNormalTexture = 4;
 static const int kUberOcclusionTexture = 8;
 static const int kUberEmissive = 16;
+static const int kUberAlphaMask = 32;    // discard below alphaCutoff (alpha = baseAlpha * base color texture .a)
+static const int kUberAlphaBlend = 64;   // alpha out for blending
 
 // Capacities of the fixed arrays.
 static const int kMaxUberLayers = 4;
@@ -52,6 +54,8 @@ struct UberMaterial {
     float normalScale;
     float occlusionStrength;
     float3 emissiveFactor;
+    float baseAlpha;
+    float alphaCutoff;
     UberLayer layers[kMaxUberLayers];
 };
 
@@ -167,6 +171,17 @@ VertexOutput uberVertex(VertexInput input) {
 [shader("fragment")]
 float4 uberFragment(SurfaceGeometry interpolated) : SV_Target {
     int flags = gParams.material.flags;
+    // StandardMaterialT.opacity, tested at run time.
+    float opacity = 1.0;
+    if ((flags & (kUberAlphaMask | kUberAlphaBlend)) != 0) {
+        opacity = gParams.material.baseAlpha;
+        if ((flags & kUberBaseColorTexture) != 0)
+            opacity = opacity * gParams.baseColorTexture.Sample(gParams.materialSampler, interpolated.uv).a;
+        if ((flags & kUberAlphaMask) != 0)
+            opacity = opacity >= gParams.material.alphaCutoff ? 1.0 : 0.0;
+    }
+    if (opacity <= 0.0)
+        discard;
     SurfaceGeometry geom = fragmentGeometry(interpolated);
     if ((flags & kUberNormalTexture) != 0)
         geom = perturbNormal(geom, gParams.normalTexture.Sample(gParams.materialSampler, geom.uv).rgb,
@@ -196,5 +211,5 @@ float4 uberFragment(SurfaceGeometry interpolated) : SV_Target {
     if ((flags & kUberEmissive) != 0)
         color += gParams.material.emissiveFactor *
                  gParams.emissiveTexture.Sample(gParams.materialSampler, geom.uv).rgb;
-    return float4(encodeOutput(color, gParams.camera.exposure), 1.0);
+    return float4(encodeOutput(color, gParams.camera.exposure), opacity);
 }

@@ -18,4 +18,5 @@ struct LambertianMaterial : IMaterial {
     }
 
     float3 emission(SurfaceGeometry geom) { return float3(0.0, 0.0, 0.0); }
+    float opacity(SurfaceGeometry geom) { return 1.0; }
 };

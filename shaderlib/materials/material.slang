@@ -5,13 +5,15 @@ module material;
 
 __exported import bxdf;
 
-// A surface description. The forward pass calls shadingGeometry (normal mapping; identity for most), then
-// evalPattern on its result, then adds emission once.
+// A surface description. The forward pass asks opacity first (a pixel of opacity 0 is discarded), then calls
+// shadingGeometry (normal mapping; identity for most), evalPattern on its result, and adds emission once.
 interface IMaterial {
     associatedtype Pattern : IBxDF;
     SurfaceGeometry shadingGeometry(SurfaceGeometry geom);
     Pattern evalPattern(SurfaceGeometry geom);
     float3 emission(SurfaceGeometry geom);
+    // 1 for an opaque surface; 0 or 1 under an alpha test; the blend weight of a blended one (glTF alphaMode).
+    float opacity(SurfaceGeometry geom);
 };
 
 // Replaces the normal by a tangent-space normal-map sample (texel in [0, 1], glTF convention: +y up in

@@ -12,7 +12,9 @@ static const int kStandardMetallicRoughnessTexture = 2;  // roughness *= .g, met
 static const int kStandardNormalTexture = 4;             // tangent-space normal map, scaled by normalScale
 static const int kStandardOcclusionTexture = 8;          // ambient *= 1 + occlusionStrength * (.r - 1)
 static const int kStandardEmissive = 16;                 // emission = emissiveFactor * emissiveTexture
-static const int kStandardAllFeatures = 31;
+static const int kStandardAlphaMask = 32;                // opacity = alpha >= alphaCutoff ? 1 : 0 (glTF MASK)
+static const int kStandardAlphaBlend = 64;               // opacity = alpha (glTF BLEND; the host blends)
+static const int kStandardAllFeatures = 31;              // every texture and term; opaque
 
 // The glTF metallic-roughness material; the pattern is MetallicRoughness.
 struct StandardMaterialT<let kFeatures : int> : IMaterial {
@@ -22,6 +24,7 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
     float3 emissiveFactor;
     float normalScale;
     float occlusionStrength;
+    float alphaCutoff;
     Texture2D baseColorTexture;
     Texture2D metallicRoughnessTexture;
     Texture2D normalTexture;
@@ -59,6 +62,18 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
         if ((kFeatures & kStandardEmissive) != 0)
             return emissiveFactor * emissiveTexture.Sample(materialSampler, geom.uv).rgb;
         return float3(0.0, 0.0, 0.0);
+    }
+
+    // alpha = baseColorFactor.a * baseColorTexture.a; opaque variants ignore it (glTF OPAQUE).
+    float opacity(SurfaceGeometry geom) {
+        if ((kFeatures & (kStandardAlphaMask | kStandardAlphaBlend)) == 0)
+            return 1.0;
+        float alpha = baseColorFactor.a;
+        if ((kFeatures & kStandardBaseColorTexture) != 0)
+            alpha = alpha * baseColorTexture.Sample(materialSampler, geom.uv).a;
+        if ((kFeatures & kStandardAlphaMask) != 0)
+            return alpha >= alphaCutoff ? 1.0 : 0.0;
+        return alpha;
     }
 };
 

@@ -23,7 +23,6 @@ VertexOutput forwardVertex(VertexInput input) {
 float4 forwardFragment<M : IMaterial, L : ILightEnv>(uniform ParameterBlock<M> material,
                                                      uniform ParameterBlock<L> lights,
                                                      SurfaceGeometry geom) : SV_Target {
-    // The blocks read as their M and L: the same shadeSurface as the other designs.
-    float3 color = shadeSurface(material, lights, geom, gCamera.position);
-    return float4(encodeOutput(color, gCamera.exposure), 1.0);
+    // The blocks read as their M and L: the same shadePixel as the preprocessor design.
+    return shadePixel(material, lights, geom, gCamera.position, gCamera.exposure);
 }

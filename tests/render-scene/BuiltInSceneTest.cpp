@@ -35,8 +35,8 @@ TEST(BuiltInScene, CountsOfDrawsLightsAndCamera) {
 TEST(BuiltInScene, SharesMeshesBetweenObjects) {
     Scene scene = builtInScene({10000, 1});
     EXPECT_EQ(scene.draws.size(), 10001u);
-    // 4 shapes x 12 object materials + the ground, however many objects there are.
-    EXPECT_LE(scene.primitives.size(), 49u);
+    // 4 shapes x 13 object materials + the ground, however many objects there are.
+    EXPECT_LE(scene.primitives.size(), 53u);
     EXPECT_GT(scene.triangleCount(), 10000u * 100u);
 }
 

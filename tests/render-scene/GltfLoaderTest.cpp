@@ -112,6 +112,26 @@ TEST(GltfLoader, ClearCoatLoadsWithItsExtensionIgnored) {
         }
 }
 
+// The file's one BLEND material (its coating layer) keeps its mode; the rest are OPAQUE with glTF's cutoff.
+TEST(GltfLoader, AlphaModesAreLoaded) {
+    Scene scene = loadOk("ClearCoat-glTF/ClearCoatTest.gltf");
+    size_t blended = 0;
+    for (const Material& m : scene.materials) {
+        EXPECT_FLOAT_EQ(m.alphaCutoff, 0.5f) << m.name;
+        if (m.alphaMode == Material::AlphaMode::Blend) {
+            ++blended;
+            EXPECT_EQ(m.name, "Partial_Coating");
+            EXPECT_NE(m.features() & kFeatureAlphaBlend, 0u);
+            EXPECT_EQ(m.features() & kFeatureAlphaMask, 0u);
+        } else {
+            EXPECT_EQ(m.alphaMode, Material::AlphaMode::Opaque) << m.name;
+            EXPECT_EQ(m.features() & (kFeatureAlphaBlend | kFeatureAlphaMask), 0u) << m.name;
+        }
+    }
+    EXPECT_EQ(blended, 1u);
+    EXPECT_FALSE(hasWarning(scene, "alphaMode"));
+}
+
 TEST(GltfLoader, TextureTransformIsIgnoredWithAWarning) {
     Scene scene = loadOk("textureTransform/TextureTransformTest.gltf");
     EXPECT_TRUE(hasWarning(scene, "KHR_texture_transform"));

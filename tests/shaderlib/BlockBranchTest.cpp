@@ -136,7 +136,7 @@ TEST(BlockBranchLibrary, NoBlocksDesignFragmentBranchesOnBlockDataAlone) {
     auto scope = session.loadModuleFromSource("quad_scope.slang", "import forward;\nimport quad_light;\n");
     ASSERT_TRUE(scope.ok()) << scope.message();
     const char* const materials[] = {"LambertianMaterial", "TexturedLambertian", "GlossyMaterial",
-                                     "StandardMaterialT<0>", "StandardMaterial"};
+                                     "StandardMaterialT<0>", "StandardMaterial", "StandardMaterialT<33>"};
     const char* const lights[] = {
         "LightPair<LightArray<DirectionalLight, 2>, LightPair<LightArray<PointLight, 4>, "
         "LightPair<LightArray<SpotLight, 3>, AmbientLight>>>",

@@ -96,7 +96,8 @@ TEST_F(MirrorLayout, Materials) {
                       {"roughnessFactor", FIELD(StandardMaterial, roughnessFactor)},
                       {"emissiveFactor", FIELD(StandardMaterial, emissiveFactor)},
                       {"normalScale", FIELD(StandardMaterial, normalScale)},
-                      {"occlusionStrength", FIELD(StandardMaterial, occlusionStrength)}});
+                      {"occlusionStrength", FIELD(StandardMaterial, occlusionStrength)},
+                      {"alphaCutoff", FIELD(StandardMaterial, alphaCutoff)}});
 }
 
 TEST_F(MirrorLayout, UberParams) {
@@ -110,6 +111,8 @@ TEST_F(MirrorLayout, UberParams) {
                   {"material.normalScale", material + FIELD(UberMaterial, normalScale)},
                   {"material.occlusionStrength", material + FIELD(UberMaterial, occlusionStrength)},
                   {"material.emissiveFactor", material + FIELD(UberMaterial, emissiveFactor)},
+                  {"material.baseAlpha", material + FIELD(UberMaterial, baseAlpha)},
+                  {"material.alphaCutoff", material + FIELD(UberMaterial, alphaCutoff)},
                   {"material.layers[2].color", material + FIELD(UberMaterial, layers) + 2 * sizeof(UberLayer)},
                   {"material.layers[2].tag", material + FIELD(UberMaterial, layers) + 2 * sizeof(UberLayer) +
                                                  FIELD(UberLayer, tag)},

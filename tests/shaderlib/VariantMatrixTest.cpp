@@ -12,6 +12,7 @@ namespace {
 const char* const kMaterials[] = {
     "LambertianMaterial",   "TexturedLambertian",   "GlossyMaterial",       "StandardMaterialT<0>",
     "StandardMaterialT<1>", "StandardMaterialT<6>", "StandardMaterialT<24>", "StandardMaterial",
+    "StandardMaterialT<33>", "StandardMaterialT<64>",  // alpha mask with a base color texture; blend without
 };
 
 const char* const kLightEnvironments[] = {

@@ -98,19 +98,19 @@ public:
         }
 
         // Variants: compiled on first use, which for a static scene is this walk over its draws; each with a
-        // pipeline for every face culling of the draws that share its key.
+        // pipeline for every draw state of the draws that share its key.
         for (uint32_t index : m_context.drawOrder) {
             const DrawRecord& record = m_draws[index];
             auto variant = m_variants.findOrCreate(record.key, [&]() -> Result<CompiledPipeline> {
                 const TypedBlock& material = m_materials[record.material];
-                const FaceCullingSet cullings =
-                    faceCullingsOf(m_context, [&](uint32_t other) { return m_draws[other].key == record.key; });
+                const DrawStateSet states =
+                    drawStatesOf(m_context, [&](uint32_t other) { return m_draws[other].key == record.key; });
                 return shaders.compile(m_entries,
                                        {fc::SpecializationArg::ofType(material.type),
                                         fc::SpecializationArg::ofType(m_lightBlock.type)},
                                        "forward<" + m_typeIds.nameOf(material.id) + ", " +
                                            m_typeIds.nameOf(m_lightBlock.id) + ">",
-                                       cullings);
+                                       states);
             });
             if (!variant.ok()) return variant.error();
         }
@@ -134,8 +134,8 @@ public:
             const DrawRecord& draw = m_draws[index];
             const CompiledPipeline* variant = lookup(draw.key);
             if (!variant) return makeError("no variant for draw " + std::to_string(index));
-            const Ref<Pipeline>& pipeline = variant->pipeline(m_context.faceCulling[index]);
-            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            const Ref<Pipeline>& pipeline = variant->pipeline(m_context.drawStates[index]);
+            if (!pipeline) return makeError("no pipeline for the draw state of draw " + std::to_string(index));
             if (bindPipeline(encoder, pipeline, bound)) {
                 encoder.setBlock(0, camera);
                 encoder.setBlock(3, m_lightBlock.block);

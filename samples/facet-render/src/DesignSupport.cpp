@@ -29,10 +29,34 @@ void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t p
     encoder.drawIndexed(p.indexCount);
 }
 
-std::vector<uint32_t> sortedDrawOrder(const Scene& scene) {
+namespace {
+
+bool isBlended(const Scene& scene, const DrawItem& draw) {
+    return scene.materials[size_t(scene.primitives[draw.primitive].material)].alphaMode == Material::AlphaMode::Blend;
+}
+
+/// The world-space center of a draw's primitive's bounding box.
+glm::vec3 worldCenter(const Scene& scene, const DrawItem& draw) {
+    const std::vector<Vertex>& vertices = scene.primitives[draw.primitive].vertices;
+    if (vertices.empty()) return glm::vec3(draw.world[3]);
+    glm::vec3 lo = vertices[0].position, hi = vertices[0].position;
+    for (const Vertex& v : vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    return glm::vec3(draw.world * glm::vec4((lo + hi) * 0.5f, 1.0f));
+}
+
+}  // namespace
+
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const glm::vec3& viewer) {
     std::vector<uint32_t> order(scene.draws.size());
     std::iota(order.begin(), order.end(), 0u);
+    // Blended draws go last, farthest first, so each blends over what is behind it.
+    std::vector<float> distance(scene.draws.size(), 0.0f);
+    for (size_t i = 0; i < scene.draws.size(); ++i)
+        if (isBlended(scene, scene.draws[i])) distance[i] = glm::length(worldCenter(scene, scene.draws[i]) - viewer);
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        const bool blendA = isBlended(scene, scene.draws[a]), blendB = isBlended(scene, scene.draws[b]);
+        if (blendA != blendB) return blendB;
+        if (blendA) return distance[a] > distance[b];
         const Primitive& pa = scene.primitives[scene.draws[a].primitive];
         const Primitive& pb = scene.primitives[scene.draws[b].primitive];
         if (pa.material != pb.material) return pa.material < pb.material;
@@ -41,15 +65,18 @@ std::vector<uint32_t> sortedDrawOrder(const Scene& scene) {
     return order;
 }
 
-std::vector<FaceCulling> faceCullingOfDraws(const Scene& scene, bool cullFaces) {
-    std::vector<FaceCulling> cullings;
-    cullings.reserve(scene.draws.size());
+std::vector<DrawState> drawStatesOfDraws(const Scene& scene, bool cullFaces) {
+    std::vector<DrawState> states;
+    states.reserve(scene.draws.size());
     for (const DrawItem& draw : scene.draws) {
         const Material& material = scene.materials[size_t(scene.primitives[draw.primitive].material)];
-        if (material.doubleSided || !cullFaces) cullings.push_back(FaceCulling::None);
-        else cullings.push_back(glm::determinant(glm::mat3(draw.world)) < 0.0f ? FaceCulling::BackMirrored : FaceCulling::Back);
+        DrawState state;
+        if (material.doubleSided || !cullFaces) state.culling = FaceCulling::None;
+        else state.culling = glm::determinant(glm::mat3(draw.world)) < 0.0f ? FaceCulling::BackMirrored : FaceCulling::Back;
+        state.blend = material.alphaMode == Material::AlphaMode::Blend;
+        states.push_back(state);
     }
-    return cullings;
+    return states;
 }
 
 bool bindPipeline(rhi::CommandEncoder& encoder, const rhi::Ref<rhi::Pipeline>& pipeline, const rhi::Pipeline*& bound) {

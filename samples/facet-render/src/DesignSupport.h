@@ -26,19 +26,20 @@ Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matri
 /// Binds a primitive's buffers unless `boundPrimitive` already is it, then draws it indexed.
 void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t primitive, uint32_t& boundPrimitive);
 
-/// The draws sorted by material then primitive: the order every design records them in.
-std::vector<uint32_t> sortedDrawOrder(const Scene& scene);
+/// The order every design records the draws in: the opaque and alpha-tested ones sorted by material then
+/// primitive, then the blended ones back to front (by the distance from `viewer` to their bounds' center).
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const glm::vec3& viewer);
 
-/// The face culling of each of the scene's draws (its material's doubleSided, its world matrix's handedness);
-/// FaceCulling::None for every draw when `cullFaces` is false.
-std::vector<FaceCulling> faceCullingOfDraws(const Scene& scene, bool cullFaces);
+/// The draw state of each of the scene's draws: face culling from its material's doubleSided and its world
+/// matrix's handedness (FaceCulling::None for every draw when `cullFaces` is false), blending from alphaMode.
+std::vector<DrawState> drawStatesOfDraws(const Scene& scene, bool cullFaces);
 
-/// The face cullings of the draws in `order` for which `selected(drawIndex)` holds.
+/// The draw states of the draws for which `selected(drawIndex)` holds.
 template <typename Selected>
-FaceCullingSet faceCullingsOf(const DesignContext& context, Selected&& selected) {
-    FaceCullingSet set = 0;
+DrawStateSet drawStatesOf(const DesignContext& context, Selected&& selected) {
+    DrawStateSet set = 0;
     for (uint32_t index : context.drawOrder)
-        if (selected(index)) set |= faceCullingBit(context.faceCulling[index]);
+        if (selected(index)) set |= drawStateBit(context.drawStates[index]);
     return set;
 }
 

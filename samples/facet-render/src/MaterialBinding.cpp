@@ -17,11 +17,6 @@ std::string materialTypeExpression(const Material& material) {
     return "?";
 }
 
-namespace {
-
-
-}  // namespace
-
 Status fillMaterial(const BlockCursor& c, const Material& m, const GpuScene& gpu) {
     const glm::vec3 base(m.baseColorFactor);
     switch (m.kind) {
@@ -32,6 +27,7 @@ Status fillMaterial(const BlockCursor& c, const Material& m, const GpuScene& gpu
             FACET_TRY(setVec3(c["emissiveFactor"], m.emissiveFactor));
             FACET_TRY(c["normalScale"].set(m.normalScale));
             FACET_TRY(c["occlusionStrength"].set(m.occlusionStrength));
+            FACET_TRY(c["alphaCutoff"].set(m.alphaCutoff));
             FACET_TRY(c["baseColorTexture"].setTexture(gpu.texture(m.baseColorTexture, DefaultTexture::White)));
             FACET_TRY(c["metallicRoughnessTexture"].setTexture(
                 gpu.texture(m.metallicRoughnessTexture, DefaultTexture::White)));

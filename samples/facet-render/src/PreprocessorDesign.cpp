@@ -83,8 +83,8 @@ public:
             FACET_TRY(block->commit());
             ++m_counters.blockCommits;
 
-            const Ref<Pipeline>& pipeline = variant->pipeline.pipeline(m_context.faceCulling[index]);
-            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            const Ref<Pipeline>& pipeline = variant->pipeline.pipeline(m_context.drawStates[index]);
+            if (!pipeline) return makeError("no pipeline for the draw state of draw " + std::to_string(index));
             if (bindPipeline(encoder, pipeline, bound)) ++m_counters.pipelineBinds;
             encoder.setBlock(0, block);
             ++m_counters.blockBinds;
@@ -137,10 +137,10 @@ private:
         if (!vertex.ok()) return vertex.error();
         auto fragment = shaders.session().findEntryPoint(*module.value(), "preprocessorFragment");
         if (!fragment.ok()) return fragment.error();
-        // Every face culling of the draws with these defines.
-        const FaceCullingSet cullings =
-            faceCullingsOf(m_context, [&](uint32_t other) { return defineKey(other) == defines; });
-        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name, cullings);
+        // Every draw state of the draws with these defines.
+        const DrawStateSet states =
+            drawStatesOf(m_context, [&](uint32_t other) { return defineKey(other) == defines; });
+        auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name, states);
         if (!pipeline.ok()) return pipeline.error();
         const fc::layout::ProgramBindingLayout& bindings = pipeline.value().program->bindings;
         if (bindings.blocks.size() != 1 || !bindings.blocks[0].loose)

@@ -91,7 +91,8 @@ Status Renderer::initialize(const RenderOptions& options) {
 
     m_shaders = std::make_unique<ShaderSystem>(m_device);
     m_context = std::unique_ptr<DesignContext>(
-        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene), faceCullingOfDraws(m_scene, options.cullFaces),
+        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene, cameraViews[std::min<size_t>(activeCamera, cameraViews.size() - 1)].cameraPosition),
+                          drawStatesOfDraws(m_scene, options.cullFaces),
                           std::move(cameraViews), activeCamera});
     switch (options.design) {
         case DesignKind::Uber: m_design = createUberDesign(*m_context); break;

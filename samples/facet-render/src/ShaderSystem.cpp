@@ -32,8 +32,8 @@ Result<Ref<BlockLayout>> ShaderSystem::blockLayout(const fc::layout::BlockBindin
 
 Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointRef>& entries,
                                                const std::vector<fc::SpecializationArg>& args,
-                                               const std::string& label, FaceCullingSet cullings) {
-    if (cullings == 0) return makeError(label + ": no face culling asked for");
+                                               const std::string& label, DrawStateSet states) {
+    if (states == 0) return makeError(label + ": no draw state asked for");
     auto start = std::chrono::steady_clock::now();
     fc::ProgramRequest request;
     request.entryPoints = entries;
@@ -78,14 +78,24 @@ Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointR
     pipeline.depth = {true, true, CompareOp::Less};
     pipeline.depthFormat = kDepthFormat;
     pipeline.colorFormats = {kColorFormat};
-    // One pipeline per face culling the draws need; they share the program (same shaders, other raster state).
-    for (size_t i = 0; i < kFaceCullingCount; ++i) {
-        const FaceCulling culling = FaceCulling(i);
-        if (!(cullings & faceCullingBit(culling))) continue;
-        pipeline.raster.cull = culling == FaceCulling::None ? CullMode::None : CullMode::Back;
-        pipeline.raster.frontFace = culling == FaceCulling::BackMirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise;
-        pipeline.label = label + (culling == FaceCulling::None ? " (no culling)"
-                                  : culling == FaceCulling::BackMirrored ? " (mirrored)" : "");
+    // One pipeline per draw state the draws need; they share the program (same shaders, other fixed state).
+    for (uint32_t i = 0; i < kDrawStateCount; ++i) {
+        const DrawState state{FaceCulling(i % 3), i >= 3};
+        if (!(states & drawStateBit(state))) continue;
+        pipeline.raster.cull = state.culling == FaceCulling::None ? CullMode::None : CullMode::Back;
+        pipeline.raster.frontFace =
+            state.culling == FaceCulling::BackMirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+        pipeline.depth.writeEnable = !state.blend;  // blended draws test depth against the opaque ones only
+        BlendDesc blend;
+        blend.enable = state.blend;
+        blend.srcColor = BlendFactor::SrcAlpha;
+        blend.dstColor = BlendFactor::OneMinusSrcAlpha;
+        blend.srcAlpha = BlendFactor::One;
+        blend.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+        pipeline.blend = {blend};
+        pipeline.label = label + (state.culling == FaceCulling::None ? " (no culling)"
+                                  : state.culling == FaceCulling::BackMirrored ? " (mirrored)" : "") +
+                         (state.blend ? " (blended)" : "");
         auto created = m_device.createGraphicsPipeline(pipeline);
         if (!created.ok()) return makeError(pipeline.label + ": " + created.message());
         out.pipelines[i] = created.value();

@@ -79,7 +79,7 @@ public:
         auto fragment = shaders.session().findEntryPoint(*module.value(), "uberFragment");
         if (!fragment.ok()) return fragment.error();
         auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, "uber",
-                                        faceCullingsOf(m_context, [](uint32_t) { return true; }));
+                                        drawStatesOf(m_context, [](uint32_t) { return true; }));
         if (!pipeline.ok()) return pipeline.error();
         m_pipeline = pipeline.value();
         if (m_pipeline.program->bindings.blocks.size() != 1)
@@ -105,9 +105,9 @@ public:
         uint32_t boundPrimitive = ~0u, poolIndex = 0;
         for (uint32_t index : m_context.drawOrder) {
             const DrawItem& item = scene.draws[index];
-            // One shader, but the raster state follows the draw's face culling.
-            const Ref<Pipeline>& pipeline = m_pipeline.pipeline(m_context.faceCulling[index]);
-            if (!pipeline) return makeError("no pipeline for the face culling of draw " + std::to_string(index));
+            // One shader, but the fixed-function state follows the draw (culling, blending).
+            const Ref<Pipeline>& pipeline = m_pipeline.pipeline(m_context.drawStates[index]);
+            if (!pipeline) return makeError("no pipeline for the draw state of draw " + std::to_string(index));
             if (bindPipeline(encoder, pipeline, bound)) ++m_counters.pipelineBinds;
             const uint32_t materialIndex = uint32_t(scene.primitives[item.primitive].material);
             const Ref<ParameterBlock>& block = m_pool[poolIndex++];
@@ -142,6 +142,8 @@ private:
         FACET_TRY(material["normalScale"].set(m.normalScale));
         FACET_TRY(material["occlusionStrength"].set(m.occlusionStrength));
         FACET_TRY(setVec3(material["emissiveFactor"], m.emissiveFactor));
+        FACET_TRY(material["baseAlpha"].set(m.baseColorFactor.a));
+        FACET_TRY(material["alphaCutoff"].set(m.alphaCutoff));
         for (uint32_t k = 0; k < u.layers.size(); ++k) {
             BlockCursor layer = material["layers"][k];
             FACET_TRY(layer["tag"].set(u.layers[k].tag));

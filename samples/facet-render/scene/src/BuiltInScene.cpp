@@ -38,7 +38,7 @@ Material makeMaterial(const char* name, MaterialKind kind, const glm::vec3& colo
 }
 
 struct Images {
-    int32_t checker, objectChecker, normal, metallicRoughness, emissive, occlusion;
+    int32_t checker, objectChecker, normal, metallicRoughness, emissive, occlusion, cutout;
 };
 
 Images addImages(Scene& scene) {
@@ -54,6 +54,7 @@ Images addImages(Scene& scene) {
     ids.metallicRoughness = add(makeMetallicRoughnessTexture(kTextureSize));
     ids.emissive = add(makeEmissiveTexture(kTextureSize));
     ids.occlusion = add(makeOcclusionTexture(kTextureSize));
+    ids.cutout = add(makeCutoutTexture(kTextureSize));
     return ids;
 }
 
@@ -104,6 +105,13 @@ void addMaterials(Scene& scene, const Images& img) {
     full.occlusionStrength = 0.9f;
     full.doubleSided = true;
     scene.materials.push_back(full);
+    // Alpha-tested holes (glTF MASK), double sided so the inside shows through them.
+    Material cutout = makeMaterial("standard-cutout", K::Standard, glm::vec3(1.0f), 0.0f, 0.6f);
+    cutout.baseColorTexture = img.cutout;
+    cutout.alphaMode = Material::AlphaMode::Mask;
+    cutout.alphaCutoff = 0.5f;
+    cutout.doubleSided = true;
+    scene.materials.push_back(cutout);
 }
 
 Light pointLight(const glm::vec3& position, const glm::vec3& color, float intensity, float range) {
@@ -211,7 +219,7 @@ Scene builtInScene(const BuiltInSceneOptions& options) {
     scene.draws.push_back({0, glm::mat4(1.0f), glm::mat4(1.0f)});
     for (uint32_t i = 0; i < options.objectCount; ++i) {
         uint32_t shape = (i + i / 4 + options.seed) % 4;
-        // 7 is coprime with the material count (12), so consecutive objects cycle through all materials.
+        // 7 is coprime with the object material count (13), so consecutive objects cycle through all of them.
         uint32_t material = 1 + (i * 7 + options.seed) % objectMaterials;
         int32_t& prim = primitiveOf[shape * objectMaterials + material - 1];
         if (prim < 0) {

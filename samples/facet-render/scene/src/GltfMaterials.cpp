@@ -53,8 +53,11 @@ public:
                               src.emissiveTexture.index})
                     if (t >= 0) { m.sampler = samplerOf(t); break; }
             }
-            if (src.alphaMode == "BLEND" || src.alphaMode == "MASK")
-                warn(m_where + ": alphaMode " + src.alphaMode + " is rendered opaque");
+            if (src.alphaMode == "MASK") m.alphaMode = Material::AlphaMode::Mask;
+            else if (src.alphaMode == "BLEND") m.alphaMode = Material::AlphaMode::Blend;
+            else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty())
+                warn(m_where + ": alphaMode " + src.alphaMode + " is not glTF's; rendered opaque");
+            m.alphaCutoff = float(src.alphaCutoff);
             for (const auto& [name, value] : src.extensions) {
                 // The one material extension the loader applies: it only scales the emissive factor.
                 if (name == "KHR_materials_emissive_strength" && value.IsObject() && value.Has("emissiveStrength") &&

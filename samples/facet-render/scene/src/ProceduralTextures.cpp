@@ -80,4 +80,12 @@ ImageData makeOcclusionTexture(uint32_t size) {
     });
 }
 
+ImageData makeCutoutTexture(uint32_t size) {
+    return makeImage("cutout-holes", size, true, [](float u, float v) {
+        float fu = u * 4.0f - std::floor(u * 4.0f) - 0.5f, fv = v * 4.0f - std::floor(v * 4.0f) - 0.5f;
+        bool hole = fu * fu + fv * fv < 0.3f * 0.3f;
+        return glm::vec4(0.55f, 0.8f, 0.45f, hole ? 0.0f : 1.0f);
+    });
+}
+
 }  // namespace facet::render

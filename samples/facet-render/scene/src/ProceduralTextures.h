@@ -22,4 +22,7 @@ ImageData makeEmissiveTexture(uint32_t size);
 /// A linear occlusion map (R): darker toward the cells' edges, as in creases.
 ImageData makeOcclusionTexture(uint32_t size);
 
+/// sRGB pale green with round holes on a 4x4 grid: alpha 0 inside the holes, 1 elsewhere (an alpha-mask cutout).
+ImageData makeCutoutTexture(uint32_t size);
+
 }  // namespace facet::render

@@ -15,6 +15,8 @@ uint32_t Material::features() const {
     if (normalTexture >= 0) bits |= kFeatureNormalTexture;
     if (occlusionTexture >= 0) bits |= kFeatureOcclusionTexture;
     if (emissiveTexture >= 0 || emissiveFactor != glm::vec3(0.0f)) bits |= kFeatureEmissive;
+    if (alphaMode == AlphaMode::Mask) bits |= kFeatureAlphaMask;
+    if (alphaMode == AlphaMode::Blend) bits |= kFeatureAlphaBlend;
     return bits;
 }
 

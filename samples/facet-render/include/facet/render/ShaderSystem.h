@@ -16,18 +16,26 @@ namespace facet::render {
 /// counter-clockwise, or clockwise where the draw's world matrix mirrors (negative determinant); a double-sided
 /// material culls nothing.
 enum class FaceCulling : uint8_t { Back, BackMirrored, None };
-inline constexpr size_t kFaceCullingCount = 3;
-/// A set of FaceCulling values, one bit each.
-using FaceCullingSet = uint8_t;
-inline constexpr FaceCullingSet faceCullingBit(FaceCulling f) { return FaceCullingSet(1u << uint32_t(f)); }
 
-/// A program's pipelines, one per face culling its draws need, and the block layouts the program was made with
+/// The fixed-function state of a draw that the pipeline holds: its face culling, and whether it blends (glTF
+/// alphaMode BLEND: source-alpha-over blending, depth test without depth writes).
+struct DrawState {
+    FaceCulling culling = FaceCulling::Back;
+    bool blend = false;
+    uint32_t index() const { return uint32_t(culling) + (blend ? 3u : 0u); }
+};
+inline constexpr size_t kDrawStateCount = 6;
+/// A set of DrawStates, one bit per index().
+using DrawStateSet = uint8_t;
+inline DrawStateSet drawStateBit(DrawState s) { return DrawStateSet(1u << s.index()); }
+
+/// A program's pipelines, one per draw state its draws need, and the block layouts the program was made with
 /// (block i = Vulkan set i / GL range i).
 struct CompiledPipeline {
-    std::array<rhi::Ref<rhi::Pipeline>, kFaceCullingCount> pipelines;  // null for a culling nobody asked for
+    std::array<rhi::Ref<rhi::Pipeline>, kDrawStateCount> pipelines;  // null for a state nobody asked for
     std::vector<rhi::Ref<rhi::BlockLayout>> blockLayouts;
     const compiler::CompiledProgram* program = nullptr;  // owned by the session
-    const rhi::Ref<rhi::Pipeline>& pipeline(FaceCulling culling) const { return pipelines[size_t(culling)]; }
+    const rhi::Ref<rhi::Pipeline>& pipeline(DrawState state) const { return pipelines[state.index()]; }
 };
 
 class ShaderSystem {
@@ -45,11 +53,11 @@ public:
     /// Finds a (possibly generic-applied) type expression in the scope of a module.
     Result<compiler::TypeRef> type(const compiler::Module& scope, std::string_view expression);
 
-    /// Compiles vertex + fragment entries with their generic arguments and makes a pipeline for each face
-    /// culling in `cullings` (at least one).
+    /// Compiles vertex + fragment entries with their generic arguments and makes a pipeline for each draw
+    /// state in `states` (at least one).
     Result<CompiledPipeline> compile(const std::vector<compiler::EntryPointRef>& entries,
                                      const std::vector<compiler::SpecializationArg>& args, const std::string& label,
-                                     FaceCullingSet cullings);
+                                     DrawStateSet states);
     /// The RHI layout of a reflected block (deduplicated by the device).
     Result<rhi::Ref<rhi::BlockLayout>> blockLayout(const compiler::layout::BlockBindingLayout& block);
 

@@ -38,8 +38,9 @@ struct DesignContext {
     const Scene& scene;
     const GpuScene& gpu;
     ShaderSystem& shaders;
-    std::vector<uint32_t> drawOrder;  // indices into scene.draws, sorted by material then primitive
-    std::vector<FaceCulling> faceCulling;  // per scene draw (not in draw order)
+    std::vector<uint32_t> drawOrder;  // indices into scene.draws: opaque by material then primitive, then blended
+                                      // back to front from the active camera
+    std::vector<DrawState> drawStates;  // per scene draw (indexed by draw, not by draw order)
     std::vector<FrameView> cameraViews;  // one per scene camera (or the default view when it has none)
     uint32_t activeCamera = 0;           // the one being rendered
 };

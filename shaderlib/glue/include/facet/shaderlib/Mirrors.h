@@ -103,7 +103,8 @@ struct StandardMaterial {
     float emissiveFactor[3];
     float normalScale;
     float occlusionStrength;
-    float pad1[3];
+    float alphaCutoff;
+    float pad1[2];
 };
 static_assert(sizeof(StandardMaterial) == 64);
 
@@ -124,10 +125,12 @@ struct UberMaterial {
     float normalScale;
     float occlusionStrength;
     float emissiveFactor[3];
-    float pad0;
+    float baseAlpha;
+    float alphaCutoff;
+    float pad0[3];
     UberLayer layers[kMaxUberLayers];
 };
-static_assert(sizeof(UberMaterial) == 160);
+static_assert(sizeof(UberMaterial) == 176);
 
 /// module uber: struct UberLight (a tagged union of every light kind).
 struct UberLight {
@@ -153,6 +156,6 @@ struct UberParams {
     int32_t pad0[3];
     UberLight lights[kMaxUberLights];
 };
-static_assert(sizeof(UberParams) == 80 + 128 + 160 + 16 + 32 * 128);
+static_assert(sizeof(UberParams) == 80 + 128 + 176 + 16 + 32 * 128);
 
 }  // namespace facet::shaderlib

@@ -17,7 +17,9 @@ inline constexpr uint32_t kMetallicRoughnessTexture = 2;
 inline constexpr uint32_t kNormalTexture = 4;
 inline constexpr uint32_t kOcclusionTexture = 8;
 inline constexpr uint32_t kEmissive = 16;
-inline constexpr uint32_t kAllStandardFeatures = 31;
+inline constexpr uint32_t kAlphaMask = 32;
+inline constexpr uint32_t kAlphaBlend = 64;
+inline constexpr uint32_t kAllStandardFeatures = 127;  // every bit there is (mask and blend exclude each other)
 
 /// The uber design's layer tags (UberLayer.tag).
 inline constexpr int32_t kUberLayerLambertian = 0;

@@ -60,7 +60,7 @@ struct SamplerSettings {
 struct Material {
     std::string name;                                   ///< for messages and debugging
     MaterialKind kind = MaterialKind::Standard;         ///< the shading model
-    glm::vec4 baseColorFactor{1.0f};                    ///< linear RGBA; alpha is loaded but blending is not done
+    glm::vec4 baseColorFactor{1.0f};                    ///< linear RGBA; alpha is the opacity under Mask and Blend
     float metallicFactor = 1.0f;                        ///< glTF default 1
     float roughnessFactor = 1.0f;                       ///< perceptual roughness, glTF default 1
     glm::vec3 emissiveFactor{0.0f};                     ///< linear emitted radiance (multiplies emissiveTexture)
@@ -73,9 +73,14 @@ struct Material {
     int32_t emissiveTexture = -1;                       ///< sRGB image: rgb * emissiveFactor
     SamplerSettings sampler;                            ///< shared by all of this material's textures
     bool doubleSided = false;                           ///< disables back-face culling
+    /// glTF alphaMode: Opaque ignores alpha; Mask drops pixels whose alpha (factor * texture) is below
+    /// alphaCutoff; Blend draws after the opaque draws, back to front, blended by alpha. Standard only.
+    enum class AlphaMode { Opaque, Mask, Blend };
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;                           ///< glTF default 0.5 (Mask only)
 
     /// Feature bits of StandardMaterialT: 1 base color tex, 2 metallic-roughness tex, 4 normal tex,
-    /// 8 occlusion tex, 16 emissive (factor non-zero or texture present).
+    /// 8 occlusion tex, 16 emissive (factor non-zero or texture present), 32 alpha mask, 64 alpha blend.
     uint32_t features() const;
 };
 
@@ -85,6 +90,8 @@ inline constexpr uint32_t kFeatureMetallicRoughnessTexture = 2;
 inline constexpr uint32_t kFeatureNormalTexture = 4;
 inline constexpr uint32_t kFeatureOcclusionTexture = 8;
 inline constexpr uint32_t kFeatureEmissive = 16;
+inline constexpr uint32_t kFeatureAlphaMask = 32;
+inline constexpr uint32_t kFeatureAlphaBlend = 64;
 
 /// A light in world space, KHR_lights_punctual semantics (placed by the node's world transform, shining
 /// along the node's -Z), plus Quad (area emitter) and Ambient (uniform environment) for the built-in scene.
