@@ -288,8 +288,8 @@ void main() {
             }};
 }
 
-RenderScene mipScene() {
-    static const char* fragment = R"(#version 450
+// Samples an 8x8 texture at LOD = the column (4 columns of 16 pixels): level k of mippedTexture is one color.
+const char* const kLodColumnsFragment = R"(#version 450
 #ifdef FACET_VK
 layout(set = 0, binding = 1) uniform texture2D tex;
 layout(set = 0, binding = 2) uniform sampler samp;
@@ -303,29 +303,40 @@ void main() {
     outColor = textureLod(TEX2D(tex, samp), vUv, float(column));
 }
 )";
+
+/// An 8x8 texture with 4 levels, each filled with one color: red, green, blue, white.
+Result<Ref<Texture>> mippedTexture(Device& device) {
+    TextureDesc desc;
+    desc.width = desc.height = 8;
+    desc.mipLevels = 4;
+    desc.usage = TextureUsage::Sampled | TextureUsage::CopyDestination;
+    desc.label = "mipped";
+    auto tex = device.createTexture(desc);
+    if (!tex.ok()) return tex.error();
+    const uint32_t colors[4] = {rgba(255, 0, 0), rgba(0, 255, 0), rgba(0, 0, 255), rgba(255, 255, 255)};
+    for (uint32_t mip = 0; mip < 4; ++mip) {
+        uint32_t side = 8 >> mip;
+        std::vector<uint32_t> texels(side * side, colors[mip]);
+        FACET_TRY(device.writeTexture(tex.value(), mip, 0, texels.data(), texels.size() * 4));
+    }
+    return tex;
+}
+
+const Rgba8 kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255}, kWhite{255, 255, 255, 255};
+
+RenderScene mipScene() {
     return {"ExplicitMipLevels",
             [](Device& device) -> Result<Image> {
-                TextureDesc desc;
-                desc.width = desc.height = 8;
-                desc.mipLevels = 4;
-                desc.usage = TextureUsage::Sampled | TextureUsage::CopyDestination;
-                desc.label = "mipped";
-                auto tex = device.createTexture(desc);
+                auto tex = mippedTexture(device);
                 if (!tex.ok()) return tex.error();
-                const uint32_t colors[4] = {rgba(255, 0, 0), rgba(0, 255, 0), rgba(0, 0, 255), rgba(255, 255, 255)};
-                for (uint32_t mip = 0; mip < 4; ++mip) {
-                    uint32_t side = 8 >> mip;
-                    std::vector<uint32_t> texels(side * side, colors[mip]);
-                    FACET_TRY(device.writeTexture(tex.value(), mip, 0, texels.data(), texels.size() * 4));
-                }
                 auto samp = sampler(device, Filter::Nearest);
                 if (!samp.ok()) return samp.error();
                 auto block = textureBlock(device, "Mipped", TextureType::Texture2D, tex.value(), samp.value());
                 if (!block.ok()) return block.error();
-                return fullScreen(device, "mips", fragment, {block.value()});
+                return fullScreen(device, "mips", kLodColumnsFragment, {block.value()});
             },
             [](const Image& image) {
-                const Rgba8 expected[4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+                const Rgba8 expected[4] = {kRed, kGreen, kBlue, kWhite};
                 for (uint32_t mip = 0; mip < 4; ++mip) {
                     std::string e = checkPixel(image, mip * 16 + 8, 32, expected[mip]);
                     if (!e.empty()) return "mip " + std::to_string(mip) + ": " + e;
@@ -337,35 +348,10 @@ void main() {
 // The sampler's LOD range clamps what textureLod asks for: maxLod 0 reads the base level at any LOD (glTF's
 // non-mipmap minification filters, in facet-render), minLod 2 never reads above level 2.
 RenderScene lodClampScene() {
-    static const char* fragment = R"(#version 450
-#ifdef FACET_VK
-layout(set = 0, binding = 1) uniform texture2D tex;
-layout(set = 0, binding = 2) uniform sampler samp;
-#else
-layout(binding = 0) uniform sampler2D tex_samp;
-#endif
-layout(location = 0) in vec2 vUv;
-layout(location = 0) out vec4 outColor;
-void main() {
-    int column = int(gl_FragCoord.x) * 4 / 64;
-    outColor = textureLod(TEX2D(tex, samp), vUv, float(column));
-}
-)";
     return {"SamplerLodClamp",
             [](Device& device) -> Result<Image> {
-                TextureDesc desc;
-                desc.width = desc.height = 8;
-                desc.mipLevels = 4;
-                desc.usage = TextureUsage::Sampled | TextureUsage::CopyDestination;
-                desc.label = "mipped";
-                auto tex = device.createTexture(desc);
+                auto tex = mippedTexture(device);
                 if (!tex.ok()) return tex.error();
-                const uint32_t colors[4] = {rgba(255, 0, 0), rgba(0, 255, 0), rgba(0, 0, 255), rgba(255, 255, 255)};
-                for (uint32_t mip = 0; mip < 4; ++mip) {
-                    uint32_t side = 8 >> mip;
-                    std::vector<uint32_t> texels(side * side, colors[mip]);
-                    FACET_TRY(device.writeTexture(tex.value(), mip, 0, texels.data(), texels.size() * 4));
-                }
                 // Two renderings: maxLod 0 (its top half kept) and minLod 2 (its bottom half kept).
                 SamplerDesc baseOnly;
                 baseOnly.minFilter = baseOnly.magFilter = baseOnly.mipFilter = Filter::Nearest;
@@ -376,30 +362,27 @@ void main() {
                 fromTwo.maxLod = 1000.0f;
                 fromTwo.minLod = 2.0f;
                 fromTwo.label = "levels 2 and below";
-                auto first = device.createSampler(baseOnly);
-                if (!first.ok()) return first.error();
-                auto second = device.createSampler(fromTwo);
-                if (!second.ok()) return second.error();
-                auto top = textureBlock(device, "Mipped", TextureType::Texture2D, tex.value(), first.value());
-                if (!top.ok()) return top.error();
-                auto bottom = textureBlock(device, "Mipped", TextureType::Texture2D, tex.value(), second.value());
-                if (!bottom.ok()) return bottom.error();
-                auto topImage = fullScreen(device, "lod clamp max", fragment, {top.value()});
-                if (!topImage.ok()) return topImage.error();
-                auto bottomImage = fullScreen(device, "lod clamp min", fragment, {bottom.value()});
-                if (!bottomImage.ok()) return bottomImage.error();
-                // One image: the top half of the first, the bottom half of the second.
-                Image out = topImage.value();
-                const Image& lower = bottomImage.value();
-                const size_t half = size_t(out.width) * 4 * (out.height / 2);
-                std::copy(lower.pixels.begin() + half, lower.pixels.end(), out.pixels.begin() + half);
+                Image out;
+                for (const SamplerDesc* desc : {&baseOnly, &fromTwo}) {
+                    auto samp = device.createSampler(*desc);
+                    if (!samp.ok()) return samp.error();
+                    auto block = textureBlock(device, "Mipped", TextureType::Texture2D, tex.value(), samp.value());
+                    if (!block.ok()) return block.error();
+                    auto image = fullScreen(device, desc->label, kLodColumnsFragment, {block.value()});
+                    if (!image.ok()) return image.error();
+                    if (desc == &baseOnly) {
+                        out = image.value();
+                    } else {  // the bottom half from the second rendering
+                        const size_t half = size_t(out.width) * 4 * (out.height / 2);
+                        std::copy(image.value().pixels.begin() + half, image.value().pixels.end(), out.pixels.begin() + half);
+                    }
+                }
                 return out;
             },
             [](const Image& image) {
-                const Rgba8 red{255, 0, 0, 255}, blue{0, 0, 255, 255}, white{255, 255, 255, 255};
-                const Rgba8 lower[4] = {blue, blue, blue, white};
+                const Rgba8 lower[4] = {kBlue, kBlue, kBlue, kWhite};
                 for (uint32_t column = 0; column < 4; ++column) {
-                    std::string e = checkPixel(image, column * 16 + 8, 16, red);
+                    std::string e = checkPixel(image, column * 16 + 8, 16, kRed);
                     if (!e.empty()) return "maxLod 0, LOD " + std::to_string(column) + ": " + e;
                     e = checkPixel(image, column * 16 + 8, 48, lower[column]);
                     if (!e.empty()) return "minLod 2, LOD " + std::to_string(column) + ": " + e;

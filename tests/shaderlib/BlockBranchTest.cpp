@@ -146,16 +146,9 @@ TEST(BlockBranchLibrary, NoBlocksDesignFragmentBranchesOnBlockDataAlone) {
     int checked = 0;
     for (const char* material : materials)
         for (const char* light : lights) {
-            auto vs = session.findEntryPoint(*forward.value(), "forwardVertex");
-            auto fs = session.findEntryPoint(*forward.value(), "forwardFragment");
-            auto m = session.findType(*scope.value(), material);
-            auto l = session.findType(*scope.value(), light);
-            ASSERT_TRUE(vs.ok() && fs.ok() && m.ok() && l.ok()) << m.message() << l.message();
-            fc::ProgramRequest request;
-            request.entryPoints = {vs.value(), fs.value()};
-            request.args = {fc::SpecializationArg::ofType(m.value()), fc::SpecializationArg::ofType(l.value())};
-            auto program = session.compileProgram(request);
-            ASSERT_TRUE(program.ok()) << material << " " << light << ": " << program.message();
+            auto program =
+                compileForwardVariant(session, *forward.value(), *scope.value(), material, light, fc::Target::Spirv);
+            ASSERT_TRUE(program.ok()) << program.message();
             const fc::Kernel* kernel = kernelOf(*program.value(), fc::Stage::Fragment);
             ASSERT_NE(kernel, nullptr);
             auto found = findBranchesOnBlockData(kernel->spirv);

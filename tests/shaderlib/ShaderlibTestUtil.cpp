@@ -67,6 +67,27 @@ Result<const fc::CompiledProgram*> compileAndCheck(fc::Session& session, const f
     return program.value();
 }
 
+Result<const fc::CompiledProgram*> compileForwardVariant(fc::Session& session, const fc::Module& forward,
+                                                         const fc::Module& scope, const std::string& material,
+                                                         const std::string& lights, fc::Target target) {
+    const std::string variant = "forwardFragment<" + material + ", " + lights + ">";
+    auto vs = session.findEntryPoint(forward, "forwardVertex");
+    if (!vs.ok()) return makeError(variant + ": " + vs.message());
+    auto fs = session.findEntryPoint(forward, "forwardFragment");
+    if (!fs.ok()) return makeError(variant + ": " + fs.message());
+    auto m = session.findType(scope, material);
+    if (!m.ok()) return makeError(variant + ": " + m.message());
+    auto l = session.findType(scope, lights);
+    if (!l.ok()) return makeError(variant + ": " + l.message());
+    fc::ProgramRequest request;
+    request.entryPoints = {vs.value(), fs.value()};
+    request.args = {fc::SpecializationArg::ofType(m.value()), fc::SpecializationArg::ofType(l.value())};
+    request.target = target;
+    auto program = session.compileProgram(request);
+    if (!program.ok()) return makeError(variant + ": " + program.message());
+    return program.value();
+}
+
 std::vector<std::string> textureCallsMentioning(const std::string& code, const std::string& name) {
     std::vector<std::string> lines;
     std::istringstream in(code);

@@ -21,6 +21,13 @@ Result<const fc::CompiledProgram*> compileAndCheck(fc::Session& session, const f
                                                    const std::string& vertex, const std::string& fragment,
                                                    const std::vector<std::string>& typeArgs, fc::Target target);
 
+/// Compiles the blocks design (forwardVertex + forwardFragment of `forward`) for `target` with the material and
+/// light environment types resolved in `scope` (a module that imports forward and whatever else names them,
+/// such as quad_light). The error names the variant.
+Result<const fc::CompiledProgram*> compileForwardVariant(fc::Session& session, const fc::Module& forward,
+                                                         const fc::Module& scope, const std::string& material,
+                                                         const std::string& lights, fc::Target target);
+
 /// The kernel of a stage in a compiled program, or null.
 const fc::Kernel* kernelOf(const fc::CompiledProgram& program, fc::Stage stage);
 

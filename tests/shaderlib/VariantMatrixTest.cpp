@@ -120,17 +120,8 @@ TEST(VariantMatrix, BlocksDesignWithQuadLightsAddedByImportAlone) {
     for (const char* material : {"LambertianMaterial", "GlossyMaterial", "StandardMaterial"})
         for (const char* light : lights)
             for (fc::Target target : kTargets) {
-                auto vs = session.findEntryPoint(*forward.value(), "forwardVertex");
-                auto fs = session.findEntryPoint(*forward.value(), "forwardFragment");
-                auto m = session.findType(*scope.value(), material);
-                auto l = session.findType(*scope.value(), light);
-                ASSERT_TRUE(vs.ok() && fs.ok() && m.ok() && l.ok()) << m.message() << l.message();
-                fc::ProgramRequest request;
-                request.entryPoints = {vs.value(), fs.value()};
-                request.args = {fc::SpecializationArg::ofType(m.value()), fc::SpecializationArg::ofType(l.value())};
-                request.target = target;
-                auto program = session.compileProgram(request);
-                EXPECT_TRUE(program.ok()) << material << " " << light << ": " << program.message();
+                auto program = compileForwardVariant(session, *forward.value(), *scope.value(), material, light, target);
+                EXPECT_TRUE(program.ok()) << program.message();
             }
 }
 

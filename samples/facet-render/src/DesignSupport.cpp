@@ -31,10 +31,6 @@ void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t p
 
 namespace {
 
-bool isBlended(const Scene& scene, const DrawItem& draw) {
-    return scene.materials[size_t(scene.primitives[draw.primitive].material)].alphaMode == Material::AlphaMode::Blend;
-}
-
 /// The world-space center of a draw's primitive's bounding box.
 glm::vec3 worldCenter(const Scene& scene, const DrawItem& draw) {
     const std::vector<Vertex>& vertices = scene.primitives[draw.primitive].vertices;
@@ -46,20 +42,21 @@ glm::vec3 worldCenter(const Scene& scene, const DrawItem& draw) {
 
 }  // namespace
 
-std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const glm::vec3& viewer) {
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const std::vector<DrawState>& states, const glm::vec3& viewer) {
     std::vector<uint32_t> order(scene.draws.size());
     std::iota(order.begin(), order.end(), 0u);
     // Blended draws go last, farthest first, so each blends over what is behind it.
     std::vector<float> distance(scene.draws.size(), 0.0f);
     for (size_t i = 0; i < scene.draws.size(); ++i)
-        if (isBlended(scene, scene.draws[i])) distance[i] = glm::length(worldCenter(scene, scene.draws[i]) - viewer);
+        if (states[i].blend) distance[i] = glm::length(worldCenter(scene, scene.draws[i]) - viewer);
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-        const bool blendA = isBlended(scene, scene.draws[a]), blendB = isBlended(scene, scene.draws[b]);
+        const bool blendA = states[a].blend, blendB = states[b].blend;
         if (blendA != blendB) return blendB;
         if (blendA) return distance[a] > distance[b];
         const Primitive& pa = scene.primitives[scene.draws[a].primitive];
         const Primitive& pb = scene.primitives[scene.draws[b].primitive];
         if (pa.material != pb.material) return pa.material < pb.material;
+        if (states[a].index() != states[b].index()) return states[a].index() < states[b].index();
         return scene.draws[a].primitive < scene.draws[b].primitive;
     });
     return order;

@@ -26,9 +26,10 @@ Status setMatrix(const rhi::reflect::BlockCursor& cursor, const glm::mat4& matri
 /// Binds a primitive's buffers unless `boundPrimitive` already is it, then draws it indexed.
 void drawPrimitive(rhi::CommandEncoder& encoder, const GpuScene& gpu, uint32_t primitive, uint32_t& boundPrimitive);
 
-/// The order every design records the draws in: the opaque and alpha-tested ones sorted by material then
-/// primitive, then the blended ones back to front (by the distance from `viewer` to their bounds' center).
-std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const glm::vec3& viewer);
+/// The order every design records the draws in: the opaque and alpha-tested ones sorted by material, then
+/// draw state (so mirrored draws do not switch pipelines back and forth), then primitive; then the blended ones
+/// back to front (by the distance from `viewer` to their bounds' center). `states` is drawStatesOfDraws's.
+std::vector<uint32_t> sortedDrawOrder(const Scene& scene, const std::vector<DrawState>& states, const glm::vec3& viewer);
 
 /// The draw state of each of the scene's draws: face culling from its material's doubleSided and its world
 /// matrix's handedness (FaceCulling::None for every draw when `cullFaces` is false), blending from alphaMode.

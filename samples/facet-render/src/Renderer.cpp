@@ -90,10 +90,11 @@ Status Renderer::initialize(const RenderOptions& options) {
     }
 
     m_shaders = std::make_unique<ShaderSystem>(m_device);
-    m_context = std::unique_ptr<DesignContext>(
-        new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, sortedDrawOrder(m_scene, cameraViews[std::min<size_t>(activeCamera, cameraViews.size() - 1)].cameraPosition),
-                          drawStatesOfDraws(m_scene, options.cullFaces),
-                          std::move(cameraViews), activeCamera});
+    std::vector<DrawState> drawStates = drawStatesOfDraws(m_scene, options.cullFaces);
+    const glm::vec3 viewer = cameraViews[std::min<size_t>(activeCamera, cameraViews.size() - 1)].cameraPosition;
+    std::vector<uint32_t> drawOrder = sortedDrawOrder(m_scene, drawStates, viewer);
+    m_context = std::unique_ptr<DesignContext>(new DesignContext{m_device, m_scene, *m_gpu, *m_shaders, std::move(drawOrder),
+                                                                 std::move(drawStates), std::move(cameraViews), activeCamera});
     switch (options.design) {
         case DesignKind::Uber: m_design = createUberDesign(*m_context); break;
         case DesignKind::Preprocessor: m_design = createPreprocessorDesign(*m_context); break;
