@@ -34,6 +34,7 @@ static const int kUberOcclusionTexture = 8;
 static const int kUberEmissive = 16;
 static const int kUberAlphaMask = 32;    // discard below alphaCutoff (alpha = baseAlpha * base color texture .a)
 static const int kUberAlphaBlend = 64;   // alpha out for blending
+static const int kUberUvTransform = 128; // textures read at uvTransform * (uv, 1)
 
 // Capacities of the fixed arrays.
 static const int kMaxUberLayers = 4;
@@ -56,6 +57,8 @@ struct UberMaterial {
     float3 emissiveFactor;
     float baseAlpha;
     float alphaCutoff;
+    float3 uvTransform0;
+    float3 uvTransform1;
     UberLayer layers[kMaxUberLayers];
 };
 
@@ -89,6 +92,14 @@ struct UberParams {
 };
 
 ParameterBlock<UberParams> gParams;
+
+// StandardMaterialT.textureUv, tested at run time.
+float2 uberTextureUv(float2 uv) {
+    if ((gParams.material.flags & kUberUvTransform) != 0)
+        return float2(dot(gParams.material.uvTransform0, float3(uv, 1.0)),
+                      dot(gParams.material.uvTransform1, float3(uv, 1.0)));
+    return uv;
+}
 
 // A punctual or ambient light of the union applied to one BxDF, through the library's light structs.
 float3 uberPunctual<B : IBxDF>(UberLight light, B bxdf, SurfaceGeometry geom, float3 wo) {
@@ -176,7 +187,7 @@ float4 uberFragment(SurfaceGeometry interpolated) : SV_Target {
     if ((flags & (kUberAlphaMask | kUberAlphaBlend)) != 0) {
         opacity = gParams.material.baseAlpha;
         if ((flags & kUberBaseColorTexture) != 0)
-            opacity = opacity * gParams.baseColorTexture.Sample(gParams.materialSampler, interpolated.uv).a;
+            opacity = opacity * gParams.baseColorTexture.Sample(gParams.materialSampler, uberTextureUv(interpolated.uv)).a;
         if ((flags & kUberAlphaMask) != 0)
             opacity = opacity >= gParams.material.alphaCutoff ? 1.0 : 0.0;
     }
@@ -184,19 +195,19 @@ float4 uberFragment(SurfaceGeometry interpolated) : SV_Target {
         discard;
     SurfaceGeometry geom = fragmentGeometry(interpolated);
     if ((flags & kUberNormalTexture) != 0)
-        geom = perturbNormal(geom, gParams.normalTexture.Sample(gParams.materialSampler, geom.uv).rgb,
+        geom = perturbNormal(geom, gParams.normalTexture.Sample(gParams.materialSampler, uberTextureUv(geom.uv)).rgb,
                              gParams.material.normalScale);
     float3 wo = viewDirection(geom, gParams.camera.position);
 
     float3 baseTexel = float3(1.0, 1.0, 1.0);
     if ((flags & kUberBaseColorTexture) != 0)
-        baseTexel = gParams.baseColorTexture.Sample(gParams.materialSampler, geom.uv).rgb;
+        baseTexel = gParams.baseColorTexture.Sample(gParams.materialSampler, uberTextureUv(geom.uv)).rgb;
     float4 metallicRoughnessTexel = float4(1.0, 1.0, 1.0, 1.0);
     if ((flags & kUberMetallicRoughnessTexture) != 0)
-        metallicRoughnessTexel = gParams.metallicRoughnessTexture.Sample(gParams.materialSampler, geom.uv);
+        metallicRoughnessTexel = gParams.metallicRoughnessTexture.Sample(gParams.materialSampler, uberTextureUv(geom.uv));
     float occlusion = 1.0;
     if ((flags & kUberOcclusionTexture) != 0)
-        occlusion = occlusionFromTexel(gParams.occlusionTexture.Sample(gParams.materialSampler, geom.uv).r,
+        occlusion = occlusionFromTexel(gParams.occlusionTexture.Sample(gParams.materialSampler, uberTextureUv(geom.uv)).r,
                                        gParams.material.occlusionStrength);
 
     float3 color = float3(0.0, 0.0, 0.0);
@@ -210,6 +221,6 @@ float4 uberFragment(SurfaceGeometry interpolated) : SV_Target {
     }
     if ((flags & kUberEmissive) != 0)
         color += gParams.material.emissiveFactor *
-                 gParams.emissiveTexture.Sample(gParams.materialSampler, geom.uv).rgb;
+                 gParams.emissiveTexture.Sample(gParams.materialSampler, uberTextureUv(geom.uv)).rgb;
     return float4(encodeOutput(color, gParams.camera.exposure), opacity);
 }

@@ -14,6 +14,7 @@ static const int kStandardOcclusionTexture = 8;          // ambient *= 1 + occlu
 static const int kStandardEmissive = 16;                 // emission = emissiveFactor * emissiveTexture
 static const int kStandardAlphaMask = 32;                // opacity = alpha >= alphaCutoff ? 1 : 0 (glTF MASK)
 static const int kStandardAlphaBlend = 64;               // opacity = alpha (glTF BLEND; the host blends)
+static const int kStandardUvTransform = 128;             // textures read at uvTransform * (uv, 1) (KHR_texture_transform)
 static const int kStandardAllFeatures = 31;              // every texture and term; opaque
 
 // The glTF metallic-roughness material; the pattern is MetallicRoughness.
@@ -25,6 +26,8 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
     float normalScale;
     float occlusionStrength;
     float alphaCutoff;
+    float3 uvTransform0;  // the two rows of KHR_texture_transform's offset * rotation * scale
+    float3 uvTransform1;
     Texture2D baseColorTexture;
     Texture2D metallicRoughnessTexture;
     Texture2D normalTexture;
@@ -34,9 +37,16 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
 
     typedef MetallicRoughness Pattern;
 
+    // Where every texture of the material is read (one transform for all of them).
+    float2 textureUv(float2 uv) {
+        if ((kFeatures & kStandardUvTransform) != 0)
+            return float2(dot(uvTransform0, float3(uv, 1.0)), dot(uvTransform1, float3(uv, 1.0)));
+        return uv;
+    }
+
     SurfaceGeometry shadingGeometry(SurfaceGeometry geom) {
         if ((kFeatures & kStandardNormalTexture) != 0)
-            return perturbNormal(geom, normalTexture.Sample(materialSampler, geom.uv).rgb, normalScale);
+            return perturbNormal(geom, normalTexture.Sample(materialSampler, textureUv(geom.uv)).rgb, normalScale);
         return geom;
     }
 
@@ -47,20 +57,20 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
         b.roughness = roughnessFactor;
         b.occlusion = 1.0;
         if ((kFeatures & kStandardBaseColorTexture) != 0)
-            b.baseColor = b.baseColor * baseColorTexture.Sample(materialSampler, geom.uv).rgb;
+            b.baseColor = b.baseColor * baseColorTexture.Sample(materialSampler, textureUv(geom.uv)).rgb;
         if ((kFeatures & kStandardMetallicRoughnessTexture) != 0) {
-            float4 mr = metallicRoughnessTexture.Sample(materialSampler, geom.uv);
+            float4 mr = metallicRoughnessTexture.Sample(materialSampler, textureUv(geom.uv));
             b.roughness = b.roughness * mr.g;
             b.metallic = b.metallic * mr.b;
         }
         if ((kFeatures & kStandardOcclusionTexture) != 0)
-            b.occlusion = occlusionFromTexel(occlusionTexture.Sample(materialSampler, geom.uv).r, occlusionStrength);
+            b.occlusion = occlusionFromTexel(occlusionTexture.Sample(materialSampler, textureUv(geom.uv)).r, occlusionStrength);
         return b;
     }
 
     float3 emission(SurfaceGeometry geom) {
         if ((kFeatures & kStandardEmissive) != 0)
-            return emissiveFactor * emissiveTexture.Sample(materialSampler, geom.uv).rgb;
+            return emissiveFactor * emissiveTexture.Sample(materialSampler, textureUv(geom.uv)).rgb;
         return float3(0.0, 0.0, 0.0);
     }
 
@@ -70,7 +80,7 @@ struct StandardMaterialT<let kFeatures : int> : IMaterial {
             return 1.0;
         float alpha = baseColorFactor.a;
         if ((kFeatures & kStandardBaseColorTexture) != 0)
-            alpha = alpha * baseColorTexture.Sample(materialSampler, geom.uv).a;
+            alpha = alpha * baseColorTexture.Sample(materialSampler, textureUv(geom.uv)).a;
         if ((kFeatures & kStandardAlphaMask) != 0)
             return alpha >= alphaCutoff ? 1.0 : 0.0;
         return alpha;

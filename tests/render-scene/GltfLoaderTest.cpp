@@ -3,7 +3,9 @@
 
 #include <cstring>
 #include <fstream>
+#include <cmath>
 #include <functional>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -132,11 +134,27 @@ TEST(GltfLoader, AlphaModesAreLoaded) {
     EXPECT_FALSE(hasWarning(scene, "alphaMode"));
 }
 
-TEST(GltfLoader, TextureTransformIsIgnoredWithAWarning) {
+// KHR_texture_transform: offset, rotation and scale become the material's uv transform rows (the file's
+// materials are named after what they test), and the feature bit is set only where it is not the identity.
+TEST(GltfLoader, TextureTransformsAreLoaded) {
     Scene scene = loadOk("textureTransform/TextureTransformTest.gltf");
-    EXPECT_TRUE(hasWarning(scene, "KHR_texture_transform"));
-    EXPECT_FALSE(scene.draws.empty());
-    EXPECT_FALSE(scene.images.empty());
+    EXPECT_FALSE(hasWarning(scene, "KHR_texture_transform")) << "the extension is applied, not ignored";
+    std::map<std::string, const Material*> byName;
+    for (const Material& m : scene.materials) byName[m.name] = &m;
+    auto rows = [&](const char* name) {
+        EXPECT_TRUE(byName.count(name)) << name;
+        return byName.count(name) ? byName[name]->uvTransform : std::array<glm::vec3, 2>{};
+    };
+    auto near = [](const glm::vec3& a, const glm::vec3& b) { return glm::all(glm::lessThan(glm::abs(a - b), glm::vec3(1e-5f))); };
+    EXPECT_TRUE(near(rows("Offset U")[0], {1, 0, 0.5f}) && near(rows("Offset U")[1], {0, 1, 0}));
+    EXPECT_TRUE(near(rows("Offset V")[0], {1, 0, 0}) && near(rows("Offset V")[1], {0, 1, 0.5f}));
+    const float c = std::cos(0.39269908f), s = std::sin(0.39269908f);
+    EXPECT_TRUE(near(rows("Rotation")[0], {c, s, 0}) && near(rows("Rotation")[1], {-s, c, 0}));
+    EXPECT_TRUE(near(rows("Scale")[0], {1.5f, 0, 0}) && near(rows("Scale")[1], {0, 1.5f, 0}));
+    size_t transformed = 0;
+    for (const Material& m : scene.materials) transformed += (m.features() & kFeatureUvTransform) != 0;
+    EXPECT_GE(transformed, 5u);
+    EXPECT_LT(transformed, scene.materials.size()) << "the untransformed materials must not get the bit";
 }
 
 TEST(GltfLoader, CamerasArePerspectiveAndOrthographic) {

@@ -1,7 +1,7 @@
 // facet-render's images: every scene is rendered by every design on every requested backend, and all of them
 // must agree: the designs with each other on one backend (they compute the same shading three ways), and each
-// design across backends. The built-in scene is also compared with a stored reference (regenerate with
-// FACET_UPDATE_GOLDEN=1). Each image must show the scene (several colors, most pixels not the clear color), so a
+// design across backends. The built-in scene and the texture-transform scene are also compared with stored
+// references (regenerate with FACET_UPDATE_GOLDEN=1). Each image must show the scene (several colors, most pixels not the clear color), so a
 // renderer that draws nothing cannot pass. On failure the images and difference images are written under the
 // test artefact directory.
 #include <gtest/gtest.h>
@@ -36,6 +36,7 @@ struct SceneCase {
     std::string name;
     std::string file;  // under kModels; empty = the built-in scene
     ImageTolerance acrossBackends = kAcrossBackends;
+    bool reference = false;  // compared with references/NAME.png too
 };
 
 void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.name; }
@@ -124,7 +125,7 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
         EXPECT_EQ(compareAcrossBackends("render-" + c.name + "-" + std::string(designName(design)), images,
                                         c.acrossBackends),
                   "");
-    if (c.file.empty() && !byDesign[DesignKind::Blocks].empty()) {
+    if (c.reference && !byDesign[DesignKind::Blocks].empty()) {
         const Image& actual = byDesign[DesignKind::Blocks].front().second;
         const std::string reference = kReferences + "/" + c.name + ".png";
         if (const char* update = std::getenv("FACET_UPDATE_GOLDEN"); update && *update == '1') {
@@ -145,14 +146,16 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
 }
 
 const SceneCase kScenes[] = {
-    {"BuiltIn", ""},
+    {"BuiltIn", "", kAcrossBackends, true},
     {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},
     // Vulkan and GL differ in about 1.3% of its pixels, scattered single pixels on the dense, thin triangles of
     // the threaded parts only; the rest is the same. Not pinned down: most likely depth ties between
     // near-coincident surfaces that the two shader compilers round differently.
     {"CylinderEngine", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", ImageTolerance{2, 0.025}},
     {"ClearCoat", "ClearCoat-glTF/ClearCoatTest.gltf"},
-    {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},
+    // Khronos' KHR_texture_transform test: the reference was checked by eye (every check mark shown, every
+    // arrow on its green square, as the sample's readme asks).
+    {"TextureTransform", "textureTransform/TextureTransformTest.gltf", kAcrossBackends, true},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RenderScenes, ::testing::ValuesIn(kScenes),

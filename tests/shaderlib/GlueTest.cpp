@@ -25,7 +25,8 @@ TEST(Glue, StandardMaterialTypeNames) {
     EXPECT_EQ(standardMaterialType(5), "StandardMaterialT<5>");
     EXPECT_EQ(standardMaterialType(0), "StandardMaterialT<0>");
     EXPECT_EQ(standardMaterialType(31 + 32), "StandardMaterialT<63>");
-    EXPECT_EQ(standardMaterialType(31 + 128), "StandardMaterialT<31>");
+    EXPECT_EQ(standardMaterialType(31 + 128), "StandardMaterialT<159>");
+    EXPECT_EQ(standardMaterialType(31 + 256), "StandardMaterialT<31>");
 }
 
 TEST(Glue, LightEnvironmentTypes) {

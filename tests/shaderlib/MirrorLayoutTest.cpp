@@ -97,7 +97,9 @@ TEST_F(MirrorLayout, Materials) {
                       {"emissiveFactor", FIELD(StandardMaterial, emissiveFactor)},
                       {"normalScale", FIELD(StandardMaterial, normalScale)},
                       {"occlusionStrength", FIELD(StandardMaterial, occlusionStrength)},
-                      {"alphaCutoff", FIELD(StandardMaterial, alphaCutoff)}});
+                      {"alphaCutoff", FIELD(StandardMaterial, alphaCutoff)},
+                      {"uvTransform0", FIELD(StandardMaterial, uvTransform0)},
+                      {"uvTransform1", FIELD(StandardMaterial, uvTransform1)}});
 }
 
 TEST_F(MirrorLayout, UberParams) {
@@ -113,6 +115,7 @@ TEST_F(MirrorLayout, UberParams) {
                   {"material.emissiveFactor", material + FIELD(UberMaterial, emissiveFactor)},
                   {"material.baseAlpha", material + FIELD(UberMaterial, baseAlpha)},
                   {"material.alphaCutoff", material + FIELD(UberMaterial, alphaCutoff)},
+                  {"material.uvTransform1", material + FIELD(UberMaterial, uvTransform1)},
                   {"material.layers[2].color", material + FIELD(UberMaterial, layers) + 2 * sizeof(UberLayer)},
                   {"material.layers[2].tag", material + FIELD(UberMaterial, layers) + 2 * sizeof(UberLayer) +
                                                  FIELD(UberLayer, tag)},

@@ -28,6 +28,8 @@ Status fillMaterial(const BlockCursor& c, const Material& m, const GpuScene& gpu
             FACET_TRY(c["normalScale"].set(m.normalScale));
             FACET_TRY(c["occlusionStrength"].set(m.occlusionStrength));
             FACET_TRY(c["alphaCutoff"].set(m.alphaCutoff));
+            FACET_TRY(setVec3(c["uvTransform0"], m.uvTransform[0]));
+            FACET_TRY(setVec3(c["uvTransform1"], m.uvTransform[1]));
             FACET_TRY(c["baseColorTexture"].setTexture(gpu.texture(m.baseColorTexture, DefaultTexture::White)));
             FACET_TRY(c["metallicRoughnessTexture"].setTexture(
                 gpu.texture(m.metallicRoughnessTexture, DefaultTexture::White)));

@@ -144,6 +144,8 @@ private:
         FACET_TRY(setVec3(material["emissiveFactor"], m.emissiveFactor));
         FACET_TRY(material["baseAlpha"].set(m.baseColorFactor.a));
         FACET_TRY(material["alphaCutoff"].set(m.alphaCutoff));
+        FACET_TRY(setVec3(material["uvTransform0"], m.uvTransform[0]));
+        FACET_TRY(setVec3(material["uvTransform1"], m.uvTransform[1]));
         for (uint32_t k = 0; k < u.layers.size(); ++k) {
             BlockCursor layer = material["layers"][k];
             FACET_TRY(layer["tag"].set(u.layers[k].tag));

@@ -132,7 +132,7 @@ Result<Scene> load(const std::string& path) {
     appendLines(scene.warnings, warning, "tinygltf: ");
     if (!error.empty()) appendLines(scene.warnings, error, "tinygltf: ");  // non-fatal messages land here too
     for (const std::string& ext : model.extensionsUsed)
-        if (ext != "KHR_lights_punctual" && ext != "KHR_materials_emissive_strength")
+        if (ext != "KHR_lights_punctual" && ext != "KHR_materials_emissive_strength" && ext != "KHR_texture_transform")
             scene.warnings.push_back("extension " + ext + " is ignored");
     if (!model.skins.empty()) scene.warnings.push_back("skins ignored (bind pose drawn)");
     if (!model.animations.empty()) scene.warnings.push_back("animations ignored");

@@ -2,6 +2,7 @@
 // an image used both as color and as data is uploaded twice rather than sampled in the wrong space.
 #include "GltfMaterials.h"
 
+#include <cmath>
 #include <map>
 
 #include <stb_image.h>
@@ -22,6 +23,7 @@ public:
             const tinygltf::Material& src = m_model.materials[i];
             Material m;
             m.name = src.name.empty() ? "material " + std::to_string(i) : src.name;
+            m_transforms.clear();
             m_where = "material '" + m.name + "'";
             const auto& pbr = src.pbrMetallicRoughness;
             for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c) m.baseColorFactor[c] = float(pbr.baseColorFactor[c]);
@@ -58,6 +60,7 @@ public:
             else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty())
                 warn(m_where + ": alphaMode " + src.alphaMode + " is not glTF's; rendered opaque");
             m.alphaCutoff = float(src.alphaCutoff);
+            m.uvTransform = materialUvTransform();
             for (const auto& [name, value] : src.extensions) {
                 // The one material extension the loader applies: it only scales the emissive factor.
                 if (name == "KHR_materials_emissive_strength" && value.IsObject() && value.Has("emissiveStrength") &&
@@ -73,7 +76,42 @@ public:
     }
 
 private:
+    using UvTransform = std::array<glm::vec3, 2>;
+    static constexpr UvTransform kIdentity{glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)};
+
     void warn(const std::string& message) { m_scene.warnings.push_back(message); }
+
+    /// KHR_texture_transform (schema-checked already): offset * rotation * scale as two rows. The spec's
+    /// rotation matrix is [cos, sin; -sin, cos] applied to uv.
+    static UvTransform transformOf(const tinygltf::Value& ext) {
+        auto number = [&](const tinygltf::Value& v, double fallback) { return v.IsNumber() ? v.GetNumberAsDouble() : fallback; };
+        auto pair = [&](const char* key, double fallback, int i) {
+            return ext.Has(key) && ext.Get(key).IsArray() && ext.Get(key).ArrayLen() == 2
+                       ? float(number(ext.Get(key).Get(i), fallback))
+                       : float(fallback);
+        };
+        const float ox = pair("offset", 0.0, 0), oy = pair("offset", 0.0, 1);
+        const float sx = pair("scale", 1.0, 0), sy = pair("scale", 1.0, 1);
+        const float r = ext.Has("rotation") ? float(number(ext.Get("rotation"), 0.0)) : 0.0f;
+        const float c = std::cos(r), s = std::sin(r);
+        return {glm::vec3(c * sx, s * sy, ox), glm::vec3(-s * sx, c * sy, oy)};
+    }
+
+    /// The material's one uv transform (see Material::uvTransform): the base color texture's, else its first
+    /// texture's (identity for a texture without the extension); a warning when its textures disagree.
+    UvTransform materialUvTransform() {
+        if (m_transforms.empty()) return kIdentity;
+        UvTransform chosen = m_transforms.front().second;
+        for (const auto& [slot, t] : m_transforms)
+            if (slot == std::string("baseColorTexture")) chosen = t;
+        for (const auto& [slot, t] : m_transforms)
+            if (t != chosen) {
+                warn(m_where + ": its textures have different KHR_texture_transforms; " + slot +
+                     " uses the base color texture's (one transform per material)");
+                break;
+            }
+        return chosen;
+    }
 
     SamplerSettings samplerOf(int textureIndex) const {
         SamplerSettings s;
@@ -95,7 +133,15 @@ private:
         std::string where = m_where + " " + slot;
         if (size_t(index) >= m_model.textures.size())
             return makeError("texture " + std::to_string(index) + " does not exist (" + where + ")");
-        for (const auto& [name, value] : extensions) warn(where + ": extension " + name + " ignored");
+        for (const auto& [name, value] : extensions) {
+            if (name == "KHR_texture_transform" && value.IsObject()) {
+                if (value.Has("texCoord")) warn(where + ": KHR_texture_transform texCoord is not loaded, TEXCOORD_0 used");
+                m_transforms.push_back({slot, transformOf(value)});
+            } else {
+                warn(where + ": extension " + name + " ignored");
+            }
+        }
+        if (!extensions.count("KHR_texture_transform")) m_transforms.push_back({slot, kIdentity});
         if (texCoord != 0) warn(where + ": TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used");
         const tinygltf::Texture& tex = m_model.textures[size_t(index)];
         if (tex.sampler >= 0 && size_t(tex.sampler) >= m_model.samplers.size())
@@ -133,6 +179,7 @@ private:
     Scene& m_scene;
     std::string m_where;
     std::map<std::pair<int, bool>, int32_t> m_images;
+    std::vector<std::pair<const char*, UvTransform>> m_transforms;  // per texture slot of the current material
 };
 
 }  // namespace

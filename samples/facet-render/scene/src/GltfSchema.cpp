@@ -134,6 +134,8 @@ private:
                                    {"type"});
         m_rootLights = object({{"lights", arrayOf(light)}});
         m_nodeLight = object({{"light", uint}}, {"light"});
+        m_textureTransform =
+            object({{"offset", arrayOf(num, 2)}, {"rotation", num}, {"scale", arrayOf(num, 2)}, {"texCoord", uint}});
     }
 
     std::deque<Spec> m_nodes;
@@ -142,6 +144,7 @@ private:
 public:
     const Spec* m_rootLights = nullptr;  ///< KHR_lights_punctual at the root
     const Spec* m_nodeLight = nullptr;   ///< KHR_lights_punctual on a node
+    const Spec* m_textureTransform = nullptr;  ///< KHR_texture_transform on a texture reference
 };
 
 const Schema& schema() {
@@ -155,7 +158,7 @@ std::string mismatch(const std::string& path, Kind expected, const json& value) 
 
 Status check(const json& value, const Spec& spec, const std::string& path);
 
-// Every "extensions" member holds objects (one per extension); the two the loader reads are checked fully.
+// Every "extensions" member holds objects (one per extension); the three the loader reads are checked fully.
 Status checkExtensions(const json& value, const std::string& path, bool atRoot, bool atNode) {
     if (!value.is_object()) return makeError(mismatch(path, Kind::Object, value));
     for (auto it = value.begin(); it != value.end(); ++it) {
@@ -163,6 +166,7 @@ Status checkExtensions(const json& value, const std::string& path, bool atRoot, 
         if (!it.value().is_object()) return makeError(mismatch(member, Kind::Object, it.value()));
         if (it.key() == "KHR_lights_punctual" && (atRoot || atNode))
             FACET_TRY(check(it.value(), atRoot ? *schema().m_rootLights : *schema().m_nodeLight, member));
+        if (it.key() == "KHR_texture_transform") FACET_TRY(check(it.value(), *schema().m_textureTransform, member));
     }
     return Status::success();
 }

@@ -17,6 +17,7 @@ uint32_t Material::features() const {
     if (emissiveTexture >= 0 || emissiveFactor != glm::vec3(0.0f)) bits |= kFeatureEmissive;
     if (alphaMode == AlphaMode::Mask) bits |= kFeatureAlphaMask;
     if (alphaMode == AlphaMode::Blend) bits |= kFeatureAlphaBlend;
+    if (uvTransform[0] != glm::vec3(1, 0, 0) || uvTransform[1] != glm::vec3(0, 1, 0)) bits |= kFeatureUvTransform;
     return bits;
 }
 

@@ -105,8 +105,12 @@ struct StandardMaterial {
     float occlusionStrength;
     float alphaCutoff;
     float pad1[2];
+    float uvTransform0[3];
+    float pad2;
+    float uvTransform1[3];
+    float pad3;
 };
-static_assert(sizeof(StandardMaterial) == 64);
+static_assert(sizeof(StandardMaterial) == 96);
 
 /// module uber: struct UberLayer.
 struct UberLayer {
@@ -128,9 +132,13 @@ struct UberMaterial {
     float baseAlpha;
     float alphaCutoff;
     float pad0[3];
+    float uvTransform0[3];
+    float pad1;
+    float uvTransform1[3];
+    float pad2;
     UberLayer layers[kMaxUberLayers];
 };
-static_assert(sizeof(UberMaterial) == 176);
+static_assert(sizeof(UberMaterial) == 208);
 
 /// module uber: struct UberLight (a tagged union of every light kind).
 struct UberLight {
@@ -156,6 +164,6 @@ struct UberParams {
     int32_t pad0[3];
     UberLight lights[kMaxUberLights];
 };
-static_assert(sizeof(UberParams) == 80 + 128 + 176 + 16 + 32 * 128);
+static_assert(sizeof(UberParams) == 80 + 128 + 208 + 16 + 32 * 128);
 
 }  // namespace facet::shaderlib

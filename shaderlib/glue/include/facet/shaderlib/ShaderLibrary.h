@@ -19,7 +19,8 @@ inline constexpr uint32_t kOcclusionTexture = 8;
 inline constexpr uint32_t kEmissive = 16;
 inline constexpr uint32_t kAlphaMask = 32;
 inline constexpr uint32_t kAlphaBlend = 64;
-inline constexpr uint32_t kAllStandardFeatures = 127;  // every bit there is (mask and blend exclude each other)
+inline constexpr uint32_t kUvTransform = 128;
+inline constexpr uint32_t kAllStandardFeatures = 255;  // every bit there is (mask and blend exclude each other)
 
 /// The uber design's layer tags (UberLayer.tag).
 inline constexpr int32_t kUberLayerLambertian = 0;

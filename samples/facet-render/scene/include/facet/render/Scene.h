@@ -78,9 +78,14 @@ struct Material {
     enum class AlphaMode { Opaque, Mask, Blend };
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;                           ///< glTF default 0.5 (Mask only)
+    /// KHR_texture_transform of the material's textures: uv' = (dot(rows[0], (u, v, 1)), dot(rows[1], (u, v, 1))),
+    /// offset * rotation * scale. One per material: the loader takes the base color texture's (else the first
+    /// texture's) and warns when the others differ. Identity: no transform (no feature bit).
+    std::array<glm::vec3, 2> uvTransform{glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)};
 
     /// Feature bits of StandardMaterialT: 1 base color tex, 2 metallic-roughness tex, 4 normal tex,
-    /// 8 occlusion tex, 16 emissive (factor non-zero or texture present), 32 alpha mask, 64 alpha blend.
+    /// 8 occlusion tex, 16 emissive (factor non-zero or texture present), 32 alpha mask, 64 alpha blend,
+    /// 128 uv transform (not the identity).
     uint32_t features() const;
 };
 
@@ -92,6 +97,7 @@ inline constexpr uint32_t kFeatureOcclusionTexture = 8;
 inline constexpr uint32_t kFeatureEmissive = 16;
 inline constexpr uint32_t kFeatureAlphaMask = 32;
 inline constexpr uint32_t kFeatureAlphaBlend = 64;
+inline constexpr uint32_t kFeatureUvTransform = 128;
 
 /// A light in world space, KHR_lights_punctual semantics (placed by the node's world transform, shining
 /// along the node's -Z), plus Quad (area emitter) and Ambient (uniform environment) for the built-in scene.
