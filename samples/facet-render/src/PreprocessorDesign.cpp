@@ -39,16 +39,25 @@ public:
         for (const Material& material : m_context.scene.materials)
             m_materialTypes.push_back(materialTypeExpression(material));
 
-        // Compile every variant the scene needs (first use) and give each a block per draw that uses it.
-        std::unordered_map<std::string, uint32_t> drawsPerVariant;
+        // What each variant's draws need: how many blocks, which draw states.
+        struct Uses {
+            uint32_t draws = 0;
+            DrawStateSet states = 0;
+        };
+        std::unordered_map<std::string, Uses> uses;
         for (uint32_t index : m_context.drawOrder) {
-            auto variant = findOrCompile(index);
-            if (!variant.ok()) return variant.error();
-            ++drawsPerVariant[defineKey(index)];
+            Uses& u = uses[defineKey(index)];
+            ++u.draws;
+            u.states |= drawStateBit(m_context.drawStates[index]);
         }
-        for (auto& [key, count] : drawsPerVariant) {
+        // Compile every variant the scene needs (first use) and give each a block per draw that uses it.
+        for (uint32_t index : m_context.drawOrder) {
+            auto variant = findOrCompile(index, uses.at(defineKey(index)).states);
+            if (!variant.ok()) return variant.error();
+        }
+        for (auto& [key, u] : uses) {
             PreprocessorVariant& variant = m_variants.at(key);
-            for (uint32_t i = 0; i < count; ++i) {
+            for (uint32_t i = 0; i < u.draws; ++i) {
                 auto block = m_context.device.createParameterBlock(variant.pipeline.blockLayouts[0]);
                 if (!block.ok()) return block.error();
                 variant.pool.push_back(block.value());
@@ -122,7 +131,7 @@ private:
         return lookups ? seconds * 1e9 / double(lookups) : 0;
     }
 
-    Result<PreprocessorVariant*> findOrCompile(uint32_t drawIndex) {
+    Result<PreprocessorVariant*> findOrCompile(uint32_t drawIndex, DrawStateSet states) {
         const std::string defines = defineKey(drawIndex);
         auto found = m_variants.find(defines);
         if (found != m_variants.end()) return &found->second;
@@ -137,9 +146,6 @@ private:
         if (!vertex.ok()) return vertex.error();
         auto fragment = shaders.session().findEntryPoint(*module.value(), "preprocessorFragment");
         if (!fragment.ok()) return fragment.error();
-        // Every draw state of the draws with these defines.
-        const DrawStateSet states =
-            drawStatesOf(m_context, [&](uint32_t other) { return defineKey(other) == defines; });
         auto pipeline = shaders.compile({vertex.value(), fragment.value()}, {}, name, states);
         if (!pipeline.ok()) return pipeline.error();
         const fc::layout::ProgramBindingLayout& bindings = pipeline.value().program->bindings;

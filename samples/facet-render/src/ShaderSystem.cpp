@@ -80,7 +80,7 @@ Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointR
     pipeline.colorFormats = {kColorFormat};
     // One pipeline per draw state the draws need; they share the program (same shaders, other fixed state).
     for (uint32_t i = 0; i < kDrawStateCount; ++i) {
-        const DrawState state{FaceCulling(i % 3), i >= 3};
+        const DrawState state = DrawState::fromIndex(i);
         if (!(states & drawStateBit(state))) continue;
         pipeline.raster.cull = state.culling == FaceCulling::None ? CullMode::None : CullMode::Back;
         pipeline.raster.frontFace =

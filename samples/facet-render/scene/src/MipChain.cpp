@@ -22,21 +22,22 @@ const std::array<float, 256>& srgbDecodeTable() {
 
 uint8_t toByte(float v) { return uint8_t(std::lround(std::fmin(std::fmax(v, 0.0f), 1.0f) * 255.0f)); }
 
-MipLevel halve(const MipLevel& src, bool srgb) {
+/// The level below a width x height level of RGBA8 texels.
+MipLevel halve(uint32_t width, uint32_t height, const std::vector<uint8_t>& source, bool srgb) {
     MipLevel dst;
-    dst.width = src.width > 1 ? src.width / 2 : 1;
-    dst.height = src.height > 1 ? src.height / 2 : 1;
+    dst.width = width > 1 ? width / 2 : 1;
+    dst.height = height > 1 ? height / 2 : 1;
     dst.rgba8.resize(size_t(dst.width) * dst.height * 4);
     const std::array<float, 256>& decode = srgbDecodeTable();
     for (uint32_t y = 0; y < dst.height; ++y)
         for (uint32_t x = 0; x < dst.width; ++x) {
             // A dimension already at 1 is averaged with itself.
-            const uint32_t x0 = src.width > 1 ? 2 * x : 0, x1 = src.width > 1 ? 2 * x + 1 : 0;
-            const uint32_t y0 = src.height > 1 ? 2 * y : 0, y1 = src.height > 1 ? 2 * y + 1 : 0;
-            const uint8_t* texels[4] = {&src.rgba8[(size_t(y0) * src.width + x0) * 4],
-                                        &src.rgba8[(size_t(y0) * src.width + x1) * 4],
-                                        &src.rgba8[(size_t(y1) * src.width + x0) * 4],
-                                        &src.rgba8[(size_t(y1) * src.width + x1) * 4]};
+            const uint32_t x0 = width > 1 ? 2 * x : 0, x1 = width > 1 ? 2 * x + 1 : 0;
+            const uint32_t y0 = height > 1 ? 2 * y : 0, y1 = height > 1 ? 2 * y + 1 : 0;
+            const uint8_t* texels[4] = {&source[(size_t(y0) * width + x0) * 4],
+                                        &source[(size_t(y0) * width + x1) * 4],
+                                        &source[(size_t(y1) * width + x0) * 4],
+                                        &source[(size_t(y1) * width + x1) * 4]};
             uint8_t* out = &dst.rgba8[(size_t(y) * dst.width + x) * 4];
             for (int c = 0; c < 4; ++c) {
                 const bool colour = srgb && c < 3;  // alpha is always linear
@@ -61,9 +62,12 @@ std::vector<MipLevel> buildMipChain(const ImageData& image) {
     std::vector<MipLevel> chain;
     const uint32_t levels = mipLevelCount(image.width, image.height);
     if (levels <= 1 || image.rgba8.size() != size_t(image.width) * image.height * 4) return chain;
-    MipLevel base{image.width, image.height, image.rgba8};
     chain.reserve(levels - 1);
-    for (uint32_t level = 1; level < levels; ++level) chain.push_back(halve(level == 1 ? base : chain.back(), image.srgb));
+    chain.push_back(halve(image.width, image.height, image.rgba8, image.srgb));  // from the image, not a copy
+    while (chain.size() + 1 < levels) {
+        const MipLevel& above = chain.back();
+        chain.push_back(halve(above.width, above.height, above.rgba8, image.srgb));
+    }
     return chain;
 }
 

@@ -23,6 +23,7 @@ struct DrawState {
     FaceCulling culling = FaceCulling::Back;
     bool blend = false;
     uint32_t index() const { return uint32_t(culling) + (blend ? 3u : 0u); }
+    static DrawState fromIndex(uint32_t i) { return {FaceCulling(i % 3), i >= 3}; }
 };
 inline constexpr size_t kDrawStateCount = 6;
 /// A set of DrawStates, one bit per index().
