@@ -8,6 +8,7 @@ binary32 (or the shader rounds it to an integer first), so both drivers agree bi
 """
 import math
 import os
+import runpy
 import struct
 import sys
 
@@ -869,6 +870,20 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     models = {name[len('case_'):].replace('_', '-'): fn for name, fn in globals().items()
               if name.startswith('case_')}
+    # cases/*.py hold the models of one feature family each (they see this file's helpers: f, ints, ...).
+    cases = os.path.join(here, 'cases')
+    for file in sorted(os.listdir(cases)) if os.path.isdir(cases) else []:
+        if not file.endswith('.py'):
+            continue
+        family = runpy.run_path(os.path.join(cases, file), init_globals=dict(globals()))
+        for name, fn in family.items():
+            if not name.startswith("case_") or name in globals():
+                continue
+            key = name[len('case_'):].replace('_', '-')
+            if key in models and models[key] is not fn:
+                print(f'{name} is defined twice ({file})', file=sys.stderr)
+                return 1
+            models[key] = fn
     sources = {name[:-len('.slang')] for name in os.listdir(here) if name.endswith('.slang')}
     problems = [f'{name}.slang has no case_ model' for name in sorted(sources - models.keys())]
     problems += [f'case for {name} has no {name}.slang' for name in sorted(models.keys() - sources)]
