@@ -235,6 +235,12 @@ Status DeviceVk::createLogicalDevice() {
     use.features.shaderStorageImageReadWithoutFormat = have.features.shaderStorageImageReadWithoutFormat;
     use.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
     use.features.imageCubeArray = have.features.imageCubeArray;
+    // System values: SV_SampleIndex (SampleRateShading), SV_PrimitiveID in a fragment shader (its SPIR-V needs
+    // the Geometry capability), SV_ClipDistance / SV_CullDistance.
+    use.features.sampleRateShading = have.features.sampleRateShading;
+    use.features.geometryShader = have.features.geometryShader;
+    use.features.shaderClipDistance = have.features.shaderClipDistance;
+    use.features.shaderCullDistance = have.features.shaderCullDistance;
     m_anisotropy = have.features.samplerAnisotropy;
     m_independentBlend = have.features.independentBlend;
 

@@ -4,6 +4,7 @@
 add_library(facet_compiler_api STATIC
   src/ModuleFinder.cpp
   src/Session.cpp
+  src/DefaultMatrixLayout.cpp
   src/ProgramCompiler.cpp
   src/JsonWriter.cpp
   src/ReflectionJson.cpp)

@@ -5,6 +5,7 @@ add_library(facet_compiler_passes STATIC
   src/IrUtil.cpp
   src/LegalizeResources.cpp
   src/LegalizeEntryPoint.cpp
+  src/SystemValues.cpp
   src/RemoveDeadCode.cpp)
 target_include_directories(facet_compiler_passes PUBLIC include)
 target_link_libraries(facet_compiler_passes PUBLIC facet_compiler_ir facet_compiler_sema facet_common)

@@ -117,7 +117,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
             layout::entryPointParameters(*request.entryPoints[e].decl, checker, argsOf[e]);
         entryParams.insert(entryParams.end(), params.begin(), params.end());
     }
-    layout::TypeLayoutBuilder builder(checker);
+    layout::TypeLayoutBuilder builder(checker, layout::LayoutOptions{m_impl->desc.defaultMatrixLayout});
     auto bindings = layout::layoutProgram(globals, entryParams, builder, m_impl->textureSamplerUses());
     if (!bindings.ok()) return bindings.error();
     program->bindings = std::move(bindings.value());

@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 
+#include "DefaultMatrixLayout.h"
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/ast/Expr.h"
@@ -111,6 +112,7 @@ std::vector<ast::ModuleDecl*> Session::Impl::programFiles(const ast::ModuleDecl&
 Result<const ir::Module*> Session::Impl::loweredIr() {
     if (lowered && loweredModuleCount == finder->modules().size()) return lowered.get();
     lowered = lowerToIr(finder->loaded(), *checker, diagnostics);
+    if (lowered) applyDefaultMatrixLayout(*lowered, desc.defaultMatrixLayout);
     loweredModuleCount = finder->modules().size();
     uses.reset();
     if (diagnostics.hasErrors()) {
@@ -138,29 +140,67 @@ Result<Module*> Session::loadModuleFromSource(std::string_view path, std::string
     return m_impl->adopt(m_impl->finder->loadSource(path, source), std::string(path));
 }
 
+namespace {
+
+/// `Type::main`, `ns::Type.main` -> `Type.main`, `ns.Type.main`: the one spelling entry point names use.
+std::string dottedName(std::string_view name) {
+    std::string out;
+    for (size_t i = 0; i < name.size(); ++i) {
+        if (name[i] == ':' && i + 1 < name.size() && name[i + 1] == ':') {
+            out += '.';
+            ++i;
+        } else {
+            out += name[i];
+        }
+    }
+    return out;
+}
+
+/// The functions that can be entry points, with their qualified names: module-level functions, functions of
+/// namespaces, and static methods of structs (Slang's `-entry Type.main`), each with a body.
+void collectCallables(const ast::ContainerDecl& container, const std::string& prefix, bool inType,
+                      std::vector<std::pair<std::string, ast::FuncDecl*>>& out) {
+    for (ast::Decl* m : container.members) {
+        if (auto* func = m->as<ast::FuncDecl>()) {
+            if (func->body && (!inType || func->modifiers.has(ast::ModifierKind::Static)))
+                out.push_back({prefix + std::string(func->name.text()), func});
+        } else if (auto* ns = m->as<ast::NamespaceDecl>()) {
+            collectCallables(*ns, prefix + std::string(ns->name.text()) + ".", false, out);
+        } else if (auto* type = m->as<ast::StructDecl>(); type && !type->generics) {
+            collectCallables(*type, prefix + std::string(type->name.text()) + ".", true, out);
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
     std::vector<EntryPointRef> entries;
-    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl()))
-        for (ast::Decl* m : file->members) {
-            auto* func = m->as<ast::FuncDecl>();
+    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl())) {
+        std::vector<std::pair<std::string, ast::FuncDecl*>> callables;
+        collectCallables(*file, "", false, callables);
+        for (auto& [name, func] : callables) {
             Stage stage;
-            if (!func || !func->body || !shaderStageOf(*func, stage)) continue;
+            if (!shaderStageOf(*func, stage)) continue;
             EntryPointRef ref;
             ref.module = &module;
             ref.decl = func;
             ref.stage = stage;
-            ref.name = std::string(func->name.text());
+            ref.name = name;
             ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
             entries.push_back(ref);
         }
+    }
     return entries;
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name, Stage stage) {
-    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl()))
-        for (ast::Decl* m : file->members) {
-            auto* func = m->as<ast::FuncDecl>();
-            if (!func || !func->body || func->name.text() != name) continue;
+    const std::string wanted = dottedName(name);
+    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl())) {
+        std::vector<std::pair<std::string, ast::FuncDecl*>> callables;
+        collectCallables(*file, "", false, callables);
+        for (auto& [qualified, func] : callables) {
+            if (qualified != wanted) continue;
             EntryPointRef ref;
             ref.module = &module;
             ref.decl = func;
@@ -169,12 +209,14 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
             ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
             return ref;
         }
+    }
     return makeError("module '" + module.path() + "' has no function named '" + std::string(name) + "'");
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name) {
+    const std::string wanted = dottedName(name);
     for (const EntryPointRef& entry : entryPoints(module))
-        if (entry.name == name) return entry;
+        if (entry.name == wanted) return entry;
     return makeError("module '" + module.path() + "' has no entry point named '" + std::string(name) +
                          "' (a function with [shader(\"...\")] or [numthreads])");
 }
@@ -223,7 +265,7 @@ Result<const layout::BlockBindingLayout*> Session::parameterBlockLayout(TypeRef 
     if (!type) return makeError("parameterBlockLayout: no type");
     auto cached = m_impl->blockLayouts.find(type.type);
     if (cached != m_impl->blockLayouts.end()) return cached->second.get();
-    layout::TypeLayoutBuilder builder(*m_impl->checker);
+    layout::TypeLayoutBuilder builder(*m_impl->checker, layout::LayoutOptions{m_impl->desc.defaultMatrixLayout});
     auto block = layout::layoutParameterBlock(type.type, builder, m_impl->textureSamplerUses());
     if (!block.ok()) return makeError(block.message());
     auto stored = std::make_unique<layout::BlockBindingLayout>(std::move(block.value()));

@@ -129,8 +129,8 @@ Result<TypeLayout> TypeLayoutBuilder::layoutNode(Type* type, const LayoutRules& 
             node.hasData = true;
             return node;
         }
-        case TypeKind::Enum: {  // stored as its 32-bit underlying integer
-            SizeAlign sa = rules.scalarLayout(ScalarKind::Int);
+        case TypeKind::Enum: {  // stored as its underlying type
+            SizeAlign sa = rules.scalarLayout(ast::enumScalar(type));
             node.kind = LayoutKind::Scalar;
             node.size = sa.size;
             node.alignment = sa.alignment;

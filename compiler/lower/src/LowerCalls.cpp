@@ -71,6 +71,8 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         // The checker leaves the callee of a construction typed as the type itself (or its TypeOf).
         const bool namesType = !callee->type || stripTypeOf(callee->type) == type || callee->type->kind == TypeKind::TypeOf ||
                                callee->type->kind == TypeKind::Overloads;
+        // `E(x)`: an enum from one integer (the checker allows nothing else).
+        if (type && namesType && type->kind == TypeKind::Enum && args.size() == 1) return coerce(args[0], type);
         if (!type || !namesType || !type->isNumericShape())
             return unsupported(*call, "this call", call->type);
         if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);

@@ -200,6 +200,8 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
         e->operands.push_back(b);
         return e;
     }
+    if (b->type && b->type->kind == TypeKind::Matrix && isMatrixSwizzle(expr))
+        return lowerMatrixSwizzle(static_cast<MemberExpr*>(expr));
     if (decl && decl->is<PropertyDecl>()) return unsupported(*expr, "properties", expr->type);
     return unsupported(*expr, "the member '" + std::string(member.text()) + "'", expr->type);
 }
@@ -266,6 +268,8 @@ ir::Expr* Lowerer::lowerUnary(UnaryExpr* expr) {
 
 ir::Expr* Lowerer::lowerAssign(AssignExpr* expr) {
     ir::Expr* lhs = lowerExpr(expr->lhs);
+    if (lhs->op == ExprOp::Construct && isMatrixSwizzle(stripParens(expr->lhs)))  // statements go elsewhere
+        return unsupported(*expr, "assigning several matrix elements inside an expression", lhs->type);
     ir::Expr* e = newExpr(ExprOp::Assign, lhs->type, *expr);
     e->assignOp = expr->op;
     e->operands = {lhs, lowerAs(expr->rhs, lhs->type)};

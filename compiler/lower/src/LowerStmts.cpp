@@ -32,6 +32,17 @@ void Lowerer::lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out) {
 }
 
 ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
+    switch (stmt->kind) {
+        case NodeKind::ForStmt:
+        case NodeKind::WhileStmt:
+        case NodeKind::DoWhileStmt:
+        case NodeKind::SwitchStmt: return lowerBreakable(stmt);
+        case NodeKind::BreakStmt: return lowerBreak(static_cast<BreakStmt*>(stmt));
+        default: return lowerStmtKind(stmt);
+    }
+}
+
+ir::Stmt* Lowerer::lowerStmtKind(Stmt* stmt) {
     SourceLoc loc = stmt->span.begin;
     auto condition = [&](Expr* e) {
         ir::Expr* c = lowerExpr(e);
@@ -56,6 +67,10 @@ ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
             return block;
         }
         case NodeKind::ExprStmt: {
+            if (auto* assign = static_cast<ExprStmt*>(stmt)->expr->as<AssignExpr>();
+                assign && isMatrixSwizzle(stripParensOf(assign->lhs)) && assign->lhs->type &&
+                assign->lhs->type->kind == TypeKind::Vector)
+                return lowerMatrixSwizzleStore(assign);
             ir::Stmt* s = m_module->newStmt(StmtOp::Eval, loc);
             s->expr = lowerExpr(static_cast<ExprStmt*>(stmt)->expr);
             return s;
@@ -98,7 +113,11 @@ ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
             auto* sw = static_cast<SwitchStmt*>(stmt);
             ir::Stmt* s = m_module->newStmt(StmtOp::Switch, loc);
             ir::Expr* value = lowerExpr(sw->condition);
-            if (value->type && value->type->kind == TypeKind::Enum) value = coerce(value, m_types.intType());
+            if (value->type && value->type->kind == TypeKind::Enum) {
+                // GLSL switches on int or uint: an enum's underlying integer (a bool enum's as an int).
+                ScalarKind u = enumScalar(value->type);
+                value = coerce(value, m_types.scalar(u == ScalarKind::UInt ? u : ScalarKind::Int));
+            }
             s->expr = value;
             for (CaseStmt* c : sw->cases) {
                 ir::Stmt* label = m_module->newStmt(StmtOp::Case, c->span.begin);

@@ -41,12 +41,26 @@ public:
     ir::Expr* lowerBinary(BinaryExpr* expr);
     ir::Expr* lowerUnary(UnaryExpr* expr);
     ir::Expr* lowerAssign(AssignExpr* expr);
+    // ---- LowerMatrixSwizzles.cpp: `m._m00`, `m._11_22` -----------------------------------------------
+    bool isMatrixSwizzle(Expr* expr);
+    ir::Expr* matrixElement(MemberExpr* expr, ir::Expr* matrix, uint32_t row, uint32_t col);
+    ir::Expr* lowerMatrixSwizzle(MemberExpr* expr);
+    /// `m._m00_m11 = v;` (or `+=` ...) as a statement: several elements stored one by one.
+    ir::Stmt* lowerMatrixSwizzleStore(AssignExpr* assign);
+    static Expr* stripParensOf(Expr* e) {
+        while (auto* p = e->as<ParenExpr>()) e = p->inner;
+        return e;
+    }
     ir::Expr* thisRef(SourceLoc loc);
     ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
     bool constantValue(Expr* expr, int64_t& value);
 
     // ---- LowerStmts.cpp ---------------------------------------------------------------------------
     ir::Stmt* lowerStmt(Stmt* stmt);
+    ir::Stmt* lowerStmtKind(Stmt* stmt);
+    /// A loop or switch with what its labeled breaks need around it (LowerBreaks.cpp).
+    ir::Stmt* lowerBreakable(Stmt* stmt);
+    ir::Stmt* lowerBreak(BreakStmt* stmt);
     void lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out);
 
     // ---- shared -----------------------------------------------------------------------------------
@@ -73,6 +87,15 @@ public:
     std::map<const Decl*, uint32_t> m_params;
     std::map<const Decl*, ir::Local*> m_locals;
     ir::Local* m_constructed = nullptr;  // a constructor's result (its `this`)
+    /// The loops and switches being lowered, outermost first. GLSL has no labeled break: `break outer;` sets
+    /// the flag of `outer` and breaks; every breakable between it and `outer` is followed by a check of that
+    /// flag that breaks again (`checks`).
+    struct Breakable {
+        Stmt* stmt = nullptr;
+        ir::Local* flag = nullptr;        // set by a `break label;` from an inner breakable
+        std::vector<ir::Local*> checks;   // flags to test right after this statement
+    };
+    std::vector<Breakable> m_breakables;
 };
 
 }  // namespace facet::compiler::lower

@@ -12,6 +12,21 @@ Stmt* ParserImpl::parseStatement() {
         return placeholder;
     }
     ArenaSpan<Attribute*> attributes = parseAttributes();
+    if (atName() && peekAt(1).is(TokenKind::Colon) && !peekAt(2).is(TokenKind::Colon)) {
+        // `outer: for (...)`: a label, which only a breakable statement may carry (Slang's rule).
+        Token name = advance();
+        advance();
+        Stmt* labeled = parseStatement();
+        if (labeled->is<ForStmt>() || labeled->is<WhileStmt>() || labeled->is<DoWhileStmt>() ||
+            labeled->is<SwitchStmt>()) {
+            labeled->label = Identifier(name.text, name.loc);
+        } else {
+            reportMisuse(DiagCode::LabelNotOnBreakable, name.span(),
+                         "the label '" + std::string(name.text) + "' must be followed by a loop or switch statement");
+        }
+        if (!attributes.empty()) labeled->attributes = attributes;
+        return labeled;
+    }
     const Token& t = peek();
     Stmt* stmt = nullptr;
     switch (t.kind) {
@@ -48,6 +63,10 @@ Stmt* ParserImpl::parseStatement() {
                            : keyword == Keyword::Continue ? static_cast<Stmt*>(make<ContinueStmt>(t))
                                                           : static_cast<Stmt*>(make<DiscardStmt>(t));
                     advance();
+                    if (keyword == Keyword::Break && atName()) {  // `break outer;`
+                        Token target = advance();
+                        static_cast<BreakStmt*>(stmt)->target = Identifier(target.text, target.loc);
+                    }
                     expect(TokenKind::Semicolon);
                     finish(stmt);
                     break;

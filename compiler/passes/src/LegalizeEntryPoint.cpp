@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "SystemValues.h"
+
 namespace facet::compiler::passes {
 
 namespace {
@@ -24,12 +26,6 @@ std::pair<std::string, int> splitSemantic(const std::string& semantic) {
     if (digits == name.size()) return {name, -1};
     return {name.substr(0, digits), std::stoi(name.substr(digits))};
 }
-
-struct Builtin {
-    const char* name;
-    ScalarKind scalar;
-    uint32_t size;
-};
 
 class EntryLegalizer {
 public:
@@ -71,9 +67,8 @@ public:
                 read(p.type, p.semantic.name, p.interpolation, localRef(l), p.name, true);
                 continue;
             }
-            const Builtin* builtin = nullptr;  // a single varying initialises its local directly
-            if (ir::Global* g = varying(p.type, p.semantic.name, p.interpolation, p.name, true, builtin))
-                var->expr = convert(globalRef(g), p.type);
+            // A single varying initialises its local directly.
+            if (ir::Expr* v = inputValue(p.type, p.semantic.name, p.interpolation, p.name)) var->expr = convert(v, p.type);
         }
         ir::Expr* call = m_module.newExpr(ExprOp::Call, m_entry.result, SourceLoc{});
         call->callee = &m_entry;
@@ -147,44 +142,111 @@ private:
         return c;
     }
 
-    const Builtin* builtinFor(const std::string& semantic, bool input) {
-        static const Builtin kPosition{"gl_Position", ScalarKind::Float, 4},
-            kFragCoord{"gl_FragCoord", ScalarKind::Float, 4}, kDepth{"gl_FragDepth", ScalarKind::Float, 1},
-            kGlobalId{"gl_GlobalInvocationID", ScalarKind::UInt, 3},
-            kLocalId{"gl_LocalInvocationID", ScalarKind::UInt, 3}, kGroupId{"gl_WorkGroupID", ScalarKind::UInt, 3},
-            kLocalIndex{"gl_LocalInvocationIndex", ScalarKind::UInt, 1},
-            kVertexIndex{"gl_VertexIndex", ScalarKind::Int, 1}, kVertexId{"gl_VertexID", ScalarKind::Int, 1},
-            kInstanceIndex{"gl_InstanceIndex", ScalarKind::Int, 1}, kInstanceId{"gl_InstanceID", ScalarKind::Int, 1},
-            kFrontFacing{"gl_FrontFacing", ScalarKind::Bool, 1};
-        const bool vs = m_stage == ir::Stage::Vertex, fs = m_stage == ir::Stage::Fragment,
-                   cs = m_stage == ir::Stage::Compute;
-        if (semantic == "SV_POSITION") return vs && !input ? &kPosition : fs && input ? &kFragCoord : nullptr;
-        if (semantic == "SV_DEPTH") return fs && !input ? &kDepth : nullptr;
-        if (semantic == "SV_DISPATCHTHREADID") return cs && input ? &kGlobalId : nullptr;
-        if (semantic == "SV_GROUPTHREADID") return cs && input ? &kLocalId : nullptr;
-        if (semantic == "SV_GROUPID") return cs && input ? &kGroupId : nullptr;
-        if (semantic == "SV_GROUPINDEX") return cs && input ? &kLocalIndex : nullptr;
-        if (semantic == "SV_VERTEXID") return vs && input ? (m_options.vulkan ? &kVertexIndex : &kVertexId) : nullptr;
-        if (semantic == "SV_INSTANCEID")
-            return vs && input ? (m_options.vulkan ? &kInstanceIndex : &kInstanceId) : nullptr;
-        if (semantic == "SV_ISFRONTFACE") return fs && input ? &kFrontFacing : nullptr;
-        return nullptr;
-    }
-
-    ir::Global* builtinGlobal(const Builtin& b, bool input) {
-        for (const InterfaceVariable& v : m_out.variables)
-            if (v.isBuiltin && v.global->name == b.name) return v.global;
+    /// The builtin global `name` of the interface (one per name), declared with `redeclaration` when set.
+    ir::Global* builtinGlobal(const std::string& name, ir::Type* type, bool input, const SystemValue& sv,
+                              const std::string& redeclaration) {
+        for (InterfaceVariable& v : m_out.variables)
+            if (v.isBuiltin && v.global->name == name) return v.global;
         ir::Global* g = m_module.newGlobal();
-        g->name = b.name;
-        g->type = m_types.vector(b.scalar, b.size);
+        g->name = name;
+        g->type = type;
         g->kind = ir::GlobalKind::Static;
         m_module.globals.push_back(g);
         InterfaceVariable v;
         v.global = g;
         v.isInput = input;
         v.isBuiltin = true;
+        if (sv.extension) v.extension = sv.extension;
+        v.redeclaration = redeclaration;
         m_out.variables.push_back(v);
         return g;
+    }
+
+    ir::Expr* element(ir::Expr* array, uint32_t i, ir::Type* type) {
+        ir::Expr* e = m_module.newExpr(ExprOp::Index, type, SourceLoc{});
+        ir::Expr* index = m_module.newExpr(ExprOp::ConstInt, m_types.intType(), SourceLoc{});
+        index->intValue = i;
+        e->operands = {array, index};
+        return e;
+    }
+
+    /// Component `i` of a scalar, vector or array value (`type` is the varying's type).
+    ir::Expr* component(ir::Expr* value, ir::Type* type, uint32_t i) {
+        if (type->kind == TypeKind::Array) return element(value, i, type->element);
+        if (type->kind != TypeKind::Vector) return value;
+        ir::Expr* s = m_module.newExpr(ExprOp::Swizzle, m_types.scalar(type->scalar), SourceLoc{});
+        s->index = 1;
+        s->swizzle[0] = uint8_t(i);
+        s->operands.push_back(value);
+        return s;
+    }
+
+    /// gl_ClipDistance / gl_CullDistance hold floats: a varying of 1-8 of them (a float, a vector, an array).
+    bool distanceCount(const std::string& semantic, int index, ir::Type* type, uint32_t& count) {
+        count = type->kind == TypeKind::Scalar ? 1 : type->kind == TypeKind::Vector ? type->cols : 0;
+        if (type->kind == TypeKind::Array && type->count.isConst() && type->element->kind == TypeKind::Scalar)
+            count = uint32_t(type->count.value);
+        const ir::Type* scalar = type->kind == TypeKind::Array ? type->element : type;
+        if (count == 0 || count > 8 || scalar->scalar != ScalarKind::Float) {
+            report(where(), "the semantic '" + semantic + "' needs a float, a float vector or an array of floats");
+            return false;
+        }
+        if (index > 0) {
+            report(where(), "the semantic '" + semantic + "' with an index (several clip or cull varyings)");
+            return false;
+        }
+        return true;
+    }
+
+    /// The value of an SV_ input, or null after an error.
+    ir::Expr* systemValueRead(const SystemValue& sv, const std::string& semantic, int index, ir::Type* type) {
+        if (sv.distances) {
+            uint32_t n = 0;
+            if (!distanceCount(semantic, index, type, n)) return nullptr;
+            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), n);
+            ir::Global* g = builtinGlobal(sv.name, array, true, sv,
+                                          std::string("in float ") + sv.name + "[" + std::to_string(n) + "];");
+            if (type->kind == TypeKind::Scalar) return element(globalRef(g), 0, type);
+            ir::Expr* c = m_module.newExpr(ExprOp::Construct, type, SourceLoc{});
+            for (uint32_t i = 0; i < n; ++i) c->operands.push_back(element(globalRef(g), i, m_types.scalar(ScalarKind::Float)));
+            return c;
+        }
+        ir::Type* builtinType = m_types.vector(sv.scalar, sv.size);
+        if (sv.firstElement) {
+            ir::Global* g = builtinGlobal(sv.name, m_types.array(builtinType, 1), true, sv, "");
+            return element(globalRef(g), 0, builtinType);
+        }
+        ir::Expr* value = globalRef(builtinGlobal(sv.name, builtinType, true, sv, ""));
+        if (sv.minus) {
+            ir::Expr* d = m_module.newExpr(ExprOp::Binary, builtinType, SourceLoc{});
+            d->binaryOp = ast::BinaryOp::Sub;
+            d->operands = {value, globalRef(builtinGlobal(sv.minus, builtinType, true, sv, ""))};
+            value = d;
+        }
+        return value;
+    }
+
+    void systemValueWrite(const SystemValue& sv, const std::string& semantic, int index, ir::Type* type,
+                          ir::Expr* value) {
+        if (sv.distances) {
+            uint32_t n = 0;
+            if (!distanceCount(semantic, index, type, n)) return;
+            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), n);
+            ir::Global* g = builtinGlobal(sv.name, array, false, sv,
+                                          std::string("out float ") + sv.name + "[" + std::to_string(n) + "];");
+            for (uint32_t i = 0; i < n; ++i)
+                assign(element(globalRef(g), i, m_types.scalar(ScalarKind::Float)),
+                       i == 0 ? component(value, type, 0) : component(IrCloner(m_module).expr(value), type, i));
+            return;
+        }
+        ir::Type* builtinType = m_types.vector(sv.scalar, sv.size);
+        if (sv.firstElement) {
+            ir::Global* g = builtinGlobal(sv.name, m_types.array(builtinType, 1), false, sv, "");
+            assign(element(globalRef(g), 0, builtinType), convert(value, builtinType));
+            return;
+        }
+        ir::Global* g = builtinGlobal(sv.name, builtinType, false, sv, sv.redeclaration ? sv.redeclaration : "");
+        assign(globalRef(g), convert(value, builtinType));
     }
 
     static uint32_t locationsOf(const ir::Type* t) {
@@ -198,21 +260,47 @@ private:
         return (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) && t->scalar == ScalarKind::Bool;
     }
 
-    /// The global one leaf varying goes through (a builtin or a located in/out), null after an error.
-    ir::Global* varying(ir::Type* type, const std::string& semantic, ir::Interpolation interpolation,
-                        const std::string& name, bool input, const Builtin*& builtin) {
+    /// An SV_ semantic's builtin (null, reported, when the target or stage has none).
+    const SystemValue* systemValue(const std::string& semantic, const std::string& base, bool input) {
+        std::string why;
+        const SystemValue* sv = findSystemValue(base, m_stage, input, m_options.vulkan, why);
+        if (!sv)
+            report(where(), "the semantic '" + semantic + "' is not supported as a " +
+                                std::string(ir::stageName(m_stage)) + (input ? " input" : " output") +
+                                (why.empty() ? " by the GLSL targets yet" : ": " + why));
+        return sv;
+    }
+
+    static bool isSystemSemantic(const std::string& base) { return base.rfind("SV_", 0) == 0 && base != "SV_TARGET"; }
+
+    /// The value of one leaf input (a builtin's, or a located `in` global's), null after an error.
+    ir::Expr* inputValue(ir::Type* type, const std::string& semantic, ir::Interpolation interpolation,
+                         const std::string& name) {
         auto [base, index] = splitSemantic(semantic);
-        builtin = nullptr;
-        if (base.rfind("SV_", 0) == 0 && base != "SV_TARGET") {
-            builtin = builtinFor(base, input);
-            if (!builtin) {
-                report(where(), "the semantic '" + semantic + "' is not supported as a " +
-                                    std::string(ir::stageName(m_stage)) + (input ? " input" : " output") +
-                                    " by the GLSL targets yet");
-                return nullptr;
-            }
-            return builtinGlobal(*builtin, input);
+        if (isSystemSemantic(base)) {
+            const SystemValue* sv = systemValue(semantic, base, true);
+            return sv ? systemValueRead(*sv, semantic, index, type) : nullptr;
         }
+        ir::Global* g = userVarying(type, base, index, interpolation, name, true);
+        return g ? globalRef(g) : nullptr;
+    }
+
+    /// Stores one leaf output.
+    void storeOutput(ir::Type* type, const std::string& semantic, ir::Interpolation interpolation,
+                     const std::string& name, ir::Expr* value) {
+        auto [base, index] = splitSemantic(semantic);
+        if (isSystemSemantic(base)) {
+            if (const SystemValue* sv = systemValue(semantic, base, false))
+                systemValueWrite(*sv, semantic, index, type, value);
+            return;
+        }
+        if (ir::Global* g = userVarying(type, base, index, interpolation, name, false))
+            assign(globalRef(g), convert(value, g->type));
+    }
+
+    /// A located `in` or `out` global for a user varying, null after an error.
+    ir::Global* userVarying(ir::Type* type, const std::string& base, int index, ir::Interpolation interpolation,
+                            const std::string& name, bool input) {
         if (holdsBool(type)) {
             report(where(), "the varying '" + name + "' is a bool, which GLSL stage interfaces cannot hold");
             return nullptr;
@@ -283,9 +371,7 @@ private:
         flatten(type, semantic, interpolation, target, type->kind == TypeKind::Struct ? "" : name, root,
                 [&](ir::Type* t, const std::string& sem, ir::Interpolation interp, ir::Expr* at,
                     const std::string& leafName) {
-                    const Builtin* builtin = nullptr;
-                    ir::Global* g = varying(t, sem, interp, leafName, true, builtin);
-                    if (g) assign(at, convert(globalRef(g), t));
+                    if (ir::Expr* v = inputValue(t, sem, interp, leafName)) assign(at, convert(v, t));
                 });
     }
 
@@ -294,9 +380,7 @@ private:
         flatten(type, semantic, interpolation, source, type->kind == TypeKind::Struct ? "" : name, root,
                 [&](ir::Type* t, const std::string& sem, ir::Interpolation interp, ir::Expr* at,
                     const std::string& leafName) {
-                    const Builtin* builtin = nullptr;
-                    ir::Global* g = varying(t, sem, interp, leafName, false, builtin);
-                    if (g) assign(globalRef(g), convert(at, g->type));
+                    storeOutput(t, sem, interp, leafName, at);
                 });
     }
 

@@ -407,6 +407,12 @@ Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& a
         case TypeKind::Scalar:
             if (args.size() != 1 || !(args[0]->isNumericShape() || args[0]->kind == TypeKind::Enum)) return bad("expected one numeric value");
             return type;
+        case TypeKind::Enum:
+            // `E(x)`: an enum from one integer, bool or enum value (Slang's explicit enum conversion).
+            if (args.size() != 1 || !(args[0]->kind == TypeKind::Enum ||
+                                      (args[0]->kind == TypeKind::Scalar && !isFloatScalar(args[0]->scalar))))
+                return bad("expected one integer value");
+            return type;
         case TypeKind::Vector:
         case TypeKind::Matrix: {
             uint32_t want = elementCount(type), have = 0;

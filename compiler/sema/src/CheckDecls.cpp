@@ -80,11 +80,12 @@ void Checker::resolveHeader(Decl* decl) {
         case NodeKind::EnumDecl: {
             auto* e = static_cast<EnumDecl*>(decl);
             di.type = selfTypeOf(e);
-            // `enum class E : uint`: the underlying type must be an integer type.
+            // `enum class E : uint`: the underlying type must be an integer type or bool (Slang's rule).
             for (Expr* base : e->bases) {
                 Type* u = resolveType(base);
-                if (!u->isError() && !(u->kind == TypeKind::Scalar && isIntegerScalar(u->scalar)))
-                    error(DiagCode::TypeMismatch, *base, "the underlying type of an enum must be an integer type, not '" + typeName(u) + "'");
+                if (u->kind == TypeKind::Scalar && !isFloatScalar(u->scalar)) e->underlying = u;
+                else if (!u->isError())
+                    error(DiagCode::TypeMismatch, *base, "the underlying type of an enum must be an integer type or bool, not '" + typeName(u) + "'");
             }
             // Cases count up from the previous one (or from 0); each may set its own value.
             int64_t next = 0;

@@ -1,6 +1,8 @@
 // Expressions other than calls: literals, names, members (fields, methods, swizzles, member types through
 // bounds), indexing, operators with HLSL's conversions and scalar-to-vector promotion, casts, initialiser
 // lists. Every expression gets a type; the error type after a diagnostic, which suppresses follow-on errors.
+#include <algorithm>
+
 #include "CheckerImpl.h"
 
 namespace facet::compiler::sema {
@@ -284,10 +286,25 @@ bool Checker::isLValue(Expr* expr) {
                 auto* m = static_cast<MemberExpr*>(expr);
                 Type* b = m->base->type;
                 if (b && b->isNumericShape()) {
-                    // A swizzle is assignable when its base is and no component repeats.
+                    // A swizzle is assignable when its base is and no component repeats; a matrix swizzle's
+                    // components are its `_mRC` / `_RC` elements.
                     std::string_view s = m->member.text();
+                    if (b->kind == TypeKind::Matrix) {
+                        std::vector<int> seen;
+                        for (size_t i = 0; i < s.size();) {
+                            const bool zeroBased = s.substr(i, 2) == "_m";
+                            const size_t d = i + (zeroBased ? 2 : 1);
+                            if (d + 2 > s.size()) break;
+                            const int off = zeroBased ? 0 : 1;
+                            const int element = (s[d] - '0' - off) * 4 + (s[d + 1] - '0' - off);
+                            if (std::find(seen.begin(), seen.end(), element) != seen.end()) return false;
+                            seen.push_back(element);
+                            i = d + 2;
+                        }
+                        return isLValue(m->base);
+                    }
                     for (size_t i = 0; i < s.size(); ++i)
-                        if (s.find(s[i], i + 1) != std::string_view::npos && s[i] != '_' && s[i] != 'm') return false;
+                        if (s.find(s[i], i + 1) != std::string_view::npos) return false;
                     return isLValue(m->base);
                 }
                 if (target)

@@ -79,7 +79,7 @@ Type* Checker::checkUnary(UnaryExpr* expr) {
               "invalid operand to unary '" + std::string(unaryOpSpelling(expr->op)) + "': " + quoted(typeName(t)));
         return types.errorType();
     };
-    if (t->kind == TypeKind::Enum) t = types.intType();
+    if (t->kind == TypeKind::Enum) t = types.scalar(enumScalar(t));
     if (!t->isNumericShape()) return invalid();
     switch (expr->op) {
         case UnaryOp::Not: return types.withElement(t, ScalarKind::Bool);
@@ -135,7 +135,7 @@ Type* Checker::checkCast(CastExpr* expr) {
     Type* to = resolveType(expr->targetType);
     Type* from = checkValue(expr->operand);
     if (to->isError() || from->isError() || from == to) return to;
-    if (from->kind == TypeKind::Enum) from = types.intType();
+    if (from->kind == TypeKind::Enum) from = types.scalar(enumScalar(from));
     bool ok = convertible(from, to);
     // Explicit casts also allow what implicit conversion does not: any numeric element change, truncation,
     // enums from integers, and `(S)0` zero-initialisation of a struct.

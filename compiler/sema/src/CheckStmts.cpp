@@ -1,5 +1,7 @@
 // Statements: block scopes for locals, conditions convertible to bool, return values against the function's
 // result type, break and continue only where a loop (or a switch, for break) encloses them.
+#include <algorithm>
+
 #include "CheckerImpl.h"
 
 namespace facet::compiler::sema {
@@ -17,6 +19,15 @@ void Checker::checkCondition(Expr* condition) {
 void Checker::checkStmt(Stmt* stmt) {
     if (stmt == nullptr) return;
     checkAttributes(stmt->attributes);
+    // `outer: for ...`: the label is in force for the statement's body (the parser allows it only on loops
+    // and switches).
+    const bool labeled = !stmt->label.empty();
+    if (labeled) breakLabels.push_back(stmt->label.text());
+    checkStmtBody(stmt);
+    if (labeled) breakLabels.pop_back();
+}
+
+void Checker::checkStmtBody(Stmt* stmt) {
     switch (stmt->kind) {
         case NodeKind::BlockStmt:
             pushScope();
@@ -105,9 +116,17 @@ void Checker::checkStmt(Stmt* stmt) {
         case NodeKind::CaseStmt:
             for (Stmt* b : static_cast<CaseStmt*>(stmt)->body) checkStmt(b);
             break;
-        case NodeKind::BreakStmt:
-            if (loopDepth == 0 && switchDepth == 0) error(DiagCode::BreakOutsideLoop, *stmt, "'break' outside a loop or switch");
+        case NodeKind::BreakStmt: {
+            auto* b = static_cast<BreakStmt*>(stmt);
+            if (loopDepth == 0 && switchDepth == 0) {
+                error(DiagCode::BreakOutsideLoop, *stmt, "'break' outside a loop or switch");
+            } else if (!b->target.empty() &&
+                       std::find(breakLabels.begin(), breakLabels.end(), b->target.text()) == breakLabels.end()) {
+                error(DiagCode::UnknownBreakLabel, SourceSpan{b->target.loc, uint32_t(b->target.text().size())},
+                      "no enclosing loop or switch is labeled '" + std::string(b->target.text()) + "'");
+            }
             break;
+        }
         case NodeKind::ContinueStmt:
             if (loopDepth == 0) error(DiagCode::BreakOutsideLoop, *stmt, "'continue' outside a loop");
             break;

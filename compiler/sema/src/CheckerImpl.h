@@ -119,6 +119,8 @@ public:
     /// The type an expression denotes when it is a type, or null (no diagnostic) when it is not.
     Type* tryResolveType(Expr* expr);
     Type* tryResolveTypeImpl(Expr* expr);
+    /// The namespace `a`, `a::b` or `a.b` names (null when it names no namespace).
+    Decl* namespaceNamed(Expr* expr);
     Type* typeOfTypeDecl(Decl* decl, const Substitution& subst);
     Type* applyGeneric(Decl* decl, const std::vector<GenericArg>& args, const Node& at);
     bool evalInt(Expr* expr, IntVal& out, bool diagnose);
@@ -183,6 +185,7 @@ public:
 
     // ---- CheckStmts.cpp --------------------------------------------------------------------------
     void checkStmt(Stmt* stmt);
+    void checkStmtBody(Stmt* stmt);
     void checkCondition(Expr* condition);
 
     // The function being checked and its loop nesting (for return and break).
@@ -190,6 +193,7 @@ public:
     Type* currentReturnType = nullptr;
     uint32_t loopDepth = 0;
     uint32_t switchDepth = 0;
+    std::vector<std::string_view> breakLabels;  // labels of the enclosing loops and switches, outermost first
     Scope* scope = nullptr;
     /// checkExpr's recursion: the parser bounds real nesting (256), but postfix chains (`a.b.c...`,
     /// `f()()...`, `a[0][0]...`) are left-deep trees as tall as they are long. Deeper is E0206, not a stack

@@ -57,8 +57,8 @@ int conversionCost(const Type* from, const Type* to) {
 
 Type* commonNumericType(ast::TypeContext& types, Type* a, Type* b, bool arithmetic) {
     if (a->isError() || b->isError()) return types.errorType();
-    if (a->kind == TypeKind::Enum) a = types.intType();
-    if (b->kind == TypeKind::Enum) b = types.intType();
+    if (a->kind == TypeKind::Enum) a = types.scalar(ast::enumScalar(a));
+    if (b->kind == TypeKind::Enum) b = types.scalar(ast::enumScalar(b));
     if (!a->isNumericShape() || !b->isNumericShape()) return nullptr;
     ScalarKind ea = a->scalar, eb = b->scalar;
     if (arithmetic) {

@@ -98,6 +98,22 @@ Type* Checker::tryResolveType(Expr* expr) {
     return result;
 }
 
+Decl* Checker::namespaceNamed(Expr* expr) {
+    if (auto* n = expr->as<NameExpr>()) {
+        Found f = lookupName(n->name.text());
+        return !f.decls.empty() && f.decls[0]->is<NamespaceDecl>() ? f.decls[0] : nullptr;
+    }
+    Expr* baseExpr = nullptr;
+    Identifier member;
+    if (auto* m = expr->as<MemberExpr>()) baseExpr = m->base, member = m->member;
+    else if (auto* sm = expr->as<StaticMemberExpr>()) baseExpr = sm->base, member = sm->member;
+    else return nullptr;
+    Decl* outer = namespaceNamed(baseExpr);
+    if (!outer) return nullptr;
+    Found f = lookupMember(types.namespaceType(outer), member.text());
+    return !f.decls.empty() && f.decls[0]->is<NamespaceDecl>() ? f.decls[0] : nullptr;
+}
+
 Type* Checker::tryResolveTypeImpl(Expr* expr) {
     Type* result = nullptr;
     switch (expr->kind) {
@@ -144,12 +160,10 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
             else baseExpr = static_cast<StaticMemberExpr*>(expr)->base, member = static_cast<StaticMemberExpr*>(expr)->member;
             Type* base = tryResolveType(baseExpr);
             if (!base) {
-                // `ns.T`: a namespace is not a type but has member types.
-                auto* bn = baseExpr->as<NameExpr>();
-                if (!bn) return nullptr;
-                Found nf = lookupName(bn->name.text());
-                if (nf.decls.empty() || !nf.decls[0]->is<NamespaceDecl>()) return nullptr;
-                base = types.namespaceType(nf.decls[0]);
+                // `ns.T`, `a::b::T`: a namespace is not a type but has member types.
+                Decl* ns = namespaceNamed(baseExpr);
+                if (!ns) return nullptr;
+                base = types.namespaceType(ns);
             }
             if (base->isError()) return expr->type = base;
             Found f = lookupMember(base, member.text());

@@ -136,7 +136,11 @@ std::string GlslWriter::globalDecls() {
 std::string GlslWriter::interfaceDecls() {
     std::string out;
     for (const passes::InterfaceVariable& v : m_interface.variables) {
-        if (v.isBuiltin) continue;
+        if (v.isBuiltin) {
+            if (!v.extension.empty()) needExtension(v.extension);
+            if (!v.redeclaration.empty()) out += v.redeclaration + "\n";
+            continue;
+        }
         SourceLoc at{};
         std::string qualifier;
         const bool interpolated =

@@ -77,6 +77,57 @@ bool GlslWriter::isTransposedField(const ir::Expr* e) const {
     return def && e->index < def->fields.size() && def->fields[e->index].columnMajor;
 }
 
+bool GlslWriter::writesTransposedField(const ir::Expr* lhs) const {
+    for (const ir::Expr* at = lhs; at->op == ExprOp::Field || at->op == ExprOp::Index || at->op == ExprOp::Swizzle;
+         at = at->operands[0])
+        if (isTransposedField(at)) return true;
+    return false;
+}
+
+std::string GlslWriter::transposedFieldStore(const ir::Expr* e) {
+    // A column_major field is stored as the transposed GLSL matrix (GlslDecls.cpp): the whole matrix is stored
+    // through transpose(), one element `m[r][c]` as the stored `[c][r]`; a row or a swizzle of one has no
+    // single GLSL l-value.
+    const ir::Expr* lhs = e->operands[0];
+    auto raw = [&](const ir::Expr* field) {
+        return operand(field->operands[0]) + "." + fieldName(field->operands[0]->type, field->index, field->loc);
+    };
+    std::string target;
+    bool whole = false;
+    if (isTransposedField(lhs)) {
+        target = raw(lhs);
+        whole = true;
+    } else if (lhs->op == ExprOp::Index && lhs->operands[0]->op == ExprOp::Index &&
+               isTransposedField(lhs->operands[0]->operands[0])) {
+        target = raw(lhs->operands[0]->operands[0]) + "[" + expr(lhs->operands[1]) + "][" +
+                 expr(lhs->operands[0]->operands[1]) + "]";
+    } else {
+        return unsupported(e->loc, "writing a row or a swizzle of a column_major field");
+    }
+    if (e->op == ExprOp::IncDec) {
+        if (whole) return unsupported(e->loc, "incrementing a whole column_major matrix");
+        switch (e->unaryOp) {
+            case ast::UnaryOp::PreIncrement: return "++" + target;
+            case ast::UnaryOp::PreDecrement: return "--" + target;
+            case ast::UnaryOp::PostIncrement: return target + "++";
+            default: return target + "--";
+        }
+    }
+    const ir::Expr* value = e->operands[1];
+    const std::string op(ast::assignOpSpelling(e->assignOp));
+    if (whole) {
+        const bool matrixValue = isMatrix(value->type);
+        if (matrixValue && (e->assignOp == ast::AssignOp::Assign || e->assignOp == ast::AssignOp::Add ||
+                            e->assignOp == ast::AssignOp::Sub))
+            return target + " " + op + " transpose(" + expr(value) + ")";
+        if (!matrixValue && (e->assignOp == ast::AssignOp::Mul || e->assignOp == ast::AssignOp::Div))
+            return target + " " + op + " " + expr(value);
+        return unsupported(e->loc, "this compound assignment to a column_major field");
+    }
+    if (e->assignOp == ast::AssignOp::Mod) return unsupported(e->loc, "`%=` on an element of a column_major field");
+    return target + " " + op + " " + expr(value);
+}
+
 std::string GlslWriter::operand(const ir::Expr* e) {
     std::string text = expr(e);
     if (isLeafOp(e->op) || (e->op == ExprOp::ConstInt && e->intValue >= 0)) return text;
@@ -95,9 +146,10 @@ std::string GlslWriter::operand(const ir::Expr* e) {
 
 std::string GlslWriter::constant(const ir::Expr* e) {
     const ir::Type* t = e->type;
-    if (t->kind == TypeKind::Enum) return std::to_string(e->intValue);
     if (e->op == ExprOp::ConstInt) {
-        switch (t->scalar) {
+        // An enum's constants are spelled as its underlying type's.
+        const ScalarKind kind = t->kind == TypeKind::Enum ? ast::enumScalar(t) : t->scalar;
+        switch (kind) {
             case ScalarKind::Bool:
                 return e->intValue ? "true" : "false";
             case ScalarKind::UInt:
@@ -110,7 +162,7 @@ std::string GlslWriter::constant(const ir::Expr* e) {
             case ScalarKind::Half:
                 return std::to_string(e->intValue) + ".0";
             default:
-                return scalarTypeName(t->scalar, e->loc), "0";
+                return scalarTypeName(kind, e->loc), "0";
         }
     }
     const double v = e->floatValue;
@@ -158,12 +210,10 @@ std::string GlslWriter::splat(const std::string& scalar, const ir::Type* to, Sou
 }
 
 std::string GlslWriter::zeroOf(const ir::Type* type, SourceLoc at) {
-    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum)
-        return type->kind == TypeKind::Enum       ? "0"
-               : type->scalar == ScalarKind::Bool ? "false"
-               : type->scalar == ScalarKind::UInt ? "0u"
-               : ast::isFloatScalar(type->scalar) ? "0.0"
-                                                  : "0";
+    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) {
+        const ScalarKind kind = type->kind == TypeKind::Enum ? ast::enumScalar(type) : type->scalar;
+        return kind == ScalarKind::Bool ? "false" : kind == ScalarKind::UInt ? "0u" : ast::isFloatScalar(kind) ? "0.0" : "0";
+    }
     return splat(zeroOf(type->element ? type->element : type, at), type, at);
 }
 
@@ -173,8 +223,7 @@ std::string GlslWriter::convert(const std::string& value, const ir::Type* from, 
         if (ast::typeName(from) == ast::typeName(to)) return value;
         return unsupported(at, "converting " + ast::typeName(from) + " to " + ast::typeName(to));
     }
-    if (to->kind == TypeKind::Enum || from->kind == TypeKind::Enum)
-        return to->kind == TypeKind::Enum ? "int(" + value + ")" : typeName(to, at) + "(" + value + ")";
+    if (to->kind == TypeKind::Enum || from->kind == TypeKind::Enum) return typeName(to, at) + "(" + value + ")";
     if (isMatrix(to) && (!ast::isFloatScalar(from->scalar) || !ast::isFloatScalar(to->scalar)))
         return unsupported(at, "matrix conversions between " + ast::typeName(from) + " and " + ast::typeName(to));
     return typeName(to, at) + "(" + value + ")";
@@ -325,9 +374,7 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return resourceCall(e);
         case ExprOp::Assign: {
             const ir::Expr* lhs = e->operands[0];
-            for (const ir::Expr* at = lhs;
-                 at->op == ExprOp::Field || at->op == ExprOp::Index || at->op == ExprOp::Swizzle; at = at->operands[0])
-                if (isTransposedField(at)) return unsupported(e->loc, "writing to a column_major field");
+            if (writesTransposedField(lhs)) return transposedFieldStore(e);
             if (lhs->op == ExprOp::Index && lhs->operands[0]->type->kind == TypeKind::Resource &&
                 lhs->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
                 lhs->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D) {
@@ -361,6 +408,7 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return expr(lhs) + " " + std::string(ast::assignOpSpelling(e->assignOp)) + " " + expr(e->operands[1]);
         }
         case ExprOp::IncDec:
+            if (writesTransposedField(e->operands[0])) return transposedFieldStore(e);
             switch (e->unaryOp) {
                 case ast::UnaryOp::PreIncrement:
                     return "++" + op(0);

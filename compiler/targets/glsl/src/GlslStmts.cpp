@@ -28,7 +28,9 @@ std::string GlslWriter::functionDecl(const ir::Function& f) {
     for (const ir::Local* l : f.locals) m_localNames[l] = scope.unique(l->name == "this" ? "self" : l->name);
     out += ")\n";
     if (!f.body) return internalError(at, "function '" + f.qualifiedName + "' has no body"), out;
-    if (f.body->op == StmtOp::Block) {
+    if (f.body->op == StmtOp::Block && f.body->children.empty()) {
+        out += "{\n}\n";  // an empty body is still a definition (stmt() drops empty blocks)
+    } else if (f.body->op == StmtOp::Block) {
         stmt(f.body, 0, out);
     } else {
         out += "{\n";
@@ -133,12 +135,17 @@ void GlslWriter::stmt(const ir::Stmt* s, int indent, std::string& out) {
             body(s->body);
             out += " while (" + expr(s->expr) + ");\n";
             return;
-        case StmtOp::Switch:
+        case StmtOp::Switch: {
+            // Case labels have the switch value's type: a uint switch takes `5u` (and values past 2^31).
+            const bool unsignedSwitch = s->expr->type && s->expr->type->kind == TypeKind::Scalar &&
+                                        s->expr->type->scalar == ScalarKind::UInt;
+            auto label = [&](int64_t v) {
+                return unsignedSwitch ? std::to_string(uint32_t(v)) + "u" : std::to_string(v);
+            };
             out += p + "switch (" + expr(s->expr) + ") {\n";
             for (const ir::Stmt* c : s->children) {
                 if (c->op == StmtOp::Case)
-                    out += pad(indent + 1) +
-                           (c->isDefault ? std::string("default:") : "case " + std::to_string(c->caseValue) + ":") +
+                    out += pad(indent + 1) + (c->isDefault ? std::string("default:") : "case " + label(c->caseValue) + ":") +
                            "\n";
                 else
                     stmt(c, indent + 2, out);
@@ -147,6 +154,7 @@ void GlslWriter::stmt(const ir::Stmt* s, int indent, std::string& out) {
             if (!s->children.empty() && s->children.back()->op == StmtOp::Case) out += pad(indent + 2) + "break;\n";
             out += p + "}\n";
             return;
+        }
         case StmtOp::Case:
             out += p + "case " + std::to_string(s->caseValue) + ":\n";
             return;

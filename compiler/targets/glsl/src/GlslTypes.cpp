@@ -52,7 +52,7 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
         case TypeKind::Scalar:
             return scalarTypeName(type->scalar, at);
         case TypeKind::Enum:
-            return "int";
+            return scalarTypeName(ast::enumScalar(type), at);
         case TypeKind::Vector:
             return vectorTypeName(type->scalar, type->cols, at);
         case TypeKind::Matrix: {

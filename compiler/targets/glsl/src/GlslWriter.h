@@ -94,6 +94,9 @@ public:
     std::string arrayMatrixBinary(ast::BinaryOp op, const std::string& a, const std::string& b, const ir::Type* type,
                                   SourceLoc at);
     std::string arrayMatrixMul(const ir::Expr* e);
+    /// A write (assignment or ++/--) into a column_major field: the whole matrix or one element.
+    bool writesTransposedField(const ir::Expr* lhs) const;
+    std::string transposedFieldStore(const ir::Expr* e);
     /// A column_major matrix field, stored transposed (GlslDecls.cpp) and read through transpose().
     bool isTransposedField(const ir::Expr* e) const;
 

@@ -39,6 +39,9 @@ const char* stageName(Stage stage);
 struct SessionDesc {
     std::vector<std::string> searchPaths;                       // for `import` and #include, after the file's folder
     std::vector<std::pair<std::string, std::string>> defines;   // -D NAME=VALUE for every file loaded
+    /// How a matrix written without `row_major` / `column_major` is stored (slangc's -matrix-layout-row-major /
+    /// -matrix-layout-column-major). Facet's default is row-major (docs/layout.md).
+    layout::MatrixLayout defaultMatrixLayout = layout::MatrixLayout::RowMajor;
 };
 
 /// A checked module of the session (a file and what it imports).

@@ -117,6 +117,7 @@ class EnumDecl : public AggregateDecl {
 public:
     FACET_AST_CONCRETE(EnumDecl)
     bool isClass = false;
+    Type* underlying = nullptr;  // the checked tag type (`enum E : uint`); null for the default, int
 };
 
 class ParamDecl;

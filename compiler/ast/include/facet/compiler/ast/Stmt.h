@@ -11,6 +11,7 @@ class Stmt : public Node {
 public:
     FACET_AST_FAMILY(BlockStmt, EmptyStmt)
     ArenaSpan<Attribute*> attributes;
+    Identifier label;  // `name:` written before a loop or switch, the target of `break name;` (empty when none)
 };
 
 class BlockStmt : public Stmt {
@@ -87,6 +88,7 @@ public:
 class BreakStmt : public Stmt {
 public:
     FACET_AST_CONCRETE(BreakStmt)
+    Identifier target;  // `break outer;`: the label of the statement it leaves (empty: the innermost)
 };
 
 class ContinueStmt : public Stmt {

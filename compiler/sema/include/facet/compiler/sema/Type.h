@@ -98,6 +98,12 @@ public:
     ScalarKind elementScalar() const { return scalar; }
 };
 
+/// The scalar an enum type is stored and computed as: its underlying type (int when none is written).
+inline ScalarKind enumScalar(const Type* t) {
+    const auto* e = t && t->kind == TypeKind::Enum && t->decl ? static_cast<const EnumDecl*>(t->decl) : nullptr;
+    return e && e->underlying ? e->underlying->scalar : ScalarKind::Int;
+}
+
 /// Maps the parameters of a generic (and `This`) to what they stand for, for member types of an applied
 /// generic (`LightArray<PointLight, 4>.lights`) and interface requirements seen from a conforming type.
 struct Substitution {
