@@ -300,6 +300,8 @@ public:
     /// Attributes and modifiers in any order; `parameter` enables the parameter-only modifiers.
     Prefix parsePrefix(bool parameter);
     ArenaSpan<Attribute*> parseAttributes();
+    /// `layout(binding = 0, row_major, ...)`: attributes pushed on the scratch stack, modifiers into `prefix`.
+    void parseLayoutQualifiers(Prefix& prefix, std::vector<WrittenModifier>& written);
     /// One `[a, b(1)]` or `[[vk::binding(0)]]`, its attributes pushed on the scratch stack.
     void parseAttributeGroup();
     Attribute* parseAttribute();

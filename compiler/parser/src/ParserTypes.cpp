@@ -187,6 +187,10 @@ ParserImpl::Prefix ParserImpl::parsePrefix(bool parameter) {
             parseAttributeGroup();
             continue;
         }
+        if (t.is(TokenKind::Identifier) && t.text == "layout" && peekAt(1).is(TokenKind::LParen)) {
+            parseLayoutQualifiers(prefix, written);
+            continue;
+        }
         ModifierKind kind;
         // A modifier word is one only before another word (the type, or another modifier): `sample`,
         // `linear`, `point` ... stay usable as names.
@@ -202,6 +206,42 @@ ParserImpl::Prefix ParserImpl::parsePrefix(bool parameter) {
     prefix.attributes = popList<Attribute>(attributes);
     prefix.modifiers.written = copyList(written);
     return prefix;
+}
+
+void ParserImpl::parseLayoutQualifiers(Prefix& prefix, std::vector<WrittenModifier>& written) {
+    // GLSL-style `layout(...)` as Slang accepts it: `binding`, `set`, `location`, `index` and `push_constant`
+    // become the `[[vk::...]]` attributes they mean, `row_major` / `column_major` the modifiers; any other
+    // qualifier changes the code in ways Facet does not follow, and is a located E0002.
+    advance();  // layout
+    Token open = advance();
+    while (!at(TokenKind::RParen) && !at(TokenKind::EndOfFile)) {
+        const Token& word = peek();
+        Attribute* attribute = make<Attribute>(word);
+        attribute->name = anyIdentifier(*this, "a layout qualifier");
+        attribute->scope = Identifier("vk", word.loc);
+        const std::string_view name = attribute->name.text();
+        Expr* value = nullptr;
+        if (accept(TokenKind::Equal)) value = parseAssignment();
+        if (name == "row_major" || name == "column_major") {
+            ModifierKind kind = name == "row_major" ? ModifierKind::RowMajor : ModifierKind::ColumnMajor;
+            written.push_back({kind, word.loc});
+            prefix.modifiers.mask |= uint64_t(1) << unsigned(kind);
+        } else if (name == "binding" || name == "set" || name == "location" || name == "index" ||
+                   name == "push_constant") {
+            if ((name == "push_constant") != (value == nullptr))
+                error(DiagCode::ExpectedToken, word.span(),
+                      name == "push_constant" ? "'push_constant' takes no value" : "expected '=' and a value after '" + std::string(name) + "'");
+            size_t args = mark();
+            if (value) push(value);
+            attribute->args = popList<Expr>(args);
+            push(finish(attribute));
+        } else {
+            error(DiagCode::NotAvailableYet, word.span(),
+                  "the layout qualifier '" + std::string(name) + "' is not supported yet");
+        }
+        if (!accept(TokenKind::Comma)) break;
+    }
+    expectClosing(TokenKind::RParen, open);
 }
 
 ArenaSpan<Attribute*> ParserImpl::parseAttributes() {

@@ -63,6 +63,7 @@ public:
             var->local = l;
             body->children.push_back(var);
             if (p.direction == ir::ParamDirection::Out) continue;
+            m_leafDecl = p.decl;
             if (p.type->kind == TypeKind::Struct) {
                 read(p.type, p.semantic.name, p.interpolation, localRef(l), p.name, true);
                 continue;
@@ -85,9 +86,11 @@ public:
         }
         for (size_t i = 0; i < m_entry.params.size(); ++i) {
             const ir::Param& p = m_entry.params[i];
+            m_leafDecl = p.decl;
             if (p.direction != ir::ParamDirection::In)
                 write(p.type, p.semantic.name, p.interpolation, localRef(locals[i]), p.name, true);
         }
+        m_leafDecl = nullptr;
         if (result)
             write(result->type, m_entry.resultSemantic.name, ir::Interpolation::Default, localRef(result), "", true);
         m_module.functions.push_back(main);
@@ -249,6 +252,21 @@ private:
         assign(globalRef(g), convert(value, builtinType));
     }
 
+    /// The integer argument of `[[vk::NAME(n)]]` on a declaration (also what `layout(NAME = n)` becomes), or
+    /// -1 when it has none; an argument that is not an integer literal is reported.
+    int64_t intAttribute(const ast::Decl& decl, std::string_view name) {
+        for (const ast::Attribute* a : decl.attributes) {
+            if (a->scope.text() != "vk" || a->name.text() != name) continue;
+            const ast::IntLiteralExpr* literal = a->args.size() == 1 ? a->args[0]->as<ast::IntLiteralExpr>() : nullptr;
+            if (!literal) {
+                report(a->span.begin, "vk::" + std::string(name) + " needs one integer literal");
+                return -1;
+            }
+            return int64_t(literal->value);
+        }
+        return -1;
+    }
+
     static uint32_t locationsOf(const ir::Type* t) {
         if (t->kind == TypeKind::Matrix) return t->rows;
         if (t->kind == TypeKind::Array && t->count.isConst()) return uint32_t(t->count.value) * locationsOf(t->element);
@@ -323,11 +341,25 @@ private:
         v.isInput = input;
         v.interpolation = interpolation;
         uint32_t& next = input ? m_nextInput : m_nextOutput;
-        if (base == "SV_TARGET") {
+        int64_t explicitLocation = -1, blendIndex = -1;
+        if (m_leafDecl) {
+            explicitLocation = intAttribute(*m_leafDecl, "location");
+            blendIndex = intAttribute(*m_leafDecl, "index");
+        }
+        if (explicitLocation >= 0) {  // `[[vk::location(n)]]` / `layout(location = n)`
+            v.location = uint32_t(explicitLocation);
+        } else if (base == "SV_TARGET") {
             v.location = index < 0 ? 0 : uint32_t(index);
         } else {
             v.location = next;
             next += locationsOf(type);
+        }
+        if (blendIndex >= 0) {  // `[[vk::index(1)]]`: the second source of dual-source blending
+            if (m_stage != ir::Stage::Fragment || input || blendIndex > 1) {
+                report(where(), "vk::index on '" + name + "': it is only for fragment outputs, 0 or 1");
+                return nullptr;
+            }
+            v.blendIndex = int32_t(blendIndex);
         }
         m_out.variables.push_back(v);
         return g;
@@ -358,8 +390,11 @@ private:
                 field->index = i;
                 field->name = f.name;
                 field->operands.push_back(IrCloner(m_module).expr(at));
+                const ast::Decl* outer = m_leafDecl;
+                m_leafDecl = f.decl;
                 flatten(f.type, f.semantic.empty() ? semantic : f.semantic.name, f.interpolation, field,
                         root ? f.name : joinName(path, f.name), false, leaf);
+                m_leafDecl = outer;
             }
             return;
         }
@@ -391,6 +426,7 @@ private:
     EntryInterface& m_out;
     DiagnosticSink& m_diagnostics;
     ir::Stage m_stage = ir::Stage::None;
+    const ast::Decl* m_leafDecl = nullptr;  // the parameter or field of the varying being made (its attributes)
     ir::Function* m_main = nullptr;
     ir::Stmt* m_body = nullptr;
     uint32_t m_nextInput = 0, m_nextOutput = 0;

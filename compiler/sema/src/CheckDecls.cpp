@@ -304,12 +304,15 @@ void Checker::checkCallableBody(CallableDecl* fn) {
     for (uint32_t i = 0; i < fn->params.size(); ++i) {
         ParamDecl* p = fn->params[i];
         declare(scope, p);
+        checkAttributes(p->attributes);  // `[[vk::location(1)]] float3 position`
         if (p->init) checkExprAs(p->init, di.paramTypes[i], "default argument");
     }
     if (fn->body) {
         CallableDecl* savedFn = currentFunction;
         Type* savedRet = currentReturnType;
         uint32_t savedLoop = loopDepth, savedSwitch = switchDepth;
+        std::vector<std::string_view> savedLabels = std::move(breakLabels);
+        breakLabels.clear();
         currentFunction = fn;
         currentReturnType = fn->is<ConstructorDecl>() ? types.voidType() : di.type;
         loopDepth = switchDepth = 0;
@@ -319,6 +322,7 @@ void Checker::checkCallableBody(CallableDecl* fn) {
         currentReturnType = savedRet;
         loopDepth = savedLoop;
         switchDepth = savedSwitch;
+        breakLabels = std::move(savedLabels);
     }
     popScope();
 }

@@ -51,11 +51,11 @@ TEST(GlslDiagnostics, BoolVarying) {
 
 TEST(GlslDiagnostics, UnknownSystemValue) {
     FrontEndResult r = emit("sv", R"(
-[shader("fragment")] float4 fs(uint c : SV_Coverage) : SV_Target { return c; }
+[shader("fragment")] float4 fs(uint c : SV_InnerCoverage) : SV_Target { return c; }
 )",
                             "glsl-vk", {"-entry", "fs"});
     EXPECT_FALSE(r.succeeded);
-    EXPECT_NE(r.diagnostics.find("SV_Coverage"), std::string::npos) << r.diagnostics;
+    EXPECT_NE(r.diagnostics.find("SV_InnerCoverage"), std::string::npos) << r.diagnostics;
 }
 
 TEST(GlslDiagnostics, SpirvNeedsAnOutputFile) {

@@ -157,14 +157,15 @@ struct VsOut { float4 position : SV_Position; float3 normal : NORMAL; float2 uv 
         vars += (v.isInput ? "in " : "out ") + v.global->name + (v.isBuiltin ? "" : "@" + std::to_string(v.location)) +
                 "; ";
     EXPECT_EQ(vars,
-              "in in_position@0; in in_normal@1; in gl_VertexIndex; out gl_Position; out out_normal@0; out out_uv@1; ");
+              "in in_position@0; in in_normal@1; in gl_VertexIndex; in gl_BaseVertexARB; out gl_Position; "
+              "out out_normal@0; out out_uv@1; ");
     EXPECT_EQ(k.function("main"),
               "[vertex]\n"
               "func @main() -> void\n"
               "{\n"
               "  var $position.0 : float3 = @in_position\n"
               "  var $normal.1 : float3 = @in_normal\n"
-              "  var $id.2 : uint = (convert uint @gl_VertexIndex)\n"
+              "  var $id.2 : uint = (convert uint (- @gl_VertexIndex @gl_BaseVertexARB))\n"
               "  var $result.3 : VsOut = (call @vs $position.0 $normal.1 $id.2)\n"
               "  (= @gl_Position (field position $result.3))\n"
               "  (= @out_normal (field normal $result.3))\n"

@@ -155,7 +155,8 @@ std::string GlslWriter::interfaceDecls() {
             else if (v.interpolation == ir::Interpolation::Sample)
                 qualifier = "sample ";
         }
-        out += "layout(location = " + std::to_string(v.location) + ") " + qualifier + (v.isInput ? "in " : "out ") +
+        const std::string index = v.blendIndex >= 0 ? ", index = " + std::to_string(v.blendIndex) : "";
+        out += "layout(location = " + std::to_string(v.location) + index + ") " + qualifier + (v.isInput ? "in " : "out ") +
                typeName(v.global->type, at) + " " + globalName(v.global) + ";\n";
     }
     return out.empty() ? out : "\n" + out;

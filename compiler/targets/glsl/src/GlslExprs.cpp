@@ -3,6 +3,7 @@
 // `&&`/`||`/`!`, vector `?:` (mix with a bvec), splats to matrices (a full matrix, not GLSL's diagonal).
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "GlslWriter.h"
 
@@ -75,6 +76,32 @@ bool GlslWriter::isTransposedField(const ir::Expr* e) const {
     if (e->op != ExprOp::Field || e->type->kind != TypeKind::Matrix || isArrayMatrix(e->type)) return false;
     const ir::StructDef* def = passes::structOf(m_module, e->operands[0]->type);
     return def && e->index < def->fields.size() && def->fields[e->index].columnMajor;
+}
+
+std::string GlslWriter::imageCompoundStore(const ir::Expr* e) {
+    // `img[p] op= v` is imageStore(img, p, imageLoad(img, p) op v): the coordinate is written twice, so it
+    // must have no effects; %, shifts and logic on floats go through the operators GLSL has for the type.
+    const ir::Expr* lhs = e->operands[0];
+    std::function<bool(const ir::Expr*)> plain = [&](const ir::Expr* x) {
+        switch (x->op) {
+            case ExprOp::ConstInt: case ExprOp::ConstFloat: case ExprOp::LocalRef: case ExprOp::ParamRef:
+            case ExprOp::GlobalRef: return true;
+            case ExprOp::Field: case ExprOp::Swizzle: case ExprOp::Convert: case ExprOp::Splat: case ExprOp::Index:
+            case ExprOp::Binary: case ExprOp::Unary: case ExprOp::Construct:
+                for (const ir::Expr* o : x->operands)
+                    if (!plain(o)) return false;
+                return true;
+            default: return false;
+        }
+    };
+    if (!plain(lhs->operands[1]))
+        return unsupported(e->loc, "compound assignment to a storage image element at a coordinate with effects");
+    std::string op(ast::assignOpSpelling(e->assignOp));
+    op.pop_back();  // "+=" -> "+"
+    if (e->assignOp == ast::AssignOp::Mod)
+        return unsupported(e->loc, "`%=` on a storage image element");
+    const std::string value = "(" + resourceIndex(lhs, nullptr) + " " + op + " " + operand(e->operands[1]) + ")";
+    return resourceIndex(lhs, nullptr, &value);
 }
 
 bool GlslWriter::writesTransposedField(const ir::Expr* lhs) const {
@@ -378,10 +405,15 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             if (lhs->op == ExprOp::Index && lhs->operands[0]->type->kind == TypeKind::Resource &&
                 lhs->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
                 lhs->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D) {
-                if (e->assignOp != ast::AssignOp::Assign)
-                    return unsupported(e->loc, "compound assignment to a storage image element");
+                if (e->assignOp != ast::AssignOp::Assign) return imageCompoundStore(e);
                 return resourceIndex(lhs, e->operands[1]);
             }
+            for (const ir::Expr* at = lhs;
+                 at->op == ExprOp::Field || at->op == ExprOp::Swizzle || at->op == ExprOp::Index; at = at->operands[0])
+                if (at != lhs && at->op == ExprOp::Index && at->operands[0]->type->kind == TypeKind::Resource &&
+                    at->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
+                    at->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D)
+                    return unsupported(e->loc, "writing part of a storage image element (a component or swizzle)");
             const ir::Type* t = lhs->type;
             if (isArrayMatrix(t) && e->assignOp != ast::AssignOp::Assign) {
                 static const std::pair<ast::AssignOp, ast::BinaryOp> kOps[] = {

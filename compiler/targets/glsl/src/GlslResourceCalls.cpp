@@ -219,7 +219,7 @@ std::string GlslWriter::resourceCall(const ir::Expr* e) {
     return unsupported(e->loc, "the method " + std::string(m) + " of " + ast::typeName(type));
 }
 
-std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign) {
+std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign, const std::string* storedText) {
     const ir::Expr* res = e->operands[0];
     const ir::Type* type = res->type;
     const RK kind = type->resource;
@@ -231,10 +231,10 @@ std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign)
                                   ? expr(e->operands[1])
                                   : vectorTypeName(ScalarKind::Int, n, e->loc) + "(" + expr(e->operands[1]) + ")";
     if (isImage(kind)) {
-        if (!assign) return "imageLoad(" + expr(res) + ", " + coord + ")" + resultSwizzle(type->element);
+        if (!assign && !storedText) return "imageLoad(" + expr(res) + ", " + coord + ")" + resultSwizzle(type->element);
         const ir::Type* element = type->element;
         const uint32_t w = element->kind == TypeKind::Vector ? element->cols : 1;
-        std::string value = expr(assign);
+        std::string value = storedText ? *storedText : expr(assign);
         if (w != 4) {
             const std::string zero = element->scalar == ScalarKind::Float  ? "0.0"
                                      : element->scalar == ScalarKind::UInt ? "0u"

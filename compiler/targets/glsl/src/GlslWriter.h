@@ -96,6 +96,7 @@ public:
     std::string arrayMatrixMul(const ir::Expr* e);
     /// A write (assignment or ++/--) into a column_major field: the whole matrix or one element.
     bool writesTransposedField(const ir::Expr* lhs) const;
+    std::string imageCompoundStore(const ir::Expr* e);
     std::string transposedFieldStore(const ir::Expr* e);
     /// A column_major matrix field, stored transposed (GlslDecls.cpp) and read through transpose().
     bool isTransposedField(const ir::Expr* e) const;
@@ -108,7 +109,7 @@ public:
     // ---- GlslResourceCalls.cpp ----------------------------------------------------------------------
     std::string resourceCall(const ir::Expr* e);
     /// `buffer[i]` / `image[p]` / `texture[p]` as an r-value; `assign` set: an image store of `*assign`.
-    std::string resourceIndex(const ir::Expr* e, const ir::Expr* assign);
+    std::string resourceIndex(const ir::Expr* e, const ir::Expr* assign, const std::string* storedText = nullptr);
 
     const ir::Module& m_module;
     const layout::ProgramBindingLayout& m_bindings;

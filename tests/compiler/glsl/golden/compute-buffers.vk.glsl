@@ -45,10 +45,10 @@ void histogram(uvec3 id, uint gi)
         v.y += weight(float(i)) * mix(v.z, v.w, 0.5);
     }
     switch (gi % 3u) {
-        case 0:
+        case 0u:
             v.x = 1.0;
             break;
-        case 1:
+        case 1u:
             v.x = 2.0;
             break;
         default:

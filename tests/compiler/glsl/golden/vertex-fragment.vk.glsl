@@ -1,5 +1,6 @@
 // entry vsMain
 #version 450
+#extension GL_ARB_shader_draw_parameters : require
 
 struct VsOut {
     vec4 position;
@@ -47,7 +48,7 @@ void main()
     input_1.position = in_position;
     input_1.normal = in_normal;
     input_1.uv = in_uv;
-    uint instance = uint(gl_InstanceIndex);
+    uint instance = uint(gl_InstanceIndex - gl_BaseInstanceARB);
     VsOut result = vsMain(input_1, instance);
     gl_Position = result.position;
     out_normal = result.normal;

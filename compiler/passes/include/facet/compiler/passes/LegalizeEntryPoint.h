@@ -26,6 +26,7 @@ struct InterfaceVariable {
     bool isInput = true;
     bool isBuiltin = false;  // global->name is the GLSL builtin's name (gl_Position), declared by GLSL itself
     uint32_t location = 0;   // user varyings
+    int32_t blendIndex = -1; // a fragment output's `[[vk::index(n)]]` (dual-source blending), -1 when none
     ir::Interpolation interpolation = ir::Interpolation::Default;
     std::string extension;      // builtins: the GLSL extension that declares it (GL_EXT_multiview), or empty
     std::string redeclaration;  // builtins: a declaration the stage must carry (a size, a depth layout), or empty
