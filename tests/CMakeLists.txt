@@ -91,6 +91,7 @@ add_subdirectory(compute)  # the compute corpus, run by facet-run on every backe
 add_subdirectory(layout-driver)  # reflected layouts against the GL driver, SPIR-V decorations, C++ mirrors
 add_subdirectory(fuzz)  # the front-end fuzz target's regression inputs (docs/fuzzing.md)
 add_subdirectory(paper)  # the paper's forward pass, compiled and rendered on every backend
+add_subdirectory(system-values)  # vertex and fragment system values rendered on every backend
 add_subdirectory(shaderlib)  # the shader library: every module and variant compiles, mirrors match reflection
 add_subdirectory(quad-light)  # the quad light added by extension in one file; its LTC fit
 add_subdirectory(rhi-reflect)  # block cursors by field path, type IDs, the variant cache

@@ -239,6 +239,14 @@ void CommandReplayGL::applyPipeline(const PipelineGL& p) {
         m_vaoIndex = kUnknown;
         m_indexDirty = m_index.buffer != 0;
     }
+    if (const int clip = int(p.programGL().clipDistances()); clip != m_clipDistances) {
+        for (int i = 0; i < 8; ++i) {
+            const bool was = m_clipDistances < 0 ? i >= clip : i < m_clipDistances;  // unknown: force each
+            if ((i < clip) != was || m_clipDistances < 0)
+                i < clip ? gl.Enable(GL_CLIP_DISTANCE0 + GLenum(i)) : gl.Disable(GL_CLIP_DISTANCE0 + GLenum(i));
+        }
+        m_clipDistances = clip;
+    }
     if (int(p.cullEnable()) != m_cullEnable) {
         p.cullEnable() ? gl.Enable(GL_CULL_FACE) : gl.Disable(GL_CULL_FACE);
         m_cullEnable = p.cullEnable();

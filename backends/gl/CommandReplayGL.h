@@ -63,6 +63,7 @@ private:
     GLuint m_program = kUnknown, m_vao = kUnknown, m_framebuffer = kUnknown;
     const ProgramGL* m_blockProgram = nullptr;  // the program whose bases the bound blocks used
     int m_cullEnable = -1, m_depthTest = -1, m_depthWrite = -1, m_scissorTest = -1;
+    int m_clipDistances = -1;  // how many GL_CLIP_DISTANCEi are enabled (-1: not known)
     uint32_t m_passWidth = 0, m_passHeight = 0;
     GLenum m_cullFace = kUnknown, m_frontFace = kUnknown, m_depthFunc = kUnknown;
     BlendStateGL m_blend[kMaxColorAttachments];

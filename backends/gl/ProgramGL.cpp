@@ -1,5 +1,6 @@
 #include "ProgramGL.h"
 
+#include <cstdlib>
 #include <string>
 
 namespace facet::rhi::gl {
@@ -67,6 +68,12 @@ ProgramGL::ProgramGL(DeviceGL& device, const ProgramDesc& desc, GLuint name)
         for (const SlotDesc& slot : block->desc().slots)
             m_writesStorage |=
                 (slot.kind == SlotKind::StorageBuffer && slot.writable) || slot.kind == SlotKind::StorageImage;
+    for (const ShaderStageDesc& stage : desc.stages) {
+        if (stage.stage != ShaderStage::Vertex) continue;
+        const std::string marker = "out float gl_ClipDistance[";
+        const size_t at = stage.glsl.find(marker);
+        if (at != std::string::npos) m_clipDistances = uint32_t(std::strtoul(stage.glsl.c_str() + at + marker.size(), nullptr, 10));
+    }
 }
 
 Result<Ref<ShaderProgram>> ProgramGL::create(DeviceGL& device, const ProgramDesc& desc) {

@@ -27,10 +27,15 @@ public:
     /// Some block has a writable storage buffer or a storage image: shader writes need a memory barrier
     /// before later commands read them.
     bool writesStorage() const { return m_writesStorage; }
+    /// How many gl_ClipDistance elements the vertex stage writes (its `out float gl_ClipDistance[N];`). GL
+    /// clips by a distance only while GL_CLIP_DISTANCEi is enabled, Vulkan whenever the shader declares it:
+    /// the replay enables exactly these, so both clip alike.
+    uint32_t clipDistances() const { return m_clipDistances; }
 
 private:
     GLuint m_name;
     bool m_writesStorage = false;
+    uint32_t m_clipDistances = 0;
     uint32_t m_bases[kMaxBlocks][size_t(GlBindingClass::Count)] = {};
 };
 
