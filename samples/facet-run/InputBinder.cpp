@@ -263,6 +263,9 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
         case InputValue::Kind::Object:
             status = writeObject(place, value);
             break;
+        case InputValue::Kind::StorageTexture:
+            status = writeTexture(place, value);
+            break;
     }
     if (status.ok() || status.message().find(": error: ") != std::string::npos) return status;
     return at(value.location, status.message());
@@ -288,6 +291,21 @@ Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
     contents.output = value.output;
     contents.words = value.words;
     if (value.output) m_outputs.push_back({place.block, slot.value(), place.element, place.name});
+    return {};
+}
+
+Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
+    const TypeLayout& node = *place.node;
+    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageImage);
+    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a storage image: a RWTexture2D cannot fill it");
+    SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
+    if (contents.set) return makeError(describe(place.name, node) + " is given a texture twice");
+    contents.set = true;
+    contents.texture = true;
+    contents.textureSize = value.textureSize;
+    contents.textureFormat = value.textureFormat;
+    contents.contentOne = value.contentOne;
+    contents.location = value.location.text();
     return {};
 }
 
@@ -375,8 +393,10 @@ Status InputBinder::checkComplete() const {
             const layout::SlotLayout& slot = block.slots[s];
             std::string where = "'" + slot.name + "' (a " + layout::slotKindName(slot.kind) + " slot of block '" +
                                 contents.block->parameterName + "')";
-            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer)
-                return makeError("unsupported parameter " + where + ": facet-run fills buffers and uniform data only");
+            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer &&
+                !(slot.kind == layout::SlotKind::StorageImage && slot.textureShape == layout::TextureShape::Texture2D))
+                return makeError("unsupported parameter " + where +
+                                 ": facet-run fills buffers, uniform data and RWTexture2D only");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)
                 if (!contents.slots[s][e].set)
                     return makeError("shader parameter " + where +

@@ -19,6 +19,12 @@ struct SlotContents {
     bool set = false;
     bool output = false;  // a storage buffer marked `out`: read back and printed
     std::vector<uint32_t> words;
+    /// A storage image (RWTexture2D): its size, format name and initial content (see InputValue).
+    bool texture = false;
+    uint32_t textureSize = 0;
+    std::string textureFormat;
+    bool contentOne = false;
+    std::string location;  // the directive's file:line:col, for errors found on the device
 };
 
 /// Everything the directives put into one block of the program.
@@ -59,6 +65,7 @@ private:
     Result<uint32_t> slotAt(const Place& at, compiler::layout::SlotKind kind) const;
     Status write(const Place& at, const InputValue& value);
     Status writeBuffer(const Place& at, const InputValue& value);
+    Status writeTexture(const Place& at, const InputValue& value);
     Status writeUniformBlock(const Place& at, const InputValue& value);
     Status writeObject(const Place& at, const InputValue& value);
     /// Raw words at the place's offset; `room` is how many bytes the place holds.

@@ -15,6 +15,7 @@ struct DeviceInputs {
     std::vector<rhi::Ref<rhi::BlockLayout>> layouts;
     std::vector<rhi::Ref<rhi::ParameterBlock>> blocks;
     std::vector<std::vector<std::vector<rhi::Ref<rhi::Buffer>>>> buffers;  // [block][slot][element]
+    std::vector<rhi::Ref<rhi::Texture>> images;  // the storage images, kept alive for the dispatch
 };
 
 Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents& contents, bool uniform,
@@ -26,6 +27,37 @@ Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents
     desc.memory = rhi::MemoryLocation::DeviceLocal;
     desc.label = label;
     return device.createBuffer(desc, contents.words.data());
+}
+
+/// A storage image for a RWTexture2D directive: Slang's format names for the formats the RHI has (the format
+/// the element type gives when none is written), every texel zero or one.
+Result<rhi::Ref<rhi::Texture>> makeStorageImage(rhi::Device& device, const SlotContents& contents,
+                                                const layout::SlotLayout& slot, const std::string& label) {
+    const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
+    std::string format = contents.textureFormat;
+    if (format.empty() && element) {  // what the shader's element type implies
+        const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
+        const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+        format = isUint && n == 1 ? "R32Uint" : n == 4 ? "RGBA32Float" : n == 1 ? "R_Float32" : "";
+    }
+    rhi::TextureDesc desc;
+    if (format == "R32Uint" || format == "R32_UINT") desc.format = rhi::Format::R32Uint;
+    else if (format == "R_Float32" || format == "R32Float" || format == "R32_FLOAT") desc.format = rhi::Format::R32Float;
+    else if (format == "RGBA32Float" || format == "RGBA_Float32") desc.format = rhi::Format::RGBA32Float;
+    else
+        return makeError(contents.location + ": error: unsupported RWTexture2D format '" + format +
+                         "' (facet-run has R32Uint, R_Float32, RGBA32Float)");
+    desc.width = desc.height = contents.textureSize;
+    desc.usage = rhi::TextureUsage::Storage | rhi::TextureUsage::CopyDestination;
+    desc.label = label;
+    Result<rhi::Ref<rhi::Texture>> texture = device.createTexture(desc);
+    if (!texture.ok()) return texture;
+    const uint32_t texelWords = rhi::formatTexelSize(desc.format) / 4;
+    const uint32_t one = desc.format == rhi::Format::R32Uint ? 1u : 0x3F800000u;
+    std::vector<uint32_t> texels(size_t(desc.width) * desc.height * texelWords, contents.contentOne ? one : 0u);
+    Status written = device.writeTexture(texture.value(), 0, 0, texels.data(), texels.size() * 4);
+    if (!written.ok()) return written.error();
+    return texture;
 }
 
 Result<DeviceInputs> createInputs(rhi::Device& device, const compiler::CompiledProgram& program,
@@ -56,6 +88,15 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const compiler::CompiledP
             for (uint32_t e = 0; e < contents.slots[s].size(); ++e) {
                 std::string label = blockName + "." + slots[s].name +
                                     (slots[s].count > 1 ? "[" + std::to_string(e) + "]" : std::string());
+                if (slots[s].kind == layout::SlotKind::StorageImage) {
+                    Result<rhi::Ref<rhi::Texture>> image = makeStorageImage(device, contents.slots[s][e], slots[s], label);
+                    if (!image.ok()) return image.error();
+                    Status bound = block.value()->setStorageImage(s, image.value());
+                    if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
+                    created.images.push_back(image.value());
+                    elements.push_back(nullptr);
+                    continue;
+                }
                 Result<rhi::Ref<rhi::Buffer>> buffer = makeBuffer(device, contents.slots[s][e], uniform, label);
                 if (!buffer.ok()) return fail("buffer '" + label + "'", buffer.error());
                 Status bound = uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)

@@ -6,6 +6,7 @@
 //   //TEST_INPUT:uniform(data=[7]):name=gParams.items[1].count              raw words at one field's offset
 //   //TEST_INPUT: set outputBuffer = out ubuffer(data=[0 0 0 0], stride=4)  the object form of the same
 //   //TEST_INPUT: set gBlock = new Params{ 3, 1.5, ubuffer(data=[1 2], stride=4) }   fields in declaration order
+//   //TEST_INPUT: RWTexture2D(format=R32Uint, size=4, content=zero):name=tex   a storage image (2D: the RHI's)
 //
 // Parsing knows nothing about the shader: names and field orders are resolved later, against the program's
 // reflected layout (InputBinder). Errors name the file, line and column of the offending text.
@@ -34,6 +35,7 @@ struct InputValue {
         UniformBlock,   // cbuffer(...): raw words for a constant buffer, a uniform block or a ParameterBlock's data
         UniformWords,   // uniform(...), or a literal number in the object form: raw words at a field's offset
         Object,         // new Type{ ... } or { ... }: `fields` fill the target's fields in declaration order
+        StorageTexture, // RWTexture2D(format=R32Uint, size=4, content=zero): a new storage image
     };
     Kind kind = Kind::UniformWords;
     DirectiveLocation location;
@@ -46,6 +48,11 @@ struct InputValue {
     /// Object: the type written after `new` (empty for `{ ... }`), checked against the target's type.
     std::string typeName;
     std::vector<InputValue> fields;
+    /// RWTexture2D: its width and height, format name (Slang's: R32Uint, R_Float32, RGBA32Float) and whether
+    /// every component starts at one (`content=one`) instead of zero.
+    uint32_t textureSize = 0;
+    std::string textureFormat;
+    bool contentOne = false;
 };
 
 /// One `//TEST_INPUT` line: a value for the shader parameter (or field path) `name`.

@@ -206,3 +206,7 @@ def case_stmts_system_values_compute():
 
 def case_stmts_enum_underlying():
     return ints([0xFFFFFFFF, 1, 0x80000000 // 65536, 2 * 10 + 3, 95, 1, 7, 1, 1, 0x7FFFFFFF])
+
+
+def case_stmts_rwtexture_access():
+    return ints([12, 0xFF, 0, 404, 808, 10, 25, 5 * 1000 + 35, 15, 4])
