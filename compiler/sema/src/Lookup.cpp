@@ -11,6 +11,10 @@ namespace {
 void addNamed(const ContainerDecl* container, std::string_view name, std::vector<Decl*>& out) {
     for (Decl* m : container->members) {
         if (m->name.text() == name) out.push_back(m);
+        // The cases of an unscoped enum are members of its container too (`Outer::M2`, `ns::Red`).
+        if (auto* e = m->as<EnumDecl>(); e && !e->isClass)
+            for (Decl* c : e->members)
+                if (c->name.text() == name) out.push_back(c);
         // cbuffer fields are members of the container holding the cbuffer.
         if (auto* cb = m->as<CBufferDecl>())
             for (Decl* f : cb->members)

@@ -190,21 +190,33 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
         }
         case NodeKind::GenericAppExpr: {
             auto* app = static_cast<GenericAppExpr*>(expr);
-            auto* baseName = app->base->as<NameExpr>();
-            if (!baseName) return nullptr;
-            Found f = lookupName(baseName->name.text());
+            // `Box<int>`, or a generic of a namespace: `G::Box<int>`, `G.Box<int>`.
+            std::string_view baseText;
+            Found f;
+            if (auto* baseName = app->base->as<NameExpr>()) {
+                baseText = baseName->name.text();
+                f = lookupName(baseText);
+            } else {
+                Expr* outer = nullptr;
+                if (auto* m = app->base->as<MemberExpr>()) outer = m->base, baseText = m->member.text();
+                else if (auto* sm = app->base->as<StaticMemberExpr>()) outer = sm->base, baseText = sm->member.text();
+                Decl* ns = outer ? namespaceNamed(outer) : nullptr;
+                if (!ns) return nullptr;
+                f = lookupMember(types.namespaceType(ns), baseText);
+                if (f.decls.empty()) return nullptr;  // no builtin generics inside namespaces
+            }
             Decl* decl = nullptr;
             for (Decl* d : f.decls)
                 if (isTypeDecl(d)) decl = d;
             if (decl == nullptr) {
                 if (!f.decls.empty()) return nullptr;  // a generic function: `f<T>` is not a type
                 ResourceKind rk{};
-                BuiltinGeneric g = builtinGenericNamed(baseName->name.text(), rk);
+                BuiltinGeneric g = builtinGenericNamed(baseText, rk);
                 if (g == BuiltinGeneric::None) return nullptr;
                 size_t want = g == BuiltinGeneric::Vector ? 2 : g == BuiltinGeneric::Matrix ? 3 : 1;
                 if (app->args.size() != want) {
                     error(DiagCode::GenericArgumentCount, *expr,
-                          "'" + std::string(baseName->name.text()) + "' takes " + std::to_string(want) +
+                          "'" + std::string(baseText) + "' takes " + std::to_string(want) +
                               " generic argument" + (want == 1 ? "" : "s") + ", not " + std::to_string(app->args.size()));
                     return expr->type = types.errorType();
                 }

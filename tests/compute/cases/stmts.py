@@ -210,3 +210,7 @@ def case_stmts_enum_underlying():
 
 def case_stmts_rwtexture_access():
     return ints([12, 0xFF, 0, 404, 808, 10, 25, 5 * 1000 + 35, 15, 4])
+
+
+def case_stmts_scoped_generics_enums():
+    return ints([5, 4 * 2 + 1 * 3, 4 + 3, 3, 2 + 1 + 4, 9, 8 + 7, 3])
