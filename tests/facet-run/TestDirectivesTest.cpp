@@ -154,6 +154,29 @@ TEST(Directives, CarriageReturnsAreIgnored) {
     EXPECT_EQ(d.inputs[0].name, "o");
 }
 
+TEST(Directives, StorageTexturesWithSlangsOptions) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: RWTexture2D(format=R32Uint, size=4, content = zero, mipMaps = 1):name outputTexture\n"
+        "//TEST_INPUT: RWTexture2D(size=8, content=one):name=weights\n");
+    ASSERT_EQ(d.inputs.size(), 2u);
+    EXPECT_EQ(d.inputs[0].value.kind, Kind::StorageTexture);
+    EXPECT_EQ(d.inputs[0].name, "outputTexture");
+    EXPECT_EQ(d.inputs[0].value.textureFormat, "R32Uint");
+    EXPECT_EQ(d.inputs[0].value.textureSize, 4u);
+    EXPECT_FALSE(d.inputs[0].value.contentOne);
+    EXPECT_EQ(d.inputs[1].value.textureFormat, "");  // the element type's format
+    EXPECT_TRUE(d.inputs[1].value.contentOne);
+}
+
+TEST(DirectiveErrors, StorageTextureOptions) {
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, mipMaps=3):name=t\n").find("one mip level"), std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, arrayLength=2):name=t\n").find("unsupported option 'arrayLength'"),
+              std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(format=R32Uint):name=t\n").find("needs size=N"), std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, content=random):name=t\n").find("zero or one"),
+              std::string::npos);
+}
+
 TEST(DirectiveErrors, UnsupportedKindIsNamedWithItsLocation) {
     std::string message = parseError("\n//TEST_INPUT:Texture2D(size=4, content=one):name=t\n");
     EXPECT_NE(message.find("t.slang:2:14: error: unsupported TEST_INPUT kind 'Texture2D'"), std::string::npos)
