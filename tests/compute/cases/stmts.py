@@ -214,3 +214,19 @@ def case_stmts_rwtexture_access():
 
 def case_stmts_scoped_generics_enums():
     return ints([5, 4 * 2 + 1 * 3, 4 + 3, 3, 2 + 1 + 4, 9, 8 + 7, 3])
+
+
+def case_stmts_matrix_layout_arrays():
+    def from_columns(w):  # a float2x2 stored as its two columns
+        return [[w[0], w[2]], [w[1], w[3]]]
+    c0, c1 = from_columns([1, 2, 3, 4]), from_columns([5, 6, 7, 8])
+    r1 = [[5, 6], [7, 8]]
+    out = [c1[0][0] * 1000 + c1[0][1] * 100 + c1[1][0] * 10 + c1[1][1],
+           r1[0][0] * 1000 + r1[0][1] * 100 + r1[1][0] * 10 + r1[1][1], c0[1][0], c0[0][1] * 10 + c0[1][0]]
+    c1 = [[10, 20], [30, 40]]
+    c0[0][1] = 50
+    c0 = [[v + 1 for v in row] for row in c0]
+    out += [c1[1][0], c0[0][1]]
+    columns = lambda m: [m[0][0], m[1][0], m[0][1], m[1][1]]
+    words = columns(c0) + columns(c1) + [1, 2, 3, 4, 5, 6, 7, 8]
+    return floats(words) + ints(out)

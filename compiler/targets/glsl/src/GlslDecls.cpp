@@ -87,12 +87,18 @@ std::string GlslWriter::structDecls() {
             if (f.type && f.type->kind == TypeKind::Resource)
                 internalError(fieldAt, "a resource field left in struct " + s->name);
             std::string type = typeName(f.type, fieldAt);
+            auto transposedName = [](const ir::Type* m) {
+                return std::string(m->scalar == ScalarKind::Double ? "dmat" : "mat") + std::to_string(m->cols) +
+                       (m->rows == m->cols ? "" : "x" + std::to_string(m->rows));
+            };
             if (f.columnMajor && f.type->kind == TypeKind::Matrix && !isArrayMatrix(f.type)) {
                 // GLSL takes no layout qualifiers on struct members: a column_major field is stored as the
                 // transposed GLSL matrix (its columns are the HLSL columns) and read through transpose().
-                type = std::string(f.type->scalar == ScalarKind::Double ? "dmat" : "mat") +
-                       std::to_string(f.type->cols) +
-                       (f.type->rows == f.type->cols ? "" : "x" + std::to_string(f.type->rows));
+                type = transposedName(f.type);
+            } else if (f.columnMajor && f.type->kind == TypeKind::Array && f.type->count.isConst() &&
+                       f.type->element->kind == TypeKind::Matrix && !isArrayMatrix(f.type->element)) {
+                // An array of them: each element stored transposed, read as transpose(a[i]).
+                type = transposedName(f.type->element) + "[" + std::to_string(f.type->count.value) + "]";
             } else if (f.columnMajor && f.type->kind != TypeKind::Scalar && f.type->kind != TypeKind::Vector) {
                 unsupported(fieldAt, "column_major on a field of type " + ast::typeName(f.type));
             }

@@ -78,6 +78,24 @@ bool GlslWriter::isTransposedField(const ir::Expr* e) const {
     return def && e->index < def->fields.size() && def->fields[e->index].columnMajor;
 }
 
+bool GlslWriter::isTransposedArrayField(const ir::Expr* e) const {
+    if (e->op != ExprOp::Field || e->type->kind != TypeKind::Array || !e->type->element ||
+        e->type->element->kind != TypeKind::Matrix || isArrayMatrix(e->type->element))
+        return false;
+    const ir::StructDef* def = passes::structOf(m_module, e->operands[0]->type);
+    return def && e->index < def->fields.size() && def->fields[e->index].columnMajor;
+}
+
+std::string GlslWriter::transposedStorage(const ir::Expr* m) {
+    auto raw = [&](const ir::Expr* field) {
+        return operand(field->operands[0]) + "." + fieldName(field->operands[0]->type, field->index, field->loc);
+    };
+    if (isTransposedField(m)) return raw(m);
+    if (m->op == ExprOp::Index && isTransposedArrayField(m->operands[0]))
+        return raw(m->operands[0]) + "[" + expr(m->operands[1]) + "]";
+    return "";
+}
+
 std::string GlslWriter::imageCompoundStore(const ir::Expr* e) {
     // `img[p] op= v` is imageStore(img, p, imageLoad(img, p) op v): the coordinate is written twice, so it
     // must have no effects; %, shifts and logic on floats go through the operators GLSL has for the type.
@@ -107,7 +125,7 @@ std::string GlslWriter::imageCompoundStore(const ir::Expr* e) {
 bool GlslWriter::writesTransposedField(const ir::Expr* lhs) const {
     for (const ir::Expr* at = lhs; at->op == ExprOp::Field || at->op == ExprOp::Index || at->op == ExprOp::Swizzle;
          at = at->operands[0])
-        if (isTransposedField(at)) return true;
+        if (isTransposedField(at) || isTransposedArrayField(at)) return true;
     return false;
 }
 
@@ -116,18 +134,14 @@ std::string GlslWriter::transposedFieldStore(const ir::Expr* e) {
     // through transpose(), one element `m[r][c]` as the stored `[c][r]`; a row or a swizzle of one has no
     // single GLSL l-value.
     const ir::Expr* lhs = e->operands[0];
-    auto raw = [&](const ir::Expr* field) {
-        return operand(field->operands[0]) + "." + fieldName(field->operands[0]->type, field->index, field->loc);
-    };
     std::string target;
     bool whole = false;
-    if (isTransposedField(lhs)) {
-        target = raw(lhs);
+    if (std::string m = transposedStorage(lhs); !m.empty()) {
+        target = m;
         whole = true;
     } else if (lhs->op == ExprOp::Index && lhs->operands[0]->op == ExprOp::Index &&
-               isTransposedField(lhs->operands[0]->operands[0])) {
-        target = raw(lhs->operands[0]->operands[0]) + "[" + expr(lhs->operands[1]) + "][" +
-                 expr(lhs->operands[0]->operands[1]) + "]";
+               !(m = transposedStorage(lhs->operands[0]->operands[0])).empty()) {
+        target = m + "[" + expr(lhs->operands[1]) + "][" + expr(lhs->operands[0]->operands[1]) + "]";
     } else {
         return unsupported(e->loc, "writing a row or a swizzle of a column_major field");
     }
@@ -277,12 +291,15 @@ std::string GlslWriter::expr(const ir::Expr* e) {
         case ExprOp::Deref:
             return internalError(e->loc, "a ParameterBlock dereference after resource legalization");
         case ExprOp::Field: {
+            if (isTransposedArrayField(e))  // its elements are read one by one (Index below)
+                return unsupported(e->loc, "a whole array of column_major matrices as a value");
             const std::string access = op(0) + "." + fieldName(e->operands[0]->type, e->index, e->loc);
             return isTransposedField(e) ? "transpose(" + access + ")" : access;
         }
         case ExprOp::Index: {
             const ir::Type* base = e->operands[0]->type;
             if (base->kind == TypeKind::Resource) return resourceIndex(e, nullptr);
+            if (isTransposedArrayField(e->operands[0])) return "transpose(" + transposedStorage(e) + ")";
             return op(0) + "[" + expr(e->operands[1]) + "]";
         }
         case ExprOp::Swizzle: {
@@ -392,7 +409,15 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             auto it = m_functionNames.find(e->callee);
             if (it == m_functionNames.end()) return internalError(e->loc, "a call of a function outside the module");
             std::string out = it->second + "(";
-            for (size_t i = 0; i < e->operands.size(); ++i) out += (i ? ", " : "") + expr(e->operands[i]);
+            for (size_t i = 0; i < e->operands.size(); ++i) {
+                // An out / inout argument is an l-value: a column_major matrix (stored transposed, read through
+                // transpose()) has none.
+                const bool written = i < e->callee->params.size() &&
+                                     e->callee->params[i].direction != ir::ParamDirection::In;
+                if (written && writesTransposedField(e->operands[i]))
+                    return unsupported(e->operands[i]->loc, "passing (part of) a column_major matrix to an out or inout parameter");
+                out += (i ? ", " : "") + expr(e->operands[i]);
+            }
             return out + ")";
         }
         case ExprOp::Intrinsic:

@@ -96,6 +96,11 @@ public:
     std::string arrayMatrixMul(const ir::Expr* e);
     /// A write (assignment or ++/--) into a column_major field: the whole matrix or one element.
     bool writesTransposedField(const ir::Expr* lhs) const;
+    /// A field holding an array of column_major matrices (each element stored transposed).
+    bool isTransposedArrayField(const ir::Expr* e) const;
+    /// The GLSL storage of a matrix kept transposed (a column_major field, or an element of an array of them);
+    /// empty for any other expression.
+    std::string transposedStorage(const ir::Expr* m);
     std::string imageCompoundStore(const ir::Expr* e);
     std::string transposedFieldStore(const ir::Expr* e);
     /// A column_major matrix field, stored transposed (GlslDecls.cpp) and read through transpose().
