@@ -66,6 +66,19 @@ RWStructuredBuffer<S> outputBuffer;
                 "column-major-row.slang:4:35", "a row or a swizzle of a column_major field");
 }
 
+TEST(StmtsDiagnostics, ColumnMajorStorageWithoutAnLValue) {
+    const std::string head = "struct S { column_major float2x2 m; column_major float2x2 a[2]; };\n"
+                             "RWStructuredBuffer<S> outputBuffer;\nvoid bump(inout float2x2 m) { m[0][0] += 1; }\n";
+    expectE0002(compile("column-major-inout", head + R"(
+[numthreads(1, 1, 1)] void cs() { bump(outputBuffer[0].m); }
+)", "glsl-vk", "cs", "compute"),
+                "column-major-inout.slang:5:40", "to an out or inout parameter");
+    expectE0002(compile("column-major-array-value", head + R"(
+[numthreads(1, 1, 1)] void cs() { float2x2 copy[2] = outputBuffer[0].a; outputBuffer[0].m = copy[1]; }
+)", "glsl-vk", "cs", "compute"),
+                "column-major-array-value.slang:5:54", "a whole array of column_major matrices");
+}
+
 TEST(StmtsDiagnostics, LayoutQualifierFacetDoesNotFollow) {
     expectE0002(compile("layout-std430", R"(
 layout(std430, binding = 0) RWStructuredBuffer<float> outputBuffer;
