@@ -3,6 +3,7 @@ find_package(Vulkan REQUIRED)                 # Vulkan::Vulkan
 find_package(Threads REQUIRED)                # must come before glslang, or its config fails
 find_package(glslang 12 CONFIG REQUIRED)      # glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
 find_package(SPIRV-Tools CONFIG REQUIRED)     # SPIRV-Tools-static (in-process spirv-val)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED) # SPIRV-Tools-opt (facetc -O1..-O3)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # PkgConfig::OSMESA
 pkg_check_modules(EGL    REQUIRED IMPORTED_TARGET egl)      # PkgConfig::EGL

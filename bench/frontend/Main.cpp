@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 #include "ModuleGenerator.h"
 #include "facet/compiler/Diagnostics.h"
 #include "facet/compiler/Parser.h"
@@ -206,13 +206,13 @@ void benchLibrary(const Options& options) {
         auto start = Clock::now();
         for (const fs::path& file : files) {
             driver::Options check;
-            check.inputFile = file.string();
+            check.inputFiles = {file.string()};
             check.includePaths = {file.parent_path().string()};
             for (const std::string& dir : options.libraryDirs) check.includePaths.push_back(dir);
-            driver::FrontEndResult result = driver::runFrontEnd(check);
+            driver::FacetcResult result = driver::runFacetc(check);
             if (run == 0) {
                 bytes += fs::file_size(file);
-                if (!result.succeeded) ++failed;
+                if (!result.succeeded()) ++failed;
             }
         }
         runs.push_back(secondsSince(start));

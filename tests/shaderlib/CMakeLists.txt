@@ -11,7 +11,7 @@ add_executable(facet_shaderlib_tests
   GlueTest.cpp
   BlockBranchAnalysis.cpp
   BlockBranchTest.cpp)
-find_package(SPIRV-Tools-opt CONFIG REQUIRED)  # the optimizer the branch analysis runs first
+# SPIRV-Tools-opt is found once in cmake/Dependencies.cmake; the branch analysis runs its optimizer first
 target_link_libraries(facet_shaderlib_tests PRIVATE facet_compiler_api facet_shaderlib facet_test_main SPIRV-Tools-opt)
 target_compile_definitions(facet_shaderlib_tests PRIVATE FACETC_PATH="$<TARGET_FILE:facetc>")
 add_dependencies(facet_shaderlib_tests facetc)

@@ -36,6 +36,13 @@ void ModuleFinder::addSearchPath(const fs::path& dir) {
     if (std::find(m_searchPath.begin(), m_searchPath.end(), dir) == m_searchPath.end()) m_searchPath.push_back(dir);
 }
 
+void ModuleFinder::addFileFolder(const fs::path& dir) {
+    auto firstInclude = m_searchPath.begin() + long(m_fileFolders);
+    if (std::find(m_searchPath.begin(), firstInclude, dir) != firstInclude) return;
+    m_searchPath.insert(firstInclude, dir);
+    ++m_fileFolders;
+}
+
 ast::ModuleDecl* ModuleFinder::load(std::string_view name) {
     auto cached = m_byName.find(name);
     if (cached != m_byName.end()) return cached->second;

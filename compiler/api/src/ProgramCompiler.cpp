@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <chrono>
 
+#include "facet/compiler/ir/IrPrinter.h"
+#include "facet/compiler/ir/IrValidator.h"
+
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"
@@ -19,13 +22,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-std::string requestKey(const ProgramRequest& request) {
-    std::string key = targetName(request.target);
-    for (const EntryPointRef& e : request.entryPoints)
-        key += "|" + std::to_string(reinterpret_cast<uintptr_t>(e.decl)) + ":" + stageName(e.stage);
-    for (const SpecializationArg& a : request.args)
-        key += a.isValue ? "|v" + std::to_string(a.value) : "|t" + std::to_string(reinterpret_cast<uintptr_t>(a.type.type));
-    return key;
+std::string codeOptionsKey(const CodeOptions& o) {
+    return std::to_string(o.generateCode) + std::to_string(o.validateSpirv) + std::to_string(o.optimizationLevel) +
+           std::to_string(o.debugInfo) + std::to_string(o.lineDirectives) + std::to_string(o.spirvMinorVersion) +
+           std::to_string(o.keepIr);
 }
 
 ir::Stage irStage(Stage stage) {
@@ -69,21 +69,114 @@ const layout::TextureSamplerUses& Session::Impl::textureSamplerUses() {
     return *uses;
 }
 
+Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const EntryPointRef& entry,
+                                           const std::vector<ast::GenericArg>& args, const CompiledProgram& program) {
+    const ir::Module& generic = *lowered;
+    auto fn = generic.functionOf.find(entry.decl);
+    if (fn == generic.functionOf.end() || fn->second == nullptr)
+        return makeError("entry point '" + entry.name + "' was not lowered to IR");
+    const ir::Function& entryFunction = *fn->second;
+    Kernel kernel;
+    kernel.entryName = entry.name;
+    kernel.stage = entry.stage;
+    for (int i = 0; i < 3; ++i) kernel.numThreads[i] = entryFunction.numThreads[i];
+    auto phase = Clock::now();
+    auto specialized = specializeEntryPoint(generic, entryFunction, args, *checker, diagnostics);
+    if (!specialized.ok()) return failure(specialized.message());
+    ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
+    if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
+    // The stage is the request's: a function without [shader] may be an entry of any stage. Set on the
+    // kernel's own copy, so the session's generic IR stays as lowered.
+    specializedEntry->stage = irStage(entry.stage);
+    if (request.code.keepIr) {
+        ir::ValidateOptions check;
+        check.requireSpecialized = true;
+        for (const std::string& problem : ir::validateModule(*specialized.value(), check))
+            diagnostics.report(DiagCode::InternalError, entry.decl->span, "invalid IR after specialization: " + problem);
+        if (diagnostics.hasErrors()) return failure("invalid IR after specialization");
+        kernel.ir = ir::printModule(*specialized.value());
+    }
+    kernel.specializeSeconds = secondsSince(phase);
+
+    phase = Clock::now();
+    targets::GlslEmitOptions emitOptions;
+    if (request.code.debugInfo && request.code.lineDirectives)
+        emitOptions.lineOf = [this](SourceLoc at) {
+            PresumedLoc where = sources.presume(at);
+            targets::GlslSourceLine line;
+            if (!where.file) return line;
+            line.file = where.file->path;
+            std::replace(line.file.begin(), line.file.end(), '"', '_');
+            std::replace(line.file.begin(), line.file.end(), '\\', '/');
+            line.line = where.line;
+            return line;
+        };
+    const targets::GlslFlavor flavor =
+        request.target == Target::GlslOpenGL ? targets::GlslFlavor::OpenGL : targets::GlslFlavor::Vulkan;
+    auto code = targets::emitGlsl(*specialized.value(), *specializedEntry, program.bindings, flavor, diagnostics,
+                                  emitOptions);
+    if (!code.ok()) return failure(code.message());
+    kernel.emitSeconds = secondsSince(phase);
+    kernel.code = std::move(code.value());
+    if (request.target != Target::Spirv) return kernel;
+
+    glsl::CompileOptions options;
+    options.debugName = entry.name;
+    options.spirvMinorVersion = request.code.spirvMinorVersion;
+    options.debugInfo = request.code.debugInfo;
+    phase = Clock::now();
+    auto spirv = glsl::compileGlslToSpirv(glslangStage(entry.stage), kernel.code, options);
+    if (!spirv.ok()) return internalError(entry, "glslang rejected the GLSL emitted for it", spirv.message());
+    auto optimized = glsl::optimizeSpirv(spirv.value(), request.code.optimizationLevel);
+    if (!optimized.ok()) return internalError(entry, "the SPIR-V optimizer failed on it", optimized.message());
+    kernel.glslangSeconds = secondsSince(phase);
+    if (request.code.validateSpirv) {
+        Status valid = glsl::validateSpirv(optimized.value());
+        if (!valid.ok()) return internalError(entry, "the SPIR-V made from it does not pass spirv-val", valid.message());
+    }
+    kernel.spirv = std::move(optimized.value());
+    return kernel;
+}
+
+Error Session::Impl::internalError(const EntryPointRef& entry, const std::string& what, const std::string& detail) {
+    diagnostics.report(DiagCode::InternalError, SourceSpan{entry.decl->name.loc, uint32_t(entry.decl->name.text().size())},
+                       "internal compiler error in entry point '" + entry.name + "': " + what +
+                           " (please report this with the source):\n" + detail);
+    return failure(what);
+}
+
+/// The request by content: entry points by module path, name and stage, arguments by type (Impl::typeKey) or
+/// value, the target and the code options; and the sources lowering takes, so a program compiled before more
+/// modules were loaded is compiled again against them.
+std::string Session::Impl::requestKey(const ProgramRequest& request) {
+    std::string key = std::string(targetName(request.target)) + "|" + codeOptionsKey(request.code);
+    for (const EntryPointRef& e : request.entryPoints)
+        key += "|" + (e.module ? e.module->path() : std::string("?")) + ":" + e.name + ":" + stageName(e.stage);
+    for (const SpecializationArg& a : request.args)
+        key += a.isValue ? "|v" + std::to_string(a.value) : "|t" + (a.type ? typeKey(a.type.type) : std::string());
+    return key + "|" + loweredKey;
+}
+
 Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& request) {
     if (request.entryPoints.empty()) return makeError("compileProgram: the request names no entry point");
-    const std::string key = requestKey(request);
+    if (m_impl->desc.defaultMatrixLayout == MatrixLayout::RowMajor)
+        return makeError(std::string("error ") + diagCodeName(DiagCode::NotAvailableYet) +
+                         ": -matrix-layout-row-major (row-major as the default matrix layout) is not supported yet");
+    for (const SpecializationArg& a : request.args)
+        if (!a.isValue && !a.type) return makeError("compileProgram: a specialization argument has no type");
+    auto lowerStart = Clock::now();
+    auto lowered = m_impl->loweredIr();  // first: the key names the sources it was lowered from
+    if (!lowered.ok()) return lowered.error();
+    const double lowerSeconds = secondsSince(lowerStart);
+    const std::string key = m_impl->requestKey(request);
     auto cached = m_impl->programs.find(key);
     if (cached != m_impl->programs.end()) return cached->second.get();
 
     auto program = std::make_unique<CompiledProgram>();
     program->target = request.target;
-    auto phase = Clock::now();
-    auto lowered = m_impl->loweredIr();
-    if (!lowered.ok()) return lowered.error();
-    const ir::Module& generic = *lowered.value();
     SemanticChecker& checker = *m_impl->checker;
-    program->lowerSeconds = secondsSince(phase);
-    phase = Clock::now();
+    program->lowerSeconds = lowerSeconds;
+    auto phase = Clock::now();
 
     // The binding layout every stage agrees on: globals of the first entry's module and its imports, then each
     // entry's uniform parameters in entry order (Slang's rule for programs of several entry points).
@@ -100,9 +193,15 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         expected += entry.genericParameterCount;
         counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
     }
-    if (request.args.size() != expected)
-        return makeError("the program's entry points take " + std::to_string(expected) + " generic argument(s) (" +
-                         counts + "), the request gives " + std::to_string(request.args.size()));
+    if (request.args.size() != expected) {
+        const ast::FuncDecl& first = *request.entryPoints[0].decl;
+        m_impl->diagnostics.report(DiagCode::SpecializationArgumentCount,
+                                   SourceSpan{first.name.loc, uint32_t(first.name.text().size())},
+                                   "the program's entry points take " + std::to_string(expected) +
+                                       " specialization argument(s) (" + counts + "), " +
+                                       std::to_string(request.args.size()) + " given");
+        return m_impl->failure("wrong number of specialization arguments");
+    }
     std::vector<std::vector<ast::GenericArg>> argsOf;
     size_t next = 0;
     for (const EntryPointRef& entry : request.entryPoints) {
@@ -123,47 +222,18 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
     program->bindings = std::move(bindings.value());
     program->layoutSeconds = secondsSince(phase);
 
-    const targets::GlslFlavor flavor =
-        request.target == Target::GlslOpenGL ? targets::GlslFlavor::OpenGL : targets::GlslFlavor::Vulkan;
-    for (size_t e = 0; e < request.entryPoints.size(); ++e) {
-        const EntryPointRef& entry = request.entryPoints[e];
-        auto fn = generic.functionOf.find(entry.decl);
-        if (fn == generic.functionOf.end() || fn->second == nullptr)
-            return makeError("entry point '" + entry.name + "' was not lowered to IR");
-        const ir::Function& entryFunction = *fn->second;
-        Kernel kernel;
-        phase = Clock::now();
-        auto specialized = specializeEntryPoint(generic, entryFunction, argsOf[e], checker, m_impl->diagnostics);
-        if (!specialized.ok()) return m_impl->failure(specialized.message());
-        ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
-        if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
-        // The stage is the request's: a function without [shader] may be an entry of any stage. Set on the
-        // kernel's own copy, so the session's generic IR stays as lowered.
-        specializedEntry->stage = irStage(entry.stage);
-        kernel.specializeSeconds = secondsSince(phase);
-        phase = Clock::now();
-        auto code = targets::emitGlsl(*specialized.value(), *specializedEntry, program->bindings, flavor,
-                                      m_impl->diagnostics);
-        if (!code.ok()) return m_impl->failure(code.message());
-        kernel.emitSeconds = secondsSince(phase);
-        kernel.entryName = entry.name;
-        kernel.stage = entry.stage;
-        kernel.code = std::move(code.value());
-        for (int i = 0; i < 3; ++i) kernel.numThreads[i] = entryFunction.numThreads[i];
-        if (request.target == Target::Spirv) {
-            glsl::CompileOptions options;
-            options.debugName = entry.name;
-            phase = Clock::now();
-            auto spirv = glsl::compileGlslToSpirv(glslangStage(entry.stage), kernel.code, options);
-            if (!spirv.ok())
-                return makeError("internal error: glslang rejected the GLSL emitted for '" + entry.name +
-                                 "':\n" + spirv.message());
-            kernel.spirv = std::move(spirv.value());
-            kernel.glslangSeconds = secondsSince(phase);
-        }
-        program->kernels.push_back(std::move(kernel));
+    if (!request.code.generateCode) {
+        m_impl->keepWarnings();
+        const CompiledProgram* result = program.get();
+        m_impl->programs.emplace(key, std::move(program));
+        return result;
     }
-    m_impl->diagnostics.clear();
+    for (size_t e = 0; e < request.entryPoints.size(); ++e) {
+        auto kernel = m_impl->compileKernel(request, request.entryPoints[e], argsOf[e], *program);
+        if (!kernel.ok()) return kernel.error();
+        program->kernels.push_back(std::move(kernel.value()));
+    }
+    m_impl->keepWarnings();
     const CompiledProgram* result = program.get();
     m_impl->programs.emplace(key, std::move(program));
     return result;

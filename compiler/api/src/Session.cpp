@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <utility>
 
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/ast/Expr.h"
+#include "facet/compiler/ir/IrPrinter.h"
+#include "facet/compiler/ir/IrValidator.h"
 #include "facet/compiler/layout/TypeLayout.h"
 #include "facet/compiler/lower/LowerToIr.h"
 
@@ -69,6 +72,11 @@ bool quotable(const std::string& path) { return path.find_first_of("\"\\\n") == 
 Session::Impl::Impl(SessionDesc d) : desc(std::move(d)) {
     preprocessorOptions.includePaths = desc.searchPaths;
     preprocessorOptions.defines = desc.defines;
+    WarningControl control;
+    control.allAsErrors = desc.warnings.allAsErrors;
+    for (int code : desc.warnings.asErrors) control.asErrors.push_back(uint16_t(code));
+    for (int code : desc.warnings.disabled) control.disabled.push_back(uint16_t(code));
+    diagnostics.setWarningControl(std::move(control));
     std::vector<fs::path> searchPath(desc.searchPaths.begin(), desc.searchPaths.end());
     finder = std::make_unique<ModuleFinder>(sources, diagnostics, context, preprocessorOptions, std::move(searchPath));
     checker = std::make_unique<SemanticChecker>(context, sources, diagnostics);
@@ -87,11 +95,13 @@ Error Session::Impl::failure(const std::string& fallback) {
     return makeError(text.empty() ? fallback : text);
 }
 
+void Session::Impl::keepWarnings() { warnings += takeDiagnostics(); }
+
 Result<Module*> Session::Impl::adopt(ast::ModuleDecl* decl, const std::string& path) {
     if (decl == nullptr) return failure("cannot load module '" + path + "'");
     checker->checkModule(*decl);
     if (diagnostics.hasErrors()) return failure("module '" + path + "' has errors");
-    diagnostics.clear();  // warnings of a module that checks are not the caller's failure
+    keepWarnings();  // warnings of a module that checks are not the caller's failure, but facetc prints them
     auto known = moduleOf.find(decl);
     if (known != moduleOf.end()) return known->second;
     auto module = std::make_unique<Module>();
@@ -108,25 +118,64 @@ std::vector<ast::ModuleDecl*> Session::Impl::programFiles(const ast::ModuleDecl&
     return finder->dependencyOrder(const_cast<ast::ModuleDecl&>(module));
 }
 
+std::vector<ast::ModuleDecl*> Session::Impl::programSources() const {
+    std::vector<ast::ModuleDecl*> files;
+    for (ast::ModuleDecl* file : finder->loaded())
+        if (!typeQueries.count(file)) files.push_back(file);
+    return files;
+}
+
 Result<const ir::Module*> Session::Impl::loweredIr() {
-    if (lowered && loweredModuleCount == finder->modules().size()) return lowered.get();
-    lowered = lowerToIr(finder->loaded(), *checker, diagnostics);
-    loweredModuleCount = finder->modules().size();
+    // Keyed by the sources themselves: a type query or a module loaded twice does not lower everything again.
+    std::vector<ast::ModuleDecl*> files = programSources();
+    std::string key;
+    for (ast::ModuleDecl* file : files) {
+        const SourceFile* source = sources.fileOf(file->span.begin);
+        key += source ? source->path + "#" + std::to_string(std::hash<std::string>{}(source->contents)) : "?";
+        key += "\n";
+    }
+    if (lowered && key == loweredKey) return lowered.get();
+    lowered = lowerToIr(files, *checker, diagnostics);
+    loweredKey = key;
     uses.reset();
     if (diagnostics.hasErrors()) {
         lowered.reset();
+        loweredKey.clear();
         return failure("lowering to IR failed");
     }
+    keepWarnings();
     return lowered.get();
+}
+
+std::string Session::Impl::typeKey(const ast::Type* type) const {
+    std::string key = ast::typeName(const_cast<ast::Type*>(type));
+    // Every declaration the type mentions, by file and offset: the spelling alone does not tell two modules'
+    // `Material` apart.
+    std::vector<const ast::Type*> pending{type};
+    while (!pending.empty()) {
+        const ast::Type* t = pending.back();
+        pending.pop_back();
+        if (!t) continue;
+        if (t->decl) {
+            const SourceFile* file = sources.fileOf(t->decl->span.begin);
+            key += "|" + (file ? file->path : std::string("?")) + "@" +
+                   std::to_string(file ? t->decl->span.begin.raw - file->base : 0);
+        }
+        pending.push_back(t->element);
+        pending.push_back(t->base);
+        for (const ast::GenericArg& arg : t->args) pending.push_back(arg.type);
+    }
+    return key;
 }
 
 Session::Session(SessionDesc desc) : m_impl(std::make_unique<Impl>(std::move(desc))) {}
 Session::~Session() = default;
 
 Result<Module*> Session::loadModuleFromFile(const std::string& path) {
-    if (!fs::is_regular_file(path)) return makeError(path + ": error: cannot open file");
-    // A module's own folder is searched for its imports, after the session's search paths.
-    m_impl->finder->addSearchPath(fs::path(path).parent_path());
+    if (!fs::is_regular_file(path))
+        return makeError(path + ": error " + diagCodeName(DiagCode::CannotOpenFile) + ": cannot open '" + path + "'");
+    // A module's own folder is searched for its imports before the session's search paths (Slang's order).
+    m_impl->finder->addFileFolder(fs::path(path).parent_path());
     return m_impl->adopt(m_impl->finder->loadFile(path), path);
 }
 
@@ -169,19 +218,25 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
             ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
             return ref;
         }
-    return makeError("module '" + module.path() + "' has no function named '" + std::string(name) + "'");
+    return makeError(module.path() + ": error " + diagCodeName(DiagCode::NoSuchEntryPoint) + ": module '" +
+                     module.name() + "' has no function named '" + std::string(name) + "'");
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name) {
     for (const EntryPointRef& entry : entryPoints(module))
         if (entry.name == name) return entry;
-    return makeError("module '" + module.path() + "' has no entry point named '" + std::string(name) +
-                         "' (a function with [shader(\"...\")] or [numthreads])");
+    return makeError(module.path() + ": error " + diagCodeName(DiagCode::NoSuchEntryPoint) + ": module '" +
+                     module.name() + "' has no entry point named '" + std::string(name) +
+                     "' (a function with [shader(\"...\")] or [numthreads]; give -stage for another function)");
 }
 
 Result<TypeRef> Session::findType(const Module& module, std::string_view typeExpression) {
+    const std::string cacheKey = module.path() + "\n" + std::string(typeExpression);
+    auto known = m_impl->typesByExpression.find(cacheKey);
+    if (known != m_impl->typesByExpression.end()) return known->second;
     // The expression is checked as an alias in a small module of its own that imports `module` and everything
-    // it imports, so names resolve as they do inside it and a bad name is reported with a location.
+    // it imports, so names resolve as they do inside it and a bad name is reported with a location. The query
+    // module is not a program source: lowering never sees it.
     std::string text;
     for (ast::ModuleDecl* dep : m_impl->programFiles(*module.decl())) {
         if (m_impl->finder->isPart(dep)) continue;  // parts are reached through their module
@@ -192,17 +247,21 @@ Result<TypeRef> Session::findType(const Module& module, std::string_view typeExp
         std::string path = fs::is_regular_file(file->path) ? fs::absolute(file->path).string() : file->path;
         if (quotable(path)) text += "import \"" + path + "\";\n";
     }
-    text += "typealias __facet_type_query = " + std::string(typeExpression) + ";\n";
-    std::string name = "<type query " + std::to_string(++m_impl->queryCount) + ">";
+    text += "typealias __facet_type_query =\n" + std::string(typeExpression) + ";\n";
+    std::string name = "<type '" + std::string(typeExpression) + "' in " + module.name() + ">";
     ast::ModuleDecl* query = m_impl->finder->loadSource(name, text);
     if (!query) return m_impl->failure("cannot parse the type '" + std::string(typeExpression) + "'");
+    m_impl->typeQueries.insert(query);
     m_impl->checker->checkModule(*query);
     if (m_impl->diagnostics.hasErrors()) return m_impl->failure("unknown type '" + std::string(typeExpression) + "'");
+    m_impl->keepWarnings();
     for (ast::Decl* d : query->members) {
         if (!d->is<ast::TypeAliasDecl>() || !d->checked || !d->checked->type) continue;
         ast::Type* type = d->checked->type;
         if (type->kind == ast::TypeKind::TypeOf) type = type->element;
-        return TypeRef{m_impl->checker->normalize(type)};
+        TypeRef result{m_impl->checker->normalize(type)};
+        m_impl->typesByExpression.emplace(cacheKey, result);
+        return result;
     }
     return m_impl->failure("'" + std::string(typeExpression) + "' is not a type");
 }
@@ -221,15 +280,45 @@ Result<TypeRef> Session::specializeType(const Module& module, std::string_view g
 
 Result<const layout::BlockBindingLayout*> Session::parameterBlockLayout(TypeRef type) {
     if (!type) return makeError("parameterBlockLayout: no type");
-    auto cached = m_impl->blockLayouts.find(type.type);
+    const layout::TextureSamplerUses& uses = m_impl->textureSamplerUses();
+    std::string key = m_impl->typeKey(type.type);
+    // The GL pairing depends on the (texture, sampler) pairs the loaded code uses: part of the key, so a
+    // layout fetched before more code was loaded stays what it was, and one fetched after reflects the new uses.
+    for (const layout::TextureSamplerUse& use : uses)
+        key += "\n" + (use.owner ? m_impl->typeKey(use.owner) : std::string("$Globals")) + ":" + use.texture + "[" +
+               std::to_string(use.textureElement) + "]," + use.sampler + "[" + std::to_string(use.samplerElement) + "]";
+    auto cached = m_impl->blockLayouts.find(key);
     if (cached != m_impl->blockLayouts.end()) return cached->second.get();
     layout::TypeLayoutBuilder builder(*m_impl->checker);
-    auto block = layout::layoutParameterBlock(type.type, builder, m_impl->textureSamplerUses());
+    auto block = layout::layoutParameterBlock(type.type, builder, uses);
     if (!block.ok()) return makeError(block.message());
     auto stored = std::make_unique<layout::BlockBindingLayout>(std::move(block.value()));
     const layout::BlockBindingLayout* result = stored.get();
-    m_impl->blockLayouts.emplace(type.type, std::move(stored));
+    m_impl->blockLayouts.emplace(std::move(key), std::move(stored));
     return result;
+}
+
+Result<std::string> Session::loweredIrText() {
+    auto lowered = m_impl->loweredIr();
+    if (!lowered.ok()) return lowered.error();
+    for (const std::string& problem : ir::validateModule(*lowered.value(), {}))
+        m_impl->diagnostics.report(DiagCode::InternalError, SourceSpan{}, "invalid IR after lowering: " + problem);
+    if (m_impl->diagnostics.hasErrors()) return m_impl->failure("invalid IR after lowering");
+    return ir::printModule(*lowered.value());
+}
+
+std::string Session::takeWarnings() {
+    m_impl->keepWarnings();
+    return std::exchange(m_impl->warnings, std::string());
+}
+
+std::vector<std::string> Session::sourceFiles() const {
+    std::vector<std::string> files;
+    for (size_t id = 0; id < m_impl->sources.fileCount(); ++id) {
+        const SourceFile& file = m_impl->sources.file(FileId(id));
+        if (file.fromDisk) files.push_back(file.path);
+    }
+    return files;
 }
 
 }  // namespace facet::compiler

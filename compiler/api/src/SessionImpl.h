@@ -1,9 +1,12 @@
 #pragma once
 // The state behind a Session (Session.h): one source manager, diagnostic sink, AST context, checker and module
-// finder for everything the session loads, the IR lowered from all loaded modules (redone when modules are
-// added), and the caches of block layouts and compiled programs.
+// finder for everything the session loads, the IR lowered from the loaded modules, and the caches of types,
+// block layouts and compiled programs. Every cache is keyed by content (source texts, type expressions,
+// declarations by file and offset, options), so a query never makes a later one see other results, and asking
+// the same thing twice allocates nothing new.
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,14 +28,28 @@ struct Session::Impl {
     std::string takeDiagnostics();
     /// An error result carrying the diagnostics reported so far, or `fallback` when there are none.
     Error failure(const std::string& fallback);
+    /// Keeps the warnings of a step that succeeded for takeWarnings(), and clears the sink.
+    void keepWarnings();
 
     Result<Module*> adopt(ast::ModuleDecl* decl, const std::string& path);
     /// The files whose globals a program of `module` binds, in binding order (ModuleFinder::dependencyOrder).
     std::vector<ast::ModuleDecl*> programFiles(const ast::ModuleDecl& module);
-    /// The IR of every loaded module, lowered once per set of loaded modules.
+    /// The modules and parts lowering takes: every loaded file except the type queries.
+    std::vector<ast::ModuleDecl*> programSources() const;
+    /// The IR of every loaded module, lowered again only when the set of loaded sources changed.
     Result<const ir::Module*> loweredIr();
     /// The (texture, sampler) pairs the loaded code uses, for the GL pairing of block layouts.
     const layout::TextureSamplerUses& textureSamplerUses();
+    /// A key naming a type by content: its spelling plus the file and offset of every declaration in it, so
+    /// two same-named types of different modules differ.
+    std::string typeKey(const ast::Type* type) const;
+    /// ProgramCompiler.cpp: a request by content (the programs cache key).
+    std::string requestKey(const ProgramRequest& request);
+    /// One entry of a request: specialized, emitted, and for SPIR-V compiled, optimized and validated.
+    Result<Kernel> compileKernel(const ProgramRequest& request, const EntryPointRef& entry,
+                                 const std::vector<ast::GenericArg>& args, const CompiledProgram& program);
+    /// Emitted code a downstream tool rejected: an internal error at the entry point, once, with the detail.
+    Error internalError(const EntryPointRef& entry, const std::string& what, const std::string& detail);
 
     SessionDesc desc;
     SourceManager sources;
@@ -43,12 +60,15 @@ struct Session::Impl {
     std::unique_ptr<SemanticChecker> checker;
     std::vector<std::unique_ptr<Module>> modules;
     std::map<const ast::ModuleDecl*, Module*> moduleOf;
-    uint32_t queryCount = 0;
+    std::string warnings;  // formatted, waiting for takeWarnings()
+
+    std::set<const ast::ModuleDecl*> typeQueries;          // the small modules findType checks expressions in
+    std::map<std::string, TypeRef> typesByExpression;       // module path + "\n" + expression -> type
 
     std::unique_ptr<ir::Module> lowered;
-    size_t loweredModuleCount = 0;  // modules() when `lowered` was made
+    std::string loweredKey;  // the sources `lowered` was made from (paths and texts)
     std::unique_ptr<layout::TextureSamplerUses> uses;
-    std::map<const ast::Type*, std::unique_ptr<layout::BlockBindingLayout>> blockLayouts;
+    std::map<std::string, std::unique_ptr<layout::BlockBindingLayout>> blockLayouts;  // by type and its pairs
     std::map<std::string, std::unique_ptr<CompiledProgram>> programs;
 };
 

@@ -97,6 +97,16 @@ const std::vector<DiagCode>& allDiagCodes() {
 
 Diagnostic& DiagnosticSink::report(DiagCode code, SourceSpan span, std::string message) {
     Severity severity = defaultSeverity(code);
+    if (severity == Severity::Warning) {
+        auto listed = [code](const std::vector<uint16_t>& codes) {
+            return std::find(codes.begin(), codes.end(), uint16_t(code)) != codes.end();
+        };
+        if (listed(m_warnings.disabled)) {
+            m_discarded = Diagnostic{};
+            return m_discarded;
+        }
+        if (m_warnings.allAsErrors || listed(m_warnings.asErrors)) severity = Severity::Error;
+    }
     if (severity == Severity::Error) {
         if (m_errorCount >= kMaxErrors) {
             if (!m_limitReported) {

@@ -66,6 +66,7 @@ Result<FileId> SourceManager::loadFile(const std::string& path) {
     text << in.rdbuf();
     if (in.bad()) return makeError("cannot read '" + path + "'");
     FileId id = addFile(path, text.str());
+    m_files[id]->fromDisk = true;
     m_byCanonicalPath.emplace(key, id);
     return id;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// What facetc runs for one input: the front end's phases in order, stopping after the one whose output
-// --emit asks for. Kept apart from main() so the golden tests run exactly what the command line runs.
+// facetc --emit=tokens|preprocessed|ast: the front end's phases in order, stopping after the one whose output
+// --emit asks for. Everything else facetc does goes through the Session (Facetc.h).
 #include <string>
 
 #include "Options.h"
@@ -13,6 +13,7 @@ struct FrontEndResult {
     std::string diagnostics;  // formatted, in the order reported
 };
 
+/// Runs the front end on options.inputFiles[0] (exactly one input).
 FrontEndResult runFrontEnd(const Options& options);
 
 }  // namespace facet::compiler::driver

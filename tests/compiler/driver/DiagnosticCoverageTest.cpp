@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 #include "facet/compiler/Diagnostics.h"
 
 namespace facet::compiler::driver {
@@ -15,7 +15,9 @@ namespace {
 /// Codes that no .slang file can trigger, and the test that covers each instead.
 const std::set<DiagCode> kCoveredByUnitTests = {
     DiagCode::CannotOpenFile,   // FrontEnd.MissingInputFileIsE0001 below
-    DiagCode::NotAvailableYet,  // FrontEnd.CodeGenerationIsNotAvailableYet below
+    DiagCode::NotAvailableYet,  // GlslDiagnostics.* (tests/compiler/glsl): constructs the targets cannot express
+    DiagCode::NoSuchEntryPoint,             // Facetc.EntryPointErrorsAreLocated below
+    DiagCode::SpecializationArgumentCount,  // Facetc.EntryPointErrorsAreLocated below
     DiagCode::TooManyErrors,    // Diagnostics.ErrorLimitStopsOutput (tests/compiler/core)
     DiagCode::InternalError,    // reserved for compiler bugs: no valid or invalid input may produce it
 };
@@ -39,31 +41,41 @@ TEST(DiagnosticCoverage, EveryCodeHasACorpusFileOrANamedTest) {
 
 TEST(FrontEnd, MissingInputFileIsE0001) {
     Options options;
-    options.inputFile = "/nonexistent/shader.slang";
-    FrontEndResult result = runFrontEnd(options);
-    EXPECT_FALSE(result.succeeded);
+    options.inputFiles = {"/nonexistent/shader.slang"};
+    FacetcResult result = runFacetc(options);
+    EXPECT_FALSE(result.succeeded());
     EXPECT_EQ(result.diagnostics,
               "/nonexistent/shader.slang: error E0001: cannot open '/nonexistent/shader.slang'\n");
 }
 
-TEST(FrontEnd, CodeGenerationIsNotAvailableYet) {
-    std::string path = (std::filesystem::temp_directory_path() / "facet-driver-target.slang").string();
+// The driver's own codes, through runFacetc as the binary runs them: each names the input file or the
+// declaration it is about, never <unknown>.
+TEST(Facetc, EntryPointErrorsAreLocated) {
+    std::string path = (std::filesystem::temp_directory_path() / "facet-driver-entry.slang").string();
     FILE* file = std::fopen(path.c_str(), "w");
     ASSERT_NE(file, nullptr);
-    std::fputs("float4 main() : SV_Target { return float4(1, 0, 0, 1); }\n", file);
+    std::fputs("float4 main() : SV_Target { return float4(1, 0, 0, 1); }\n"
+               "[shader(\"compute\")] [numthreads(1, 1, 1)] void g<let N : int>() {}\n", file);
     std::fclose(file);
-    Options options;
-    options.inputFile = path;
-    options.target = Target::Spirv;
-    FrontEndResult result = runFrontEnd(options);
-    EXPECT_FALSE(result.succeeded);
-    // Code generation exists now (tests/compiler/glsl); what it cannot do yet is still E0002, such as a -target
-    // without an entry point to generate.
-    EXPECT_NE(result.diagnostics.find("error E0002: -target needs at least one -entry"),
+    auto run = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), path);
+        auto options = parseOptions(args);
+        EXPECT_TRUE(options.ok()) << options.message();
+        return runFacetc(options.value());
+    };
+    FacetcResult missing = run({"-target", "glsl", "-entry", "nothere"});
+    EXPECT_FALSE(missing.succeeded());
+    EXPECT_EQ(missing.diagnostics, path + ": error E0003: module 'facet-driver-entry' has no entry point named "
+                                          "'nothere' (a function with [shader(\"...\")] or [numthreads]; give -stage "
+                                          "for another function)\n");
+    FacetcResult count = run({"-target", "glsl", "-entry", "g"});
+    EXPECT_FALSE(count.succeeded());
+    EXPECT_NE(count.diagnostics.find(path + ":2:48: error E0004: the program's entry points take 1 specialization "
+                                            "argument(s) (g 1), 0 given"),
               std::string::npos)
-        << result.diagnostics;
-    options.target.reset();
-    EXPECT_TRUE(runFrontEnd(options).succeeded) << runFrontEnd(options).diagnostics;
+        << count.diagnostics;
+    FacetcResult withStage = run({"-target", "glsl", "-entry", "main", "-stage", "fragment"});
+    EXPECT_TRUE(withStage.succeeded()) << withStage.diagnostics;
     std::filesystem::remove(path);
 }
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
@@ -29,16 +29,16 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     for (const auto& entry : std::filesystem::directory_iterator("tests/diagnostics/" + GetParam())) {
         if (entry.path().extension() != ".slang") continue;
         Options options;
-        options.inputFile = entry.path().generic_string();
-        FrontEndResult result = runFrontEnd(options);
+        options.inputFiles = {entry.path().generic_string()};
+        FacetcResult result = runFacetc(options);
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".expected");
         if (update) {
             std::ofstream(expectedPath, std::ios::binary) << result.diagnostics;
         } else {
-            EXPECT_EQ(result.diagnostics, readFile(expectedPath)) << "for " << options.inputFile;
+            EXPECT_EQ(result.diagnostics, readFile(expectedPath)) << "for " << options.inputFiles[0];
         }
-        EXPECT_FALSE(result.diagnostics.empty()) << options.inputFile << " reports nothing";
+        EXPECT_FALSE(result.diagnostics.empty()) << options.inputFiles[0] << " reports nothing";
         ++checked;
     }
     EXPECT_GT(checked, 0u);

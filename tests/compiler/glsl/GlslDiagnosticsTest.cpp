@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
 
-FrontEndResult emit(const std::string& name, const std::string& source, const std::string& target,
+FacetcResult emit(const std::string& name, const std::string& source, const std::string& target,
                     std::vector<std::string> extra) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "glsl-diagnostics";
     std::filesystem::create_directories(dir);
@@ -18,11 +18,11 @@ FrontEndResult emit(const std::string& name, const std::string& source, const st
     extra.insert(extra.begin(), {file.string(), "-target", target});
     auto options = parseOptions(extra);
     EXPECT_TRUE(options.ok());
-    return runFrontEnd(options.value());
+    return runFacetc(options.value());
 }
 
 TEST(GlslDiagnostics, ResourceHoldingValueReturned) {
-    FrontEndResult r = emit("returned", R"(
+    FacetcResult r = emit("returned", R"(
 struct M {
     Texture2D t; SamplerState s;
     M self() { return this; }
@@ -34,62 +34,62 @@ ParameterBlock<M> gA;
 }
 )",
                             "glsl-vk", {"-entry", "fs", "-stage", "fragment"});
-    EXPECT_FALSE(r.succeeded);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("returned.slang:8:11: error E0002"), std::string::npos) << r.diagnostics;
     EXPECT_EQ(r.diagnostics.find("E0999"), std::string::npos) << r.diagnostics;
 }
 
 TEST(GlslDiagnostics, BoolVarying) {
-    FrontEndResult r = emit("boolvarying", R"(
+    FacetcResult r = emit("boolvarying", R"(
 [shader("fragment")] float4 fs(bool b : FLAG) : SV_Target { return b ? 1 : 0; }
 )",
                             "glsl-gl", {"-entry", "fs"});
-    EXPECT_FALSE(r.succeeded);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("error E0002"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("bool"), std::string::npos) << r.diagnostics;
 }
 
 TEST(GlslDiagnostics, UnknownSystemValue) {
-    FrontEndResult r = emit("sv", R"(
+    FacetcResult r = emit("sv", R"(
 [shader("fragment")] float4 fs(uint c : SV_Coverage) : SV_Target { return c; }
 )",
                             "glsl-vk", {"-entry", "fs"});
-    EXPECT_FALSE(r.succeeded);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("SV_Coverage"), std::string::npos) << r.diagnostics;
 }
 
 TEST(GlslDiagnostics, SpirvNeedsAnOutputFile) {
-    FrontEndResult r = emit("spirv", "[numthreads(1,1,1)] void cs() {}\n", "spirv", {"-entry", "cs"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = emit("spirv", "[numthreads(1,1,1)] void cs() {}\n", "spirv", {"-entry", "cs"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("-o"), std::string::npos) << r.diagnostics;
 }
 
 TEST(GlslDiagnostics, SpirvAndSpirvAsm) {
     const std::string out = (std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "glsl-diagnostics" / "cs.spv").string();
-    FrontEndResult bin = emit(
+    FacetcResult bin = emit(
         "cs",
         "RWStructuredBuffer<uint> b; [numthreads(4,1,1)] void cs(uint3 id : SV_DispatchThreadID) { b[id.x] = id.x; }\n",
         "spirv", {"-entry", "cs", "-o", out});
-    ASSERT_TRUE(bin.succeeded) << bin.diagnostics;
+    ASSERT_TRUE(bin.succeeded()) << bin.diagnostics;
     EXPECT_GT(std::filesystem::file_size(out), 100u);
-    FrontEndResult text = emit(
+    FacetcResult text = emit(
         "cs",
         "RWStructuredBuffer<uint> b; [numthreads(4,1,1)] void cs(uint3 id : SV_DispatchThreadID) { b[id.x] = id.x; }\n",
         "spirv-asm", {"-entry", "cs"});
-    ASSERT_TRUE(text.succeeded) << text.diagnostics;
+    ASSERT_TRUE(text.succeeded()) << text.diagnostics;
     EXPECT_NE(text.output.find("OpEntryPoint GLCompute"), std::string::npos) << text.output;
 }
 
 TEST(GlslDiagnostics, SeveralEntriesWriteOneFileEach) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "glsl-diagnostics";
     const std::string out = (dir / "pair.glsl").string();
-    FrontEndResult r =
+    FacetcResult r =
         emit("pair", R"(
 [shader("vertex")] float4 vs(float3 p : POSITION) : SV_Position { return float4(p, 1); }
 [shader("fragment")] float4 fs() : SV_Target { return 1; }
 )",
              "glsl-gl", {"-entry", "vs", "-stage", "vertex", "-entry", "fs", "-stage", "fragment", "-o", out});
-    ASSERT_TRUE(r.succeeded) << r.diagnostics;
+    ASSERT_TRUE(r.succeeded()) << r.diagnostics;
     EXPECT_TRUE(std::filesystem::exists(dir / "pair.vs.glsl"));
     EXPECT_TRUE(std::filesystem::exists(dir / "pair.fs.glsl"));
 }

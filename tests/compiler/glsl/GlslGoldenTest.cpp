@@ -10,7 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 #include "facet/glslang/GlslToSpirv.h"
 
 namespace facet::compiler::driver {
@@ -76,8 +76,8 @@ TEST_P(GlslGolden, MatchesGoldenAndCompiles) {
                     {input.generic_string(), "-target", std::string(flavour) == "vk" ? "glsl-vk" : "glsl-gl"});
         auto options = parseOptions(args);
         ASSERT_TRUE(options.ok()) << options.message();
-        FrontEndResult result = runFrontEnd(options.value());
-        EXPECT_TRUE(result.succeeded) << result.diagnostics;
+        FacetcResult result = runFacetc(options.value());
+        EXPECT_TRUE(result.succeeded()) << result.diagnostics;
         EXPECT_EQ(result.diagnostics, "");
         std::filesystem::path expected = input;
         expected.replace_extension(std::string(".") + flavour + ".glsl");

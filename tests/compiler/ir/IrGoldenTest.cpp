@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
@@ -41,8 +41,8 @@ TEST(IrGolden, PrintedIrMatchesGoldenFiles) {
         args.insert(args.begin(), {file, "--emit=ir"});
         auto options = parseOptions(args);
         ASSERT_TRUE(options.ok()) << file << ": " << options.message();
-        FrontEndResult result = runFrontEnd(options.value());
-        EXPECT_TRUE(result.succeeded) << file << ":\n" << result.diagnostics;
+        FacetcResult result = runFacetc(options.value());
+        EXPECT_TRUE(result.succeeded()) << file << ":\n" << result.diagnostics;
         EXPECT_EQ(result.diagnostics, "") << file;
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".ir");

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <regex>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
 
-FrontEndResult runSource(const std::string& name, const std::string& source, std::vector<std::string> extra) {
+FacetcResult runSource(const std::string& name, const std::string& source, std::vector<std::string> extra) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "specialize";
     std::filesystem::create_directories(dir);
     const std::filesystem::path file = dir / (name + ".slang");
@@ -19,7 +19,7 @@ FrontEndResult runSource(const std::string& name, const std::string& source, std
     extra.insert(extra.begin(), {file.string(), "--emit=ir"});
     auto options = parseOptions(extra);
     EXPECT_TRUE(options.ok());
-    return runFrontEnd(options.value());
+    return runFacetc(options.value());
 }
 
 size_t count(const std::string& text, const std::string& what) {
@@ -50,8 +50,8 @@ void computeMain<L : ILight>(uniform ParameterBlock<L> lights) {
 )";
 
 TEST(Specialize, SharesOneSpecializationPerArgumentList) {
-    FrontEndResult r = runSource("shared", kLights, {"-entry", "computeMain", "-specialize", "Pair<Point,Pair<Point,Point>>"});
-    ASSERT_TRUE(r.succeeded) << r.diagnostics;
+    FacetcResult r = runSource("shared", kLights, {"-entry", "computeMain", "-specialize", "Pair<Point,Pair<Point,Point>>"});
+    ASSERT_TRUE(r.succeeded()) << r.diagnostics;
     EXPECT_EQ(count(r.output, "func @Point.shade<Diffuse>("), 1u) << r.output;
     EXPECT_EQ(count(r.output, "func @Pair.shade<Point,Point,Diffuse>("), 1u);
     EXPECT_EQ(count(r.output, "func @Pair.shade<Point,Pair<Point,Point>,Diffuse>("), 1u);
@@ -61,21 +61,21 @@ TEST(Specialize, SharesOneSpecializationPerArgumentList) {
 }
 
 TEST(Specialize, ArgumentThatMissesTheBoundIsAnError) {
-    FrontEndResult r = runSource("bound", kLights, {"-entry", "computeMain", "-specialize", "NotALight"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = runSource("bound", kLights, {"-entry", "computeMain", "-specialize", "NotALight"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("type 'NotALight' does not conform to 'ILight'"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("bound.slang:"), std::string::npos) << "the error points at the entry point";
 }
 
 TEST(Specialize, WrongArgumentCountIsAnError) {
-    FrontEndResult r = runSource("count", kLights, {"-entry", "computeMain", "-specialize", "Point,Point"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = runSource("count", kLights, {"-entry", "computeMain", "-specialize", "Point,Point"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("takes 1 generic arguments, 2 given"), std::string::npos) << r.diagnostics;
 }
 
 TEST(Specialize, UnknownArgumentTypeHasALocation) {
-    FrontEndResult r = runSource("unknown", kLights, {"-entry", "computeMain", "-specialize", "Pair<Point,Nope>"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = runSource("unknown", kLights, {"-entry", "computeMain", "-specialize", "Pair<Point,Nope>"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("<-specialize>:1:"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("'Nope'"), std::string::npos) << r.diagnostics;
 }
@@ -94,8 +94,8 @@ RWStructuredBuffer<float> outputBuffer;
 [numthreads(1, 1, 1)]
 void computeMain() { Leaf l; l.x = 1; outputBuffer[0] = grow(l, 3); }
 )";
-    FrontEndResult r = runSource("recursion", source, {"-entry", "computeMain"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = runSource("recursion", source, {"-entry", "computeMain"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("nest deeper than 64"), std::string::npos) << r.diagnostics;
 }
 
@@ -118,21 +118,21 @@ void computeMain<let K : int>(uniform ParameterBlock<Material<K> > m) {
     if ((K & kBit) == 0) outputBuffer[1] = 7.0;
 }
 )";
-    FrontEndResult on = runSource("fold-on", source, {"-entry", "computeMain", "-specialize", "2"});
-    ASSERT_TRUE(on.succeeded) << on.diagnostics;
+    FacetcResult on = runSource("fold-on", source, {"-entry", "computeMain", "-specialize", "2"});
+    ASSERT_TRUE(on.succeeded()) << on.diagnostics;
     EXPECT_NE(on.output.find("SampleLevel"), std::string::npos) << on.output;
     EXPECT_EQ(on.output.find("0.25"), std::string::npos) << on.output;
     EXPECT_NE(on.output.find("7.0:float"), std::string::npos) << on.output;
-    FrontEndResult off = runSource("fold-off", source, {"-entry", "computeMain", "-specialize", "4"});
-    ASSERT_TRUE(off.succeeded) << off.diagnostics;
+    FacetcResult off = runSource("fold-off", source, {"-entry", "computeMain", "-specialize", "4"});
+    ASSERT_TRUE(off.succeeded()) << off.diagnostics;
     EXPECT_EQ(off.output.find("SampleLevel"), std::string::npos) << off.output;
     EXPECT_NE(off.output.find("0.25"), std::string::npos) << off.output;
     EXPECT_EQ(off.output.find("7.0:float"), std::string::npos) << off.output;
 }
 
 TEST(Specialize, UnknownEntryPointIsAnError) {
-    FrontEndResult r = runSource("noentry", kLights, {"-entry", "nothere"});
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = runSource("noentry", kLights, {"-entry", "nothere"});
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("no entry point named 'nothere'"), std::string::npos) << r.diagnostics;
 }
 

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::testing {
 namespace {
@@ -54,7 +54,7 @@ std::vector<fs::path> acceptFiles() {
 
 driver::Options optionsFor(const fs::path& file) {
     driver::Options options;
-    options.inputFile = file.string();
+    options.inputFiles = {file.string()};
     options.includePaths = {kAccept.string(), (kAccept / "paper").string()};
     return options;
 }
@@ -62,8 +62,8 @@ driver::Options optionsFor(const fs::path& file) {
 TEST(AcceptCorpus, EveryFileChecksWithoutErrorsOrWarnings) {
     std::vector<fs::path> files = acceptFiles();
     for (const fs::path& file : files) {
-        driver::FrontEndResult result = driver::runFrontEnd(optionsFor(file));
-        EXPECT_TRUE(result.succeeded) << file;
+        driver::FacetcResult result = driver::runFacetc(optionsFor(file));
+        EXPECT_TRUE(result.succeeded()) << file;
         EXPECT_EQ(result.diagnostics, "") << file;
     }
     // The paper's module set (6 files), one file per language feature, and the module examples.
@@ -84,7 +84,7 @@ TEST(AcceptCorpus, PaperModuleSetAstMatchesGoldens) {
         if (entry.path().extension() != ".slang") continue;
         driver::Options options = optionsFor(entry.path());
         options.emit = driver::EmitKind::Ast;
-        driver::FrontEndResult result = driver::runFrontEnd(options);
+        driver::FacetcResult result = driver::runFacetc(options);
         EXPECT_EQ(result.diagnostics, "") << entry.path();
         fs::path golden = kGolden / "paper" / (entry.path().stem().string() + ".ast");
         if (update) {

@@ -10,7 +10,7 @@ namespace facet::compiler::targets {
 
 Result<std::string> emitGlsl(const ir::Module& specialized, const ir::Function& entry,
                              const layout::ProgramBindingLayout& bindings, GlslFlavor flavor,
-                             DiagnosticSink& diagnostics) {
+                             DiagnosticSink& diagnostics, const GlslEmitOptions& options) {
     std::map<const ir::Function*, ir::Function*> functions;
     std::unique_ptr<ir::Module> module = passes::cloneModule(specialized, &functions);
     auto found = functions.find(&entry);
@@ -51,6 +51,7 @@ Result<std::string> emitGlsl(const ir::Module& specialized, const ir::Function& 
     if (!validate("RemoveDeadCode")) return fail("internal error");
 
     GlslWriter writer(*module, bindings, resources, interface, flavor, kernel.stage, diagnostics);
+    writer.setLineResolver(options.lineOf);
     std::string text = writer.run();
     if (writer.failed()) return fail("unsupported constructs");
     return text;
@@ -69,6 +70,24 @@ std::string GlslWriter::internalError(SourceLoc at, const std::string& what) {
     return "0";
 }
 
+void GlslWriter::lineDirective(SourceLoc at, std::string& out) {
+    if (!m_lines || !at.valid()) return;
+    GlslSourceLine where = m_lines(at);
+    if (where.file.empty() || where.line == 0) return;
+    if (where.file == m_lastLine.file && where.line == m_lastLine.line) return;
+    std::string file;
+    if (vulkan()) {
+        file = "\"" + where.file + "\"";
+    } else {
+        auto known = std::find(m_lineFiles.begin(), m_lineFiles.end(), where.file);
+        if (known == m_lineFiles.end()) known = m_lineFiles.insert(m_lineFiles.end(), where.file);
+        file = std::to_string(known - m_lineFiles.begin() + 1);
+    }
+    // #line N names the line that follows the directive.
+    out += "#line " + std::to_string(where.line) + " " + file + "\n";
+    m_lastLine = where;
+}
+
 void GlslWriter::needHelper(const std::string& key, const std::string& definition) {
     if (m_helpers.emplace(key, definition).second) m_helperOrder.push_back(key);
 }
@@ -79,7 +98,11 @@ std::string GlslWriter::run() {
     for (const ir::Function* f : m_module.functions) functions += functionDecl(*f);
     std::string declarations = structDecls() + bindingDecls() + globalDecls() + interfaceDecls();
     std::string out = vulkan() ? "#version 450\n" : "#version 450 core\n";
+    if (m_lines && vulkan()) needExtension("GL_GOOGLE_cpp_style_line_directive");
     for (const std::string& e : m_extensions) out += "#extension " + e + " : require\n";
+    if (m_lines && !vulkan())
+        for (size_t i = 0; i < m_lineFiles.size(); ++i)
+            out += "// #line file " + std::to_string(i + 1) + ": " + m_lineFiles[i] + "\n";
     if (m_stage == ir::Stage::Compute && m_interface.main) {
         const uint32_t* n = m_interface.main->numThreads;
         out += "layout(local_size_x = " + std::to_string(n[0]) + ", local_size_y = " + std::to_string(n[1]) +

@@ -51,6 +51,7 @@ void GlslWriter::stmt(const ir::Stmt* s, int indent, std::string& out) {
             stmt(b, indent + 1, out);
         out += p + "}";
     };
+    if (s->op != StmtOp::Block) lineDirective(s->loc, out);
     switch (s->op) {
         case StmtOp::Block:
             if (s->children.empty()) return;  // what a pass emptied (an aliased resource local)

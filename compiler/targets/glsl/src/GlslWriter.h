@@ -37,6 +37,10 @@ public:
     /// The whole shader; check failed() afterwards.
     std::string run();
     bool failed() const { return m_failed; }
+    /// Set: statements are preceded by #line directives (GlslEmitOptions::lineOf).
+    void setLineResolver(std::function<GlslSourceLine(SourceLoc)> lines) { m_lines = std::move(lines); }
+    /// A #line directive for `at` when its line differs from the last one written.
+    void lineDirective(SourceLoc at, std::string& out);
 
     // ---- shared -----------------------------------------------------------------------------------
     bool vulkan() const { return m_flavor == GlslFlavor::Vulkan; }
@@ -129,6 +133,9 @@ public:
     std::map<const ir::Local*, std::string> m_localNames;
 
     std::set<std::string> m_extensions;
+    std::function<GlslSourceLine(SourceLoc)> m_lines;
+    GlslSourceLine m_lastLine;
+    std::vector<std::string> m_lineFiles;  // GL: #line's file numbers, 1-based
     std::vector<std::string> m_helperOrder;
     std::map<std::string, std::string> m_helpers;
     std::vector<std::string> m_combinedDecls;

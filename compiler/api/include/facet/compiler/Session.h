@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -36,9 +37,23 @@ const char* targetName(Target target);
 enum class Stage : uint8_t { Vertex, Fragment, Compute };
 const char* stageName(Stage stage);
 
+/// Which warnings are reported, and which of them count as errors (slangc's -warnings-as-errors and
+/// -warnings-disable). Codes are the numbers of diagnostics (319 for E0319).
+struct WarningPolicy {
+    bool allAsErrors = false;
+    std::set<int> asErrors;
+    std::set<int> disabled;
+};
+
+/// How a matrix without a row_major/column_major modifier is laid out in memory (slangc's
+/// -matrix-layout-row-major / -matrix-layout-column-major; column-major is Slang's default).
+enum class MatrixLayout : uint8_t { ColumnMajor, RowMajor };
+
 struct SessionDesc {
     std::vector<std::string> searchPaths;                       // for `import` and #include, after the file's folder
     std::vector<std::pair<std::string, std::string>> defines;   // -D NAME=VALUE for every file loaded
+    WarningPolicy warnings;
+    MatrixLayout defaultMatrixLayout = MatrixLayout::ColumnMajor;
 };
 
 /// A checked module of the session (a file and what it imports).
@@ -86,6 +101,7 @@ struct Kernel {
     Stage stage = Stage::Compute;
     std::string code;               // GLSL text (for Target::Spirv: the GLSL for Vulkan it was compiled from)
     std::vector<uint32_t> spirv;    // Target::Spirv only
+    std::string ir;                 // the specialized IR as text, when CodeOptions::keepIr asked for it
     std::array<uint32_t, 3> numThreads = {1, 1, 1};  // compute only
     // Where the time went (seconds), for benchmarks: specializing the IR, the target passes and GLSL emission,
     // and glslang's GLSL -> SPIR-V (Target::Spirv only).
@@ -97,10 +113,21 @@ struct Kernel {
 /// The entry points of one pipeline (a compute kernel, or a vertex and a fragment entry) and their generic
 /// arguments: each entry's generic parameters in order, one entry after the other (a non-generic vertex entry
 /// and forwardPass<M, L> take {M, L}).
+struct CodeOptions {
+    bool generateCode = true;   // false: check and lay out the program only (facetc -no-codegen): no kernels
+    bool validateSpirv = true;  // run spirv-val on every SPIR-V kernel; a rejection is an internal error
+    int optimizationLevel = 0;  // 0: none; 1-2: SPIRV-Tools' performance passes; 3: those, then its size passes
+    bool debugInfo = false;     // #line in the GLSL (unless !lineDirectives), OpSource/OpLine in the SPIR-V
+    bool lineDirectives = true;
+    int spirvMinorVersion = 0;  // the SPIR-V version of Target::Spirv kernels is 1.spirvMinorVersion (0-6)
+    bool keepIr = false;        // fill Kernel::ir with each entry's specialized IR (facetc --emit=ir)
+};
+
 struct ProgramRequest {
     std::vector<EntryPointRef> entryPoints;
     std::vector<SpecializationArg> args;
     Target target = Target::Spirv;
+    CodeOptions code;
 };
 
 /// A compiled, fully specialized program: its stages and the binding layout every stage agrees on.
@@ -143,8 +170,19 @@ public:
     /// and GL indices, GL combined pairs. It depends on T alone (the same before and after any specialization).
     Result<const layout::BlockBindingLayout*> parameterBlockLayout(TypeRef type);
 
-    /// Specializes the request's entry points, runs the target passes and emits code. Cached by request.
+    /// Specializes the request's entry points, runs the target passes and emits code. Cached by the request's
+    /// content (entry points by module path and name, arguments by type, target and code options).
     Result<const CompiledProgram*> compileProgram(const ProgramRequest& request);
+
+    /// The IR lowered from every loaded module, as text (facetc --emit=ir without -entry); an invalid IR is an
+    /// internal error.
+    Result<std::string> loweredIrText();
+    /// The warnings reported since the last call (loading, checking, compiling), formatted; then forgotten.
+    /// Errors are not here: they come back in the failing call's result.
+    std::string takeWarnings();
+    /// Every file the session has read from disk (modules, `__include`d parts, `#include`d files), in the order
+    /// read: the dependencies of what it compiled (facetc -depfile).
+    std::vector<std::string> sourceFiles() const;
 
 private:
     struct Impl;

@@ -55,9 +55,19 @@ struct Diagnostic {
 /// Collects the diagnostics of one compilation. Errors are recovered from by the phases; after
 /// kMaxErrors errors the sink records one last "too many errors" diagnostic and ignores the rest, so a
 /// pathological input cannot produce unbounded output.
+/// Which warnings a sink keeps, and which it records as errors (facetc's -warnings-disable and
+/// -warnings-as-errors). Codes by number (319 for E0319).
+struct WarningControl {
+    bool allAsErrors = false;
+    std::vector<uint16_t> asErrors;
+    std::vector<uint16_t> disabled;
+};
+
 class DiagnosticSink {
 public:
     static constexpr size_t kMaxErrors = 100;
+
+    void setWarningControl(WarningControl control) { m_warnings = std::move(control); }
 
     /// Records a diagnostic with the code's default severity; returns it so notes can be added.
     Diagnostic& report(DiagCode code, SourceSpan span, std::string message);
@@ -68,7 +78,8 @@ public:
 
 private:
     std::vector<Diagnostic> m_diagnostics;
-    Diagnostic m_discarded;  // what report() returns once the limit is reached
+    Diagnostic m_discarded;  // what report() returns once the limit is reached, and for a disabled warning
+    WarningControl m_warnings;
     size_t m_errorCount = 0;
     bool m_limitReported = false;
 };

@@ -34,6 +34,7 @@ struct SourceFile {
     FileId id = 0;
     std::string path;      // as given (for messages)
     std::string contents;  // never changes after loading
+    bool fromDisk = false; // read from the file system (not added in memory or virtual): a build dependency
     uint32_t base = 0;     // global offset of contents[0]
     std::vector<uint32_t> lineStarts;  // offsets in contents where each line starts
 };

@@ -16,9 +16,11 @@ enum class Stage { Vertex, Fragment, Compute };
 struct CompileOptions {
     bool optimize = false;             // glslang's size optimizer (runs on GLSL input only with size mode)
     std::string debugName = "shader";  // used in error messages
+    int spirvMinorVersion = 0;         // SPIR-V 1.N (0-6); 4 and above need a Vulkan 1.2+ client
+    bool debugInfo = false;            // OpSource (with the GLSL text), OpString and OpLine from its #line lines
 };
 
-/// Compiles Vulkan-flavoured GLSL 450 (set/binding layouts) to SPIR-V 1.0 for Vulkan 1.0+ semantics.
+/// Compiles Vulkan-flavoured GLSL 450 (set/binding layouts) to SPIR-V (1.0 unless options say otherwise).
 /// Errors carry glslang's log, one "name:line: message" per problem.
 Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view source,
                                                  const CompileOptions& options = {});
@@ -34,6 +36,10 @@ Status checkOpenGlProgram(const std::vector<std::pair<Stage, std::string>>& stag
 
 /// SPIR-V words as assembly text (the format of spirv-dis), for `facetc -target spirv-asm` and for reading.
 Result<std::string> disassembleSpirv(const std::vector<uint32_t>& words);
+
+/// Runs SPIRV-Tools' optimizer: level 1 and 2 its performance passes, 3 those and then its size passes; 0 returns
+/// the words unchanged. The result is validated by the optimizer itself.
+Result<std::vector<uint32_t>> optimizeSpirv(const std::vector<uint32_t>& words, int level);
 
 /// Runs the SPIR-V validator for the Vulkan 1.3 environment; the error holds the validator's message.
 Status validateSpirv(const std::vector<uint32_t>& words);

@@ -24,8 +24,11 @@ public:
     ModuleFinder(SourceManager& sources, DiagnosticSink& diagnostics, ast::AstContext& context,
                  const PreprocessorOptions& preprocessorOptions, std::vector<std::filesystem::path> searchPath);
 
-    /// Appends a folder to the search path (a session adds the folder of every file it loads).
+    /// Appends a folder to the search path.
     void addSearchPath(const std::filesystem::path& dir);
+    /// Adds the folder of a file loaded by path (Session::loadModuleFromFile) before the -I folders, after the
+    /// folders of files loaded before it: Slang searches the importing file's folder first.
+    void addFileFolder(const std::filesystem::path& dir);
     /// The module `import name;` names; null when no file matches (remembered: one lookup per name).
     ast::ModuleDecl* load(std::string_view name);
     /// The file `__include "path";` at `from` names; null when there is none.
@@ -59,6 +62,7 @@ private:
     ast::AstContext& m_context;
     PreprocessorOptions m_options;
     std::vector<std::filesystem::path> m_searchPath;
+    size_t m_fileFolders = 0;  // the first entries of m_searchPath that addFileFolder put there
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_byName;
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_parts;   // by canonical path
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_byPath;  // modules by canonical path
