@@ -12,4 +12,5 @@ find_package(glfw3 3.3 CONFIG REQUIRED)       # glfw
 find_package(TinyGLTF CONFIG REQUIRED)        # TinyGLTF::TinyGLTF
 if(FACET_BUILD_TESTS)
   find_package(GTest REQUIRED)                # GTest::gtest GTest::gtest_main
+  find_package(nlohmann_json 3 CONFIG REQUIRED)  # nlohmann_json::nlohmann_json (tests read JSON as other tools do)
 endif()

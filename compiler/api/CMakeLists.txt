@@ -6,7 +6,8 @@ add_library(facet_compiler_api STATIC
   src/Session.cpp
   src/ProgramCompiler.cpp
   src/JsonWriter.cpp
-  src/ReflectionJson.cpp)
+  src/ReflectionJson.cpp
+  src/SlangShapeJson.cpp)
 target_include_directories(facet_compiler_api PUBLIC include)
 target_link_libraries(facet_compiler_api PUBLIC facet_compiler_target_glsl facet_glslang facet_compiler_layout
                       facet_compiler_passes facet_compiler_lower facet_compiler_sema facet_compiler_parser

@@ -30,9 +30,13 @@ void JsonWriter::string(std::string_view s) {
 void JsonWriter::prefix(std::string_view key) {
     if (!m_first.empty()) {
         if (!m_first.back()) m_out += ',';
-        m_out += '\n';
+        if (m_oneLineDepth) {
+            if (!m_first.back()) m_out += ' ';
+        } else {
+            m_out += '\n';
+            indent();
+        }
         m_first.back() = false;
-        indent();
     }
     if (!key.empty()) {
         string(key);
@@ -40,15 +44,21 @@ void JsonWriter::prefix(std::string_view key) {
     }
 }
 
-void JsonWriter::beginObject(std::string_view key) {
+void JsonWriter::beginObject(std::string_view key, bool oneLine) {
     prefix(key);
     m_out += '{';
     m_first.push_back(true);
+    if (oneLine || m_oneLineDepth) ++m_oneLineDepth;
 }
 
 void JsonWriter::endObject() {
     bool empty = m_first.back();
     m_first.pop_back();
+    if (m_oneLineDepth) {
+        --m_oneLineDepth;
+        m_out += '}';
+        return;
+    }
     if (!empty) {
         m_out += '\n';
         indent();
@@ -61,11 +71,17 @@ void JsonWriter::beginArray(std::string_view key) {
     prefix(key);
     m_out += '[';
     m_first.push_back(true);
+    if (m_oneLineDepth) ++m_oneLineDepth;
 }
 
 void JsonWriter::endArray() {
     bool empty = m_first.back();
     m_first.pop_back();
+    if (m_oneLineDepth) {
+        --m_oneLineDepth;
+        m_out += ']';
+        return;
+    }
     if (!empty) {
         m_out += '\n';
         indent();

@@ -1,6 +1,7 @@
 #pragma once
 // A small streaming JSON writer: objects and arrays nest, keys keep the order they are written in, strings
-// are escaped. Arrays of numbers print on one line so layouts stay readable.
+// are escaped. Arrays of numbers print on one line so layouts stay readable, and so does an object begun with
+// `oneLine` (with everything inside it), as slangc prints bindings: {"kind": "uniform", "offset": 0, ...}.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -10,7 +11,7 @@ namespace facet::compiler {
 
 class JsonWriter {
 public:
-    void beginObject(std::string_view key = {});
+    void beginObject(std::string_view key = {}, bool oneLine = false);
     void endObject();
     void beginArray(std::string_view key = {});
     void endArray();
@@ -30,6 +31,7 @@ private:
 
     std::string m_out;
     std::vector<bool> m_first;  // per open container: nothing written in it yet
+    size_t m_oneLineDepth = 0;  // open containers from the outermost one-line object in; 0: none
 };
 
 }  // namespace facet::compiler

@@ -115,6 +115,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
     for (size_t e = 0; e < request.entryPoints.size(); ++e) {
         std::vector<layout::ShaderParameter> params =
             layout::entryPointParameters(*request.entryPoints[e].decl, checker, argsOf[e]);
+        for (layout::ShaderParameter& p : params) p.entryPoint = int(e);  // reflection lists it under entry e
         entryParams.insert(entryParams.end(), params.begin(), params.end());
     }
     layout::TypeLayoutBuilder builder(checker);

@@ -1,19 +1,17 @@
-// The reflection JSON of a compiled program (docs/reflection-json.md). Everything comes from the program's
-// binding layout and kernels: what the RHI consumes is exactly what is printed.
+// The reflection JSON of a compiled program (docs/reflection-json.md): one document with Facet's shape (blocks,
+// slots, GL ranges, types) and slangc's (parameters with bindings; SlangShapeJson.cpp), whose top-level keys do
+// not collide: both list "entryPoints", and Facet's entries are a subset of slangc's. Everything comes from the
+// program's binding layout and kernels: what the RHI consumes is exactly what is printed.
 #include "facet/compiler/ReflectionJson.h"
 
 #include <set>
 
-#include "JsonWriter.h"
+#include "ReflectionJsonParts.h"
 #include "facet/compiler/layout/TypeLayout.h"
 
 namespace facet::compiler {
 
-namespace {
-
-const char* matrixLayoutName(layout::MatrixLayout m) {
-    return m == layout::MatrixLayout::RowMajor ? "row_major" : "column_major";
-}
+namespace reflection {
 
 const char* glClassKey(layout::GlBindingClass c) {
     switch (c) {
@@ -23,6 +21,24 @@ const char* glClassKey(layout::GlBindingClass c) {
         case layout::GlBindingClass::ImageUnit: return "imageUnit";
         default: return "?";
     }
+}
+
+void writeGlBases(JsonWriter& json, std::string_view key, const uint32_t* values) {
+    json.beginObject(key);
+    for (size_t c = 0; c < layout::kGlBindingClassCount; ++c)
+        json.field(glClassKey(layout::GlBindingClass(c)), values[c]);
+    json.endObject();
+}
+
+}  // namespace reflection
+
+namespace {
+
+using reflection::glClassKey;
+using reflection::writeGlBases;
+
+const char* matrixLayoutName(layout::MatrixLayout m) {
+    return m == layout::MatrixLayout::RowMajor ? "row_major" : "column_major";
 }
 
 /// The GL binding class a slot's index counts in (textures and samplers bind through combined pairs).
@@ -37,13 +53,6 @@ bool glClassOf(layout::SlotKind kind, layout::GlBindingClass& out) {
 }
 
 std::string typeText(const ast::Type* type) { return type ? ast::typeName(type) : ""; }
-
-void writeGlBases(JsonWriter& json, std::string_view key, const uint32_t* values) {
-    json.beginObject(key);
-    for (size_t c = 0; c < layout::kGlBindingClassCount; ++c)
-        json.field(glClassKey(layout::GlBindingClass(c)), values[c]);
-    json.endObject();
-}
 
 void writeBlock(JsonWriter& json, const layout::ProgramBlock& block, const layout::ProgramBindingLayout& program) {
     const layout::BlockBindingLayout& b = block.layout;
@@ -161,13 +170,18 @@ void writeStruct(JsonWriter& json, const layout::TypeLayout& s) {
 std::string reflectionJson(const CompiledProgram& program, const std::string& source) {
     JsonWriter json;
     json.beginObject();
+    json.field("format", kReflectionJsonFormat);
+    json.field("version", kReflectionJsonVersion);
     json.field("source", source);
     json.field("target", targetName(program.target));
+    reflection::writeSlangParameters(json, program, -1, true);
     json.beginArray("entryPoints");
-    for (const Kernel& k : program.kernels) {
+    for (size_t e = 0; e < program.kernels.size(); ++e) {
+        const Kernel& k = program.kernels[e];
         json.beginObject();
         json.field("name", k.entryName);
         json.field("stage", stageName(k.stage));
+        reflection::writeSlangParameters(json, program, int(e), false);
         if (k.stage == Stage::Compute)
             json.numbers("threadGroupSize", {k.numThreads[0], k.numThreads[1], k.numThreads[2]});
         json.endObject();

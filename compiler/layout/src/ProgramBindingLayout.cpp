@@ -71,6 +71,7 @@ Result<ProgramBindingLayout> layoutProgram(const std::vector<ShaderParameter>& g
         pb.parameterName = kLooseBlockName;
         pb.layout = std::move(block.value());
         pb.loose = true;
+        for (const ShaderParameter* p : loose) pb.fieldEntryPoints.push_back(p->entryPoint);
         program.blocks.push_back(std::move(pb));
     }
     for (const ShaderParameter* p : tops) {
@@ -79,6 +80,7 @@ Result<ProgramBindingLayout> layoutProgram(const std::vector<ShaderParameter>& g
         ProgramBlock pb;
         pb.parameterName = p->name;
         pb.layout = std::move(block.value());
+        pb.entryPoint = p->entryPoint;
         program.blocks.push_back(std::move(pb));
     }
     // Sub-blocks after every top-level block, breadth first: each block's children in declaration order.

@@ -20,6 +20,7 @@ struct ShaderParameter {
     ast::ModifierSet modifiers;
     bool isCBuffer = false;
     std::vector<FieldInfo> cbufferFields;  // a cbuffer's members, laid out std140 as one uniform buffer
+    int entryPoint = -1;  // a uniform parameter of an entry point: the entry's index in the program; -1: a global
 };
 
 /// The shader parameters a module declares, in declaration order (namespaces included): globals that are not
@@ -39,6 +40,10 @@ struct ProgramBlock {
     bool loose = false;  // the implicit block of loose parameters
     uint32_t vkSet = 0;
     uint32_t glBase[kGlBindingClassCount] = {};  // first index of the block's range in each GL class
+    int entryPoint = -1;  // a top-level block that is an entry point's parameter: the entry's index; else -1
+    /// The loose block: for each field of layout.data (one per loose parameter), the entry point whose uniform
+    /// parameter it is, or -1 for a global. Reflection lists entry parameters under their entry point.
+    std::vector<int> fieldEntryPoints;
     uint32_t glBaseOf(GlBindingClass c) const { return glBase[size_t(c)]; }
 };
 
