@@ -1,5 +1,6 @@
 # The API backends, and facet_backends: the library that provides rhi::createDevice for every backend, plus
-# programs from hand-written GLSL (until the Facet compiler emits code).
+# programs from hand-written GLSL for code that does not use the Facet compiler (the RHI demo, RHI tests and
+# benchmarks).
 add_subdirectory(vulkan)
 add_subdirectory(gl)
 

@@ -1,4 +1,5 @@
-# Every external dependency is found here, once, with the target names from docs/platform.md.
+# Every external dependency is found here, once; the rest of the build links the target names in the comments
+# (docs/architecture.md, "Layering").
 find_package(Vulkan REQUIRED)                 # Vulkan::Vulkan
 find_package(Threads REQUIRED)                # must come before glslang, or its config fails
 find_package(glslang 12 CONFIG REQUIRED)      # glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

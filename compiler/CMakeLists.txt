@@ -1,6 +1,6 @@
-# The compiler, one library per stage (design.md section 3): core (sources, diagnostics) <- syntax (lexer,
-# preprocessor) <- ast <- parser <- sema <- driver; sema <- layout (type layouts, parameter bindings).
-# glslang/ is the bridge to glslang and spirv-val.
+# The compiler, one library per stage (docs/architecture.md, "Layering"): core (sources, diagnostics) <- syntax
+# (lexer, preprocessor) <- parser (with ast) <- sema <- ir <- lower, passes <- targets/glsl (with layout, which
+# needs sema only) <- api (the Session) <- driver (facetc). glslang/ is the bridge to glslang and spirv-val.
 add_subdirectory(glslang)
 add_subdirectory(core)
 add_subdirectory(syntax)

@@ -1,7 +1,7 @@
 #pragma once
 // The table of every OpenGL entry point the backend uses, loaded through the context's getProcAddress.
 // Why a table: linking gl* symbols directly binds them to whichever of glvnd and OSMesa comes first on the link
-// line, and the wrong one fails silently (docs/platform.md). So the GL headers are included for enums and
+// line, and the wrong one fails silently (docs/architecture.md, "The RHI and its backends"). So the GL headers are included for enums and
 // function-pointer types only (GL_GLEXT_PROTOTYPES stays undefined: a direct gl* call does not compile).
 #include <GL/glcorearb.h>
 

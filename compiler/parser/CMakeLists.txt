@@ -1,4 +1,5 @@
-# facet_compiler_parser: tokens to the AST (design.md section 3), with error recovery and nesting limits.
+# facet_compiler_parser: tokens to the AST (docs/architecture.md, "The flow"), with error recovery and nesting
+# limits.
 add_library(facet_compiler_parser STATIC
   src/Parser.cpp
   src/ParserDecls.cpp

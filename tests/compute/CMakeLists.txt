@@ -3,7 +3,7 @@
 # file, labelled `compute`; facet-run keeps the Vulkan validation layer / GL debug output on and fails on any
 # message from them. The expected words come from expected.py, computed without Facet.
 if(NOT TARGET facet-run)
-  message(STATUS "tests/compute: facet-run is not built (no compiler API yet), so the compute corpus is not registered")
+  message(STATUS "tests/compute: no facet-run target in this configuration, so the compute corpus is not registered")
   return()
 endif()
 

@@ -1,6 +1,7 @@
-# Layout tests against the drivers (design.md section 6): for every struct shape under shapes/, the offsets and
-# strides reflection reports equal the GL driver's (gl-egl, and gl-osmesa when FACET_BACKENDS asks for it), the
-# SPIR-V Offset/ArrayStride/MatrixStride decorations, and, for some shapes, a host C++ mirror struct.
+# Layout tests against the drivers (docs/layout.md, "Checked against the drivers"): for every struct shape under
+# shapes/, the offsets and strides reflection reports equal the GL driver's (gl-egl, and gl-osmesa when
+# FACET_BACKENDS asks for it), the SPIR-V Offset/ArrayStride/MatrixStride decorations, and, for some shapes, a
+# host C++ mirror struct.
 add_executable(facet_layout_driver_tests
   DriverMembers.cpp
   GlDriver.cpp

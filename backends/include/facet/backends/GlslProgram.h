@@ -1,6 +1,6 @@
 #pragma once
-// Programs from hand-written GLSL 450, for code that runs before (or without) the Facet compiler: tests,
-// the RHI demo, benchmarks. One source serves both APIs: after its #version line this inserts FACET_VK or
+// Programs from hand-written GLSL 450, for code that does not use the Facet compiler: RHI tests, the RHI
+// demo, benchmarks. One source serves both APIs: after its #version line this inserts FACET_VK or
 // FACET_GL and these macros:
 //   BIND(set, vkBinding, glBinding)  -> "set = s, binding = vk" (Vulkan) or "binding = gl" (GL)
 //   TEX2D(t, s) / TEXCUBE(t, s)      -> sampler2D(t, s) / samplerCube(t, s) (Vulkan), the combined t_s (GL)

@@ -48,7 +48,7 @@ public:
                             uint32_t element = 0);
     Status setStorageImage(uint32_t slot, Ref<Texture> texture, uint32_t mipLevel = 0);
 
-    /// Slot lookups by name, for code that has no reflection yet.
+    /// Slot lookups by name, for code without reflection (hand-written GLSL and layouts).
     Status setTexture(std::string_view slot, Ref<Texture> texture, uint32_t element = 0);
     Status setSampler(std::string_view slot, Ref<Sampler> sampler, uint32_t element = 0);
     Status setStorageBuffer(std::string_view slot, Ref<Buffer> buffer, uint64_t offset = 0, uint64_t size = 0);

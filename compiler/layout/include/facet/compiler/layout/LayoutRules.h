@@ -1,5 +1,5 @@
 #pragma once
-// The memory layout rules of the targets, in one place (design.md section 3): std140 for uniform data, std430
+// The memory layout rules of the targets, in one place (docs/layout.md): std140 for uniform data, std430
 // for storage buffers, and a scalar rule (VK_EXT_scalar_block_layout) kept for later. A rule says how big and how
 // aligned a scalar, a vector, an array element and a struct are; TypeLayout.h walks types with it.
 // docs/layout.md has the rules with examples.

@@ -1,5 +1,5 @@
 #pragma once
-// The blocks of a program and where each sits (design.md section 4, docs/parameter-blocks.md): the loose global
+// The blocks of a program and where each sits (docs/parameter-blocks.md, docs/layout.md): the loose global
 // parameters form an implicit block that comes first when there are any, then the global ParameterBlocks in
 // declaration order, then the entry point's ParameterBlock parameters, then nested sub-blocks. Block i is Vulkan
 // descriptor set i; on GL each block's range of every binding class starts where the previous block's ended.

@@ -2,8 +2,7 @@
 // The glue from the compiler's reflection to the RHI: a reflected block layout (compiler::layout::
 // BlockBindingLayout, docs/layout.md "Blocks") as the rhi::BlockLayoutDesc a device creates a BlockLayout from.
 // The two are field-for-field mirrors; this is the one place that knows both, so the compiler never includes
-// rhi/ and the RHI's core never includes the compiler (layering of design.md section 1: rhi may depend on the
-// compiler, never the reverse).
+// rhi/ and the RHI's core never includes the compiler (docs/architecture.md, "Layering").
 #include <vector>
 
 #include "facet/common/Result.h"
