@@ -50,10 +50,13 @@ uint32_t slotsIn(const TypeLayout& node) {
             for (const TypeLayout& f : node.fields) n += slotsIn(f);
             return n;
         }
-        case LayoutKind::Array: return node.element.empty() ? 0 : slotsIn(node.element[0]);  // one binding, count N
+        case LayoutKind::Array:
+            return node.element.empty() ? 0 : slotsIn(node.element[0]);  // one binding, count N
         case LayoutKind::Resource:
-        case LayoutKind::ConstantBuffer: return 1;
-        default: return 0;  // plain data; a ParameterBlock is a set of its own
+        case LayoutKind::ConstantBuffer:
+            return 1;
+        default:
+            return 0;  // plain data; a ParameterBlock is a set of its own
     }
 }
 
@@ -64,9 +67,12 @@ size_t blocksIn(const TypeLayout& node) {
             for (const TypeLayout& f : node.fields) n += blocksIn(f);
             return n;
         }
-        case LayoutKind::Array: return node.element.empty() ? 0 : blocksIn(node.element[0]);
-        case LayoutKind::ParameterBlock: return 1;
-        default: return 0;
+        case LayoutKind::Array:
+            return node.element.empty() ? 0 : blocksIn(node.element[0]);
+        case LayoutKind::ParameterBlock:
+            return 1;
+        default:
+            return 0;
     }
 }
 
@@ -119,10 +125,17 @@ void writeSlotGl(JsonWriter& json, const ProgramBlock& block, size_t slotIndex) 
     json.beginObject("facet:gl");
     layout::GlBindingClass glClass = layout::GlBindingClass::TextureUnit;
     switch (slot.kind) {
-        case layout::SlotKind::UniformBuffer: glClass = layout::GlBindingClass::UniformBuffer; break;
-        case layout::SlotKind::StorageBuffer: glClass = layout::GlBindingClass::StorageBuffer; break;
-        case layout::SlotKind::StorageImage: glClass = layout::GlBindingClass::ImageUnit; break;
-        case layout::SlotKind::CombinedTextureSampler: break;
+        case layout::SlotKind::UniformBuffer:
+            glClass = layout::GlBindingClass::UniformBuffer;
+            break;
+        case layout::SlotKind::StorageBuffer:
+            glClass = layout::GlBindingClass::StorageBuffer;
+            break;
+        case layout::SlotKind::StorageImage:
+            glClass = layout::GlBindingClass::ImageUnit;
+            break;
+        case layout::SlotKind::CombinedTextureSampler:
+            break;
         case layout::SlotKind::SampledTexture:
         case layout::SlotKind::Sampler: {
             // Separate textures and samplers reach GL through combined pairs: the units this slot takes part in.
@@ -159,8 +172,11 @@ void writeEntryBody(JsonWriter& json, const BindingEntry& e, const Scope& scope)
             break;
     }
     switch (e.gl) {
-        case BindingEntry::Gl::None: break;
-        case BindingEntry::Gl::Slot: writeSlotGl(json, scope.block(), e.glRef); break;
+        case BindingEntry::Gl::None:
+            break;
+        case BindingEntry::Gl::Slot:
+            writeSlotGl(json, scope.block(), e.glRef);
+            break;
         case BindingEntry::Gl::BlockUniform:
             json.beginObject("facet:gl");
             json.field("class", glClassKey(layout::GlBindingClass::UniformBuffer));
@@ -215,22 +231,29 @@ std::vector<BindingEntry> bindingsOf(const TypeLayout& node, const Scope& scope,
     }
     if (node.kind == LayoutKind::ParameterBlock && at.child < scope.children.size()) {
         size_t child = scope.children[at.child];
-        entries.push_back(
-            spaceEntry(int64_t(scope.program.blocks[child].vkSet) - int64_t(scope.block().vkSet), child));
+        entries.push_back(spaceEntry(int64_t(scope.program.blocks[child].vkSet) - int64_t(scope.block().vkSet), child));
     }
     return entries;
 }
 
 const char* scalarTypeName(ast::ScalarKind k) {
     switch (k) {
-        case ast::ScalarKind::Bool: return "bool";
-        case ast::ScalarKind::Int: return "int32";
-        case ast::ScalarKind::UInt: return "uint32";
-        case ast::ScalarKind::Int64: return "int64";
-        case ast::ScalarKind::UInt64: return "uint64";
-        case ast::ScalarKind::Half: return "float16";
-        case ast::ScalarKind::Float: return "float32";
-        case ast::ScalarKind::Double: return "float64";
+        case ast::ScalarKind::Bool:
+            return "bool";
+        case ast::ScalarKind::Int:
+            return "int32";
+        case ast::ScalarKind::UInt:
+            return "uint32";
+        case ast::ScalarKind::Int64:
+            return "int64";
+        case ast::ScalarKind::UInt64:
+            return "uint64";
+        case ast::ScalarKind::Half:
+            return "float16";
+        case ast::ScalarKind::Float:
+            return "float32";
+        case ast::ScalarKind::Double:
+            return "float64";
     }
     return "unknown";
 }
@@ -267,22 +290,41 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
     bool array = false;
     switch (r) {
         case ResourceKind::Texture1D:
-        case ResourceKind::RWTexture1D: shape = "texture1D"; break;
+        case ResourceKind::RWTexture1D:
+            shape = "texture1D";
+            break;
         case ResourceKind::Texture2DArray:
-        case ResourceKind::RWTexture2DArray: array = true; [[fallthrough]];
+        case ResourceKind::RWTexture2DArray:
+            array = true;
+            [[fallthrough]];
         case ResourceKind::Texture2D:
-        case ResourceKind::RWTexture2D: shape = "texture2D"; break;
+        case ResourceKind::RWTexture2D:
+            shape = "texture2D";
+            break;
         case ResourceKind::Texture3D:
-        case ResourceKind::RWTexture3D: shape = "texture3D"; break;
-        case ResourceKind::TextureCubeArray: array = true; [[fallthrough]];
-        case ResourceKind::TextureCube: shape = "textureCube"; break;
+        case ResourceKind::RWTexture3D:
+            shape = "texture3D";
+            break;
+        case ResourceKind::TextureCubeArray:
+            array = true;
+            [[fallthrough]];
+        case ResourceKind::TextureCube:
+            shape = "textureCube";
+            break;
         case ResourceKind::StructuredBuffer:
-        case ResourceKind::RWStructuredBuffer: shape = "structuredBuffer"; break;
+        case ResourceKind::RWStructuredBuffer:
+            shape = "structuredBuffer";
+            break;
         case ResourceKind::ByteAddressBuffer:
-        case ResourceKind::RWByteAddressBuffer: shape = "byteAddressBuffer"; break;
+        case ResourceKind::RWByteAddressBuffer:
+            shape = "byteAddressBuffer";
+            break;
         case ResourceKind::Buffer:
-        case ResourceKind::RWBuffer: shape = "textureBuffer"; break;
-        default: break;
+        case ResourceKind::RWBuffer:
+            shape = "textureBuffer";
+            break;
+        default:
+            break;
     }
     json.field("kind", "resource");
     json.field("baseShape", shape);
@@ -435,7 +477,8 @@ void writeSlangParameters(JsonWriter& json, const CompiledProgram& program, int 
         Cursor at;
         const std::vector<TypeLayout>& fields = b.layout.data.fields;
         for (size_t i = 0; i < fields.size(); ++i) {
-            if (belongsTo(b, i, entryPoint)) writeVar(json, fields[i], scope, at, -int64_t(b.layout.uniformVkBinding) - 1, true);
+            if (belongsTo(b, i, entryPoint))
+                writeVar(json, fields[i], scope, at, -int64_t(b.layout.uniformVkBinding) - 1, true);
             at = after(at, fields[i]);
         }
     }

@@ -18,8 +18,8 @@ namespace facet::compiler::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using layout::ProgramBlock;
+using nlohmann::json;
 
 // A compute program with every kind of binding: a block holding plain data, textures, samplers, storage
 // buffers, a storage image, a nested ConstantBuffer, an array of structs of resources and a nested block;
@@ -102,11 +102,17 @@ std::vector<ProgramSource> programs() {
     return {
         {"everything", "", kEverything, {{"computeMain", Stage::Compute}}, {}},
         {"two-stages", "", kTwoStages, {{"vertexMain", Stage::Vertex}, {"fragmentMain", Stage::Fragment}}, {}},
-        {"material-blocks", (golden / "material-blocks.slang").string(), "",
-         {{"vertexMain", Stage::Vertex}, {"fragmentMain", Stage::Fragment}}, {}},
+        {"material-blocks",
+         (golden / "material-blocks.slang").string(),
+         "",
+         {{"vertexMain", Stage::Vertex}, {"fragmentMain", Stage::Fragment}},
+         {}},
         {"compute-buffers", (golden / "compute-buffers.slang").string(), "", {{"computeMain", Stage::Compute}}, {}},
         {"std140-shapes", (golden / "std140-shapes.slang").string(), "", {{"computeMain", Stage::Compute}}, {}},
-        {"paper-forward-pass", paper.string(), "", {{"forwardPass", Stage::Fragment}},
+        {"paper-forward-pass",
+         paper.string(),
+         "",
+         {{"forwardPass", Stage::Fragment}},
          {"TexturedLambertian", "LightPair<DirectionalLight,LightArray<PointLight,4>>"}},
     };
 }
@@ -135,8 +141,10 @@ const json& unwrapArrays(const json& type) {
 std::vector<std::string> split(const std::string& path) {
     std::vector<std::string> parts(1);
     for (char c : path) {
-        if (c == '.') parts.emplace_back();
-        else parts.back() += c;
+        if (c == '.')
+            parts.emplace_back();
+        else
+            parts.back() += c;
     }
     return parts;
 }
@@ -144,9 +152,9 @@ std::vector<std::string> split(const std::string& path) {
 /// Where a path leads and what its relative indices and offsets add up to.
 struct Resolved {
     const json* var = nullptr;
-    int64_t slot = 0;    // descriptorTableSlot indices added up
-    int64_t offset = 0;  // uniform offsets added up
-    int64_t space = 0;   // subElementRegisterSpace indices added up
+    int64_t slot = 0;       // descriptorTableSlot indices added up
+    int64_t offset = 0;     // uniform offsets added up
+    int64_t space = 0;      // subElementRegisterSpace indices added up
     int64_t instances = 1;  // the element counts of the arrays on the way multiplied
     std::string error;
 };
@@ -164,7 +172,8 @@ Resolved follow(Resolved r, const std::vector<std::string>& segments, size_t fro
     for (size_t i = from; i < segments.size(); ++i) {
         const json& type = unwrapArrays((*r.var).at("type"));
         const json* container = &type;
-        if (type.at("kind") == "parameterBlock" || type.at("kind") == "constantBuffer") container = &type.at("elementType");
+        if (type.at("kind") == "parameterBlock" || type.at("kind") == "constantBuffer")
+            container = &type.at("elementType");
         if ((*container).at("kind") != "struct" || !container->contains("fields")) {
             r.error = "'" + segments[i] + "': its parent is no struct";
             return r;
@@ -221,8 +230,10 @@ protected:
         Resolved r;
         for (const json* list : parameterLists())
             if (const json* p = findNamed(*list, name)) r.var = p;
-        if (!r.var) r.error = "no parameter '" + name + "'";
-        else add(r, *r.var);
+        if (!r.var)
+            r.error = "no parameter '" + name + "'";
+        else
+            add(r, *r.var);
         return r;
     }
 
@@ -270,8 +281,10 @@ protected:
             EXPECT_EQ(parentSet + r.space, b.vkSet) << b.parameterName;
             for (size_t c = 0; c < layout::kGlBindingClassCount; ++c) {
                 const char* key = kGlKeys[c];
-                EXPECT_EQ((*set).at("facet:gl").at("base").at(key), b.glBase[c]) << b.parameterName << " GL base " << key;
-                EXPECT_EQ((*set).at("facet:gl").at("count").at(key), b.layout.glRange[c]) << b.parameterName << " " << key;
+                EXPECT_EQ((*set).at("facet:gl").at("base").at(key), b.glBase[c])
+                    << b.parameterName << " GL base " << key;
+                EXPECT_EQ((*set).at("facet:gl").at("count").at(key), b.layout.glRange[c])
+                    << b.parameterName << " " << key;
             }
             const json& type = (*r.var).at("type");
             EXPECT_EQ(type.at("kind"), "parameterBlock") << b.parameterName;
@@ -333,8 +346,10 @@ TEST_P(ReflectionJsonSchema, EveryParameterIsWrittenOnce) {
     const json& doc = m_doc;  // const: reading never inserts
     size_t expected = 0;
     for (const ProgramBlock& b : m_program->bindings.blocks) {
-        if (b.loose) expected += b.layout.data.fields.size();
-        else if (b.parent < 0) ++expected;
+        if (b.loose)
+            expected += b.layout.data.fields.size();
+        else if (b.parent < 0)
+            ++expected;
     }
     size_t written = 0;
     for (const json* list : parameterLists()) written += list->size();
@@ -441,15 +456,15 @@ TEST_P(ReflectionJsonSchema, EveryUniformFieldAtItsOffset) {
     EXPECT_GT(checked, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Programs, ReflectionJsonSchema,
-    ::testing::Combine(::testing::Range<size_t>(0, programs().size()),
-                       ::testing::Values(Target::Spirv, Target::GlslVulkan, Target::GlslOpenGL)),
-    [](const ::testing::TestParamInfo<std::tuple<size_t, Target>>& info) {
-        std::string name = programs()[std::get<0>(info.param)].name + "_" + targetName(std::get<1>(info.param));
-        std::replace(name.begin(), name.end(), '-', '_');
-        return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Programs, ReflectionJsonSchema,
+                         ::testing::Combine(::testing::Range<size_t>(0, programs().size()),
+                                            ::testing::Values(Target::Spirv, Target::GlslVulkan, Target::GlslOpenGL)),
+                         [](const ::testing::TestParamInfo<std::tuple<size_t, Target>>& info) {
+                             std::string name =
+                                 programs()[std::get<0>(info.param)].name + "_" + targetName(std::get<1>(info.param));
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
 }  // namespace
 }  // namespace facet::compiler::testing
