@@ -23,7 +23,8 @@ using nlohmann::json;
 
 // A compute program with every kind of binding: a block holding plain data, textures, samplers, storage
 // buffers, a storage image, a nested ConstantBuffer, an array of structs of resources and a nested block;
-// loose globals of every class; uniform entry-point parameters (data, a buffer, a block); a thread-group size.
+// loose globals of every class, a loose struct of data and textures; uniform entry-point parameters (data, a
+// buffer, a block); a thread-group size.
 constexpr const char* kEverything = R"(
 struct Light { float3 color; float intensity; };
 struct Tuning { float exposure; float gamma; };
@@ -42,6 +43,8 @@ struct Scene {
     ParameterBlock<Inner> inner;
 };
 ParameterBlock<Scene> gScene;
+struct LooseMix { float4 tint; Texture2D tex; TextureCube sky; };
+LooseMix gMix;
 float gLooseScale;
 Texture2D gLooseTexture;
 SamplerState gLooseSampler;
@@ -56,6 +59,7 @@ void computeMain(uint3 id : SV_DispatchThreadID, uniform float entryScale, unifo
     c += gScene.surfaces[1].albedo.SampleLevel(gScene.surfaces[1].samp, uv, 0) * gScene.lights[0].intensity;
     c += gScene.inner.maps[1].SampleLevel(gScene.inner.innerSampler, uv, 0) * gScene.inner.tint;
     c += gLooseTexture.SampleLevel(gLooseSampler, uv, 0) * gLooseScale + gBias * float(gCount);
+    c += gMix.tex.SampleLevel(gLooseSampler, uv, 0) * gMix.tint + gMix.sky.SampleLevel(gLooseSampler, c.xyz, 0);
     gScene.results[id.x] = c.x + gScene.weights[2].y;
     gScene.image[id.xy] = c;
     gOut[id.x] = c.y * entryScale * entryBlock.gamma;
