@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
 
-FrontEndResult compile(const std::string& name, const std::string& source, const std::string& target,
+FacetcResult compile(const std::string& name, const std::string& source, const std::string& target,
                        const std::string& entry, const std::string& stage) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "glsl-stmts-diagnostics";
     std::filesystem::create_directories(dir);
@@ -18,11 +18,11 @@ FrontEndResult compile(const std::string& name, const std::string& source, const
     std::ofstream(file, std::ios::binary) << source;
     auto options = parseOptions({file.string(), "-target", target, "-entry", entry, "-stage", stage});
     EXPECT_TRUE(options.ok());
-    return runFrontEnd(options.value());
+    return runFacetc(options.value());
 }
 
-void expectE0002(const FrontEndResult& r, const std::string& where, const std::string& what) {
-    EXPECT_FALSE(r.succeeded);
+void expectE0002(const FacetcResult& r, const std::string& where, const std::string& what) {
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find(where + ": error E0002"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find(what), std::string::npos) << r.diagnostics;
     EXPECT_EQ(r.diagnostics.find("E0999"), std::string::npos) << r.diagnostics;
@@ -35,7 +35,7 @@ TEST(StmtsDiagnostics, ViewIdOnGl) {
 float4 vs(float4 p : POSITION, uint view : SV_ViewID) : SV_Position { return p + float(view); }
 )";
     expectE0002(compile("view-id", source, "glsl-gl", "vs", "vertex"), "view-id.slang:2:1", "multiview");
-    EXPECT_TRUE(compile("view-id-vk", source, "glsl-vk", "vs", "vertex").succeeded);
+    EXPECT_TRUE(compile("view-id-vk", source, "glsl-vk", "vs", "vertex").succeeded());
 }
 
 TEST(StmtsDiagnostics, SeveralMatrixElementsOfACall) {
