@@ -7,6 +7,7 @@
 #include "facet/compiler/ir/IrPrinter.h"
 #include "facet/compiler/ir/IrValidator.h"
 
+#include "DefaultMatrixLayout.h"
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"

@@ -63,7 +63,7 @@ void computeMain(uint3 id : SV_DispatchThreadID) {
 )";
 
 TEST(DefaultMatrixLayout, ColumnMajorReachesLayoutsAndCode) {
-    for (layout::MatrixLayout layout : {layout::MatrixLayout::RowMajor, layout::MatrixLayout::ColumnMajor}) {
+    for (MatrixLayout layout : {MatrixLayout::RowMajor, MatrixLayout::ColumnMajor}) {
         SessionDesc desc;
         desc.defaultMatrixLayout = layout;
         Session session(desc);
@@ -77,7 +77,7 @@ TEST(DefaultMatrixLayout, ColumnMajorReachesLayoutsAndCode) {
         auto program = session.compileProgram(request);
         ASSERT_TRUE(program.ok()) << program.message();
         const std::string& code = program.value()->kernels[0].code;
-        const bool columns = layout == layout::MatrixLayout::ColumnMajor;
+        const bool columns = layout == MatrixLayout::ColumnMajor;
         // A column-major cbuffer member is a GLSL row_major member; a column-major struct field is stored
         // transposed and read through transpose(); the row_major field stays as it is.
         EXPECT_EQ(code.find("row_major") != std::string::npos, columns) << code;
