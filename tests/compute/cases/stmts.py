@@ -230,3 +230,48 @@ def case_stmts_matrix_layout_arrays():
     columns = lambda m: [m[0][0], m[1][0], m[0][1], m[1][1]]
     words = columns(c0) + columns(c1) + [1, 2, 3, 4, 5, 6, 7, 8]
     return floats(words) + ints(out)
+
+
+def case_stmts_static_methods():
+    return ints([4, 15, 13, 37, 30 + 7])
+
+
+def case_stmts_labeled_break_switches():
+    def classify(a, b):
+        if a == 0:
+            if b == 0:
+                return 1
+            if b == 1:
+                return 2 + 10
+            return 3
+        if a == 1:
+            r = 0
+            for i in range(10):
+                r += i
+                if r > 5:
+                    return r
+            return -1
+        return 100
+    return ints([classify(0, 0) * 100 + classify(0, 1), classify(0, 7), classify(1, 0), 5 + classify(2, 2)])
+
+
+def case_stmts_enum_flags():
+    mask = 1 | 4
+    count = sum(1 for bit in (1, 2, 4) if (7 & ~2) & bit)
+    return ints([mask, 1, 1, count, 300])
+
+
+def case_stmts_matrix_layout_cbuffer():
+    rows = [[1, 2], [3, 4]]
+    cols = [[5, 7], [6, 8]]  # column c holds (cols[0][c], cols[1][c])
+    return ints([rows[r][c] for r in range(2) for c in range(2)] + [cols[r][c] for r in range(2) for c in range(2)])
+
+
+def case_stmts_namespace_shadowing():
+    return ints([1, 10, 110, 110, 10])
+
+
+def case_stmts_vk_attributes():
+    r = [[1, 2], [3, 4]]
+    c = [[1, 3], [2, 4]]
+    return ints([30 * 3, 10 + 2, r[0][1], c[0][1], r[1][0] * 10 + c[1][0], 3])
