@@ -275,3 +275,23 @@ def case_stmts_vk_attributes():
     r = [[1, 2], [3, 4]]
     c = [[1, 3], [2, 4]]
     return ints([30 * 3, 10 + 2, r[0][1], c[0][1], r[1][0] * 10 + c[1][0], 3])
+
+
+def case_stmts_rwtexture_threads():
+    out = [0] * 16
+    for y in range(4):
+        for x in range(4):
+            out[x + 4 * y] = (x * 10 + y + 1) * 100 + 1
+    return ints(out)
+
+
+def case_stmts_matrix_swizzle_integer():
+    m = [[1, 2], [3, 4], [5, 6]]
+    out = [m[2][1] * 10 + m[0][1], m[0][0] * 100 + m[1][0] * 10 + m[2][0]]
+    m[0][0], m[2][0] = -7, 9
+    out.append(m[0][0] * 10 + m[2][0])
+    u = [[1, 2], [3, 4]]
+    u[1][1] *= 5
+    u[0][1], u[1][0] = u[1][0], u[0][1]
+    out += [u[1][1], u[0][1] * 10 + u[1][0], m[1][1]]
+    return ints(out)
