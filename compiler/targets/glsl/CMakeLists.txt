@@ -8,6 +8,7 @@ add_library(facet_compiler_target_glsl STATIC
   src/GlslBindings.cpp
   src/GlslStmts.cpp
   src/GlslExprs.cpp
+  src/GlslStores.cpp
   src/GlslIntrinsics.cpp
   src/GlslResourceCalls.cpp
   src/GlslIntegerMatrices.cpp
