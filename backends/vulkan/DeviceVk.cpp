@@ -226,6 +226,7 @@ Status DeviceVk::createLogicalDevice() {
     use12.hostQueryReset = VK_TRUE;
     // Optional features that generated shaders may rely on; none of them costs anything when unused.
     use11.shaderDrawParameters = have11.shaderDrawParameters;
+    use11.multiview = have11.multiview;  // SV_ViewID (gl_ViewIndex) needs the MultiView capability
     use12.scalarBlockLayout = have12.scalarBlockLayout;
     use12.uniformBufferStandardLayout = have12.uniformBufferStandardLayout;
     use.features.samplerAnisotropy = have.features.samplerAnisotropy;
