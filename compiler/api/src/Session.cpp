@@ -118,6 +118,15 @@ std::vector<ast::ModuleDecl*> Session::Impl::programFiles(const ast::ModuleDecl&
     return finder->dependencyOrder(const_cast<ast::ModuleDecl&>(module));
 }
 
+std::vector<ast::ModuleDecl*> Session::Impl::entrySearchOrder(const Module& module) {
+    // The module's own files first, then what it imports (a program may name an imported module's function as
+    // its entry point, as facetc always allowed); the program's globals are the module's and its imports' anyway.
+    std::vector<ast::ModuleDecl*> files = finder->filesOf(*module.decl());
+    for (ast::ModuleDecl* dep : programFiles(*module.decl()))
+        if (std::find(files.begin(), files.end(), dep) == files.end()) files.push_back(dep);
+    return files;
+}
+
 std::vector<ast::ModuleDecl*> Session::Impl::programSources() const {
     std::vector<ast::ModuleDecl*> files;
     for (ast::ModuleDecl* file : finder->loaded())
@@ -206,7 +215,7 @@ std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name, Stage stage) {
-    for (ast::ModuleDecl* file : m_impl->finder->filesOf(*module.decl()))
+    for (ast::ModuleDecl* file : m_impl->entrySearchOrder(module))
         for (ast::Decl* m : file->members) {
             auto* func = m->as<ast::FuncDecl>();
             if (!func || !func->body || func->name.text() != name) continue;
@@ -223,8 +232,19 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
 }
 
 Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_view name) {
-    for (const EntryPointRef& entry : entryPoints(module))
-        if (entry.name == name) return entry;
+    for (ast::ModuleDecl* file : m_impl->entrySearchOrder(module))
+        for (ast::Decl* m : file->members) {
+            auto* func = m->as<ast::FuncDecl>();
+            Stage stage;
+            if (!func || !func->body || func->name.text() != name || !shaderStageOf(*func, stage)) continue;
+            EntryPointRef ref;
+            ref.module = &module;
+            ref.decl = func;
+            ref.stage = stage;
+            ref.name = std::string(name);
+            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            return ref;
+        }
     return makeError(module.path() + ": error " + diagCodeName(DiagCode::NoSuchEntryPoint) + ": module '" +
                      module.name() + "' has no entry point named '" + std::string(name) +
                      "' (a function with [shader(\"...\")] or [numthreads]; give -stage for another function)");
@@ -247,7 +267,9 @@ Result<TypeRef> Session::findType(const Module& module, std::string_view typeExp
         std::string path = fs::is_regular_file(file->path) ? fs::absolute(file->path).string() : file->path;
         if (quotable(path)) text += "import \"" + path + "\";\n";
     }
-    text += "typealias __facet_type_query =\n" + std::string(typeExpression) + ";\n";
+    // The expression alone on line 2, the imports after it: a problem in it is reported at its own column, in a
+    // source named after it.
+    text = "typealias __facet_type_query =\n" + std::string(typeExpression) + "\n;\n" + text;
     std::string name = "<type '" + std::string(typeExpression) + "' in " + module.name() + ">";
     ast::ModuleDecl* query = m_impl->finder->loadSource(name, text);
     if (!query) return m_impl->failure("cannot parse the type '" + std::string(typeExpression) + "'");

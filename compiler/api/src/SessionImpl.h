@@ -34,6 +34,8 @@ struct Session::Impl {
     Result<Module*> adopt(ast::ModuleDecl* decl, const std::string& path);
     /// The files whose globals a program of `module` binds, in binding order (ModuleFinder::dependencyOrder).
     std::vector<ast::ModuleDecl*> programFiles(const ast::ModuleDecl& module);
+    /// Where findEntryPoint looks: the module's own files, then the modules it imports.
+    std::vector<ast::ModuleDecl*> entrySearchOrder(const Module& module);
     /// The modules and parts lowering takes: every loaded file except the type queries.
     std::vector<ast::ModuleDecl*> programSources() const;
     /// The IR of every loaded module, lowered again only when the set of loaded sources changed.

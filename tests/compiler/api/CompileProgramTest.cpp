@@ -165,7 +165,9 @@ TEST(CompileProgram, WrongArgumentsAreErrors) {
     request.entryPoints = {entry.value()};
     auto noArgs = session.compileProgram(request);
     ASSERT_FALSE(noArgs.ok());
-    EXPECT_NE(noArgs.message().find("generic argument"), std::string::npos) << noArgs.message();
+    EXPECT_NE(noArgs.message().find("error E0004: the program's entry points take 2 specialization argument(s)"),
+              std::string::npos)
+        << noArgs.message();
     // A light where a material belongs: the bound is checked, with a message naming it.
     auto point = session.findType(*module.value(), "PointLight");
     ASSERT_TRUE(point.ok());

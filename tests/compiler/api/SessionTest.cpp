@@ -93,7 +93,8 @@ TEST(Session, UnknownTypesAndUnmetBoundsAreErrorsWithALocation) {
     auto unknown = session.findType(*forward.value(), "NoSuchLight");
     ASSERT_FALSE(unknown.ok());
     EXPECT_NE(unknown.message().find("NoSuchLight"), std::string::npos) << unknown.message();
-    EXPECT_NE(unknown.message().find("<type query"), std::string::npos) << unknown.message();
+    // Located in the expression itself, in a source named after the query.
+    EXPECT_NE(unknown.message().find("<type 'NoSuchLight' in forward_pass>:"), std::string::npos) << unknown.message();
     // float3 is not an ILightEnv.
     auto unmet = session.findType(*forward.value(), "LightArray<float3, 4>");
     EXPECT_FALSE(unmet.ok());

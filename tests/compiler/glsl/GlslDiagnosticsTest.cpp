@@ -88,10 +88,12 @@ TEST(GlslDiagnostics, SeveralEntriesWriteOneFileEach) {
 [shader("vertex")] float4 vs(float3 p : POSITION) : SV_Position { return float4(p, 1); }
 [shader("fragment")] float4 fs() : SV_Target { return 1; }
 )",
-             "glsl-gl", {"-entry", "vs", "-stage", "vertex", "-entry", "fs", "-stage", "fragment", "-o", out});
+             "glsl-gl", {"-o", out});
+    // Without -entry every [shader] function is compiled; one -o for the program names a file per entry.
     ASSERT_TRUE(r.succeeded()) << r.diagnostics;
     EXPECT_TRUE(std::filesystem::exists(dir / "pair.vs.glsl"));
     EXPECT_TRUE(std::filesystem::exists(dir / "pair.fs.glsl"));
+    EXPECT_EQ(r.output, "");
 }
 
 }  // namespace

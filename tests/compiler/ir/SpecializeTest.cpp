@@ -70,13 +70,17 @@ TEST(Specialize, ArgumentThatMissesTheBoundIsAnError) {
 TEST(Specialize, WrongArgumentCountIsAnError) {
     FacetcResult r = runSource("count", kLights, {"-entry", "computeMain", "-specialize", "Point,Point"});
     EXPECT_FALSE(r.succeeded());
-    EXPECT_NE(r.diagnostics.find("takes 1 generic arguments, 2 given"), std::string::npos) << r.diagnostics;
+    EXPECT_NE(r.diagnostics.find("error E0004: the program's entry points take 1 specialization argument(s) "
+                                 "(computeMain 1), 2 given"),
+              std::string::npos)
+        << r.diagnostics;
 }
 
 TEST(Specialize, UnknownArgumentTypeHasALocation) {
     FacetcResult r = runSource("unknown", kLights, {"-entry", "computeMain", "-specialize", "Pair<Point,Nope>"});
     EXPECT_FALSE(r.succeeded());
-    EXPECT_NE(r.diagnostics.find("<-specialize>:1:"), std::string::npos) << r.diagnostics;
+    // Located in the argument's own text: the line after the query's first, at the column of `Nope`.
+    EXPECT_NE(r.diagnostics.find("<type 'Pair<Point,Nope>' in unknown>:2:12: error"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("'Nope'"), std::string::npos) << r.diagnostics;
 }
 
