@@ -7,6 +7,8 @@ include(GoogleTest)
 add_library(facet_test_main STATIC harness/TestMain.cpp)
 target_link_libraries(facet_test_main PUBLIC GTest::gtest PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(facet_test_main PRIVATE FACET_BUILD_DIR="${CMAKE_BINARY_DIR}")
+# Every test sees the shared golden-file helper (harness/Golden.h).
+target_include_directories(facet_test_main PUBLIC harness)
 
 add_library(facet_test_harness STATIC harness/GpuHarness.cpp harness/GpuTest.cpp)
 target_include_directories(facet_test_harness PUBLIC harness)

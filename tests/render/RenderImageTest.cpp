@@ -6,6 +6,8 @@
 // test artefact directory.
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -128,7 +130,7 @@ TEST_P(RenderScenes, DesignsAndBackendsAgree) {
     if (c.reference && !byDesign[DesignKind::Blocks].empty()) {
         const Image& actual = byDesign[DesignKind::Blocks].front().second;
         const std::string reference = kReferences + "/" + c.name + ".png";
-        if (const char* update = std::getenv("FACET_UPDATE_GOLDEN"); update && *update == '1') {
+        if (facet::test::updatingGoldens()) {
             std::filesystem::create_directories(kReferences);
             ASSERT_TRUE(writePng(reference, actual).ok());
         }

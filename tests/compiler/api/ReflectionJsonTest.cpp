@@ -7,6 +7,8 @@
 // for the "target" line.
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -22,12 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kGolden = fs::path(FACET_SOURCE_DIR) / "tests/compiler/api/golden";
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::vector<std::string> splitTopLevelCommas(const std::string& text) {
     std::vector<std::string> parts(1);
@@ -50,7 +46,7 @@ struct Header {
 Header readHeader(const fs::path& golden) {
     Header header;
     header.file = golden;
-    std::istringstream in(readAll(golden));
+    std::istringstream in(facet::test::readText(golden));
     std::string line;
     while (std::getline(in, line) && line.rfind("//REFLECT-", 0) == 0) {
         std::string key = line.substr(10, line.find(':') - 10);
@@ -100,11 +96,7 @@ TEST_P(ReflectionGolden, MatchesTheExpectedJson) {
     auto json = reflect(header, Target::Spirv);
     ASSERT_TRUE(json.ok()) << json.message();
     const fs::path golden = fs::path(source).replace_extension(".json");
-    if (std::getenv("FACET_UPDATE_GOLDEN")) {
-        std::ofstream(golden, std::ios::binary) << json.value();
-    } else {
-        EXPECT_EQ(json.value(), readAll(golden)) << "for " << source << " (FACET_UPDATE_GOLDEN=1 rewrites)";
-    }
+    facet::test::expectGolden(golden, json.value());
     for (Target other : {Target::GlslVulkan, Target::GlslOpenGL}) {
         auto otherJson = reflect(header, other);
         ASSERT_TRUE(otherJson.ok()) << otherJson.message();

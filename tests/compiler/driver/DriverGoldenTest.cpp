@@ -3,6 +3,8 @@
 // FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,18 +15,11 @@
 namespace facet::compiler::driver {
 namespace {
 
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 class DriverGolden : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     std::filesystem::current_path(FACET_SOURCE_DIR);
-    const bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
     size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator("tests/diagnostics/" + GetParam())) {
         if (entry.path().extension() != ".slang") continue;
@@ -33,11 +28,7 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
         FacetcResult result = runFacetc(options);
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".expected");
-        if (update) {
-            std::ofstream(expectedPath, std::ios::binary) << result.diagnostics;
-        } else {
-            EXPECT_EQ(result.diagnostics, readFile(expectedPath)) << "for " << options.inputFiles[0];
-        }
+        facet::test::expectGolden(expectedPath, result.diagnostics);
         EXPECT_FALSE(result.diagnostics.empty()) << options.inputFiles[0] << " reports nothing";
         ++checked;
     }

@@ -4,6 +4,8 @@
 // entry points, each with its -stage (and -specialize). FACET_UPDATE_GOLDEN=1 rewrites the goldens.
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,12 +20,6 @@ namespace {
 
 const char* kGoldenDir = "tests/compiler/glsl/golden";
 
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::vector<std::string> argumentsOf(const std::string& source) {
     const std::string marker = "//FACETC-ARGS:";
@@ -66,9 +62,8 @@ class GlslGolden : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GlslGolden, MatchesGoldenAndCompiles) {
     std::filesystem::current_path(FACET_SOURCE_DIR);
-    const bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
     const std::filesystem::path input = std::filesystem::path(kGoldenDir) / (GetParam() + ".slang");
-    const std::vector<std::string> extra = argumentsOf(readFile(input));
+    const std::vector<std::string> extra = argumentsOf(facet::test::readText(input));
     for (const char* flavour : {"vk", "gl"}) {
         SCOPED_TRACE(flavour);
         std::vector<std::string> args = extra;
@@ -81,10 +76,7 @@ TEST_P(GlslGolden, MatchesGoldenAndCompiles) {
         EXPECT_EQ(result.diagnostics, "");
         std::filesystem::path expected = input;
         expected.replace_extension(std::string(".") + flavour + ".glsl");
-        if (update)
-            std::ofstream(expected, std::ios::binary) << result.output;
-        else
-            EXPECT_EQ(result.output, readFile(expected)) << "for " << expected << " (FACET_UPDATE_GOLDEN=1 rewrites)";
+        facet::test::expectGolden(expected, result.output);
         const std::vector<EntryPointRequest>& entries = options.value().entryPoints;
         const std::vector<std::string> parts = splitEntries(result.output, entries.size());
         ASSERT_EQ(parts.size(), entries.size()) << result.output;
@@ -130,7 +122,7 @@ TEST(GlslStages, VertexOutputsMatchFragmentInputs) {
     for (const std::string& name : goldenInputs()) {
         const std::filesystem::path input = std::filesystem::path(kGoldenDir) / (name + ".slang");
         auto options = parseOptions([&] {
-            std::vector<std::string> args = argumentsOf(readFile(input));
+            std::vector<std::string> args = argumentsOf(facet::test::readText(input));
             args.insert(args.begin(), input.generic_string());
             return args;
         }());
@@ -139,7 +131,7 @@ TEST(GlslStages, VertexOutputsMatchFragmentInputs) {
         for (const char* flavour : {"vk", "gl"}) {
             std::filesystem::path golden = input;
             golden.replace_extension(std::string(".") + flavour + ".glsl");
-            const std::vector<std::string> parts = splitEntries(readFile(golden), entries.size());
+            const std::vector<std::string> parts = splitEntries(facet::test::readText(golden), entries.size());
             for (size_t v = 0; v < entries.size() && parts.size() == entries.size(); ++v)
                 for (size_t f = 0; f < entries.size(); ++f) {
                     if (entries[v].stage != "vertex" || entries[f].stage != "fragment") continue;

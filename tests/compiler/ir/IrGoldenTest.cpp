@@ -4,6 +4,8 @@
 // the golden text). FACET_UPDATE_GOLDEN=1 rewrites the .ir files.
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,12 +16,6 @@
 namespace facet::compiler::driver {
 namespace {
 
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::vector<std::string> argumentsOf(const std::string& source) {
     const std::string marker = "//FACETC-ARGS:";
@@ -32,12 +28,11 @@ std::vector<std::string> argumentsOf(const std::string& source) {
 
 TEST(IrGolden, PrintedIrMatchesGoldenFiles) {
     std::filesystem::current_path(FACET_SOURCE_DIR);
-    const bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
     size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator("tests/compiler/ir/golden")) {
         if (entry.path().extension() != ".slang") continue;
         const std::string file = entry.path().generic_string();
-        std::vector<std::string> args = argumentsOf(readFile(entry.path()));
+        std::vector<std::string> args = argumentsOf(facet::test::readText(entry.path()));
         args.insert(args.begin(), {file, "--emit=ir"});
         auto options = parseOptions(args);
         ASSERT_TRUE(options.ok()) << file << ": " << options.message();
@@ -46,10 +41,7 @@ TEST(IrGolden, PrintedIrMatchesGoldenFiles) {
         EXPECT_EQ(result.diagnostics, "") << file;
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".ir");
-        if (update)
-            std::ofstream(expectedPath, std::ios::binary) << result.output;
-        else
-            EXPECT_EQ(result.output, readFile(expectedPath)) << "for " << file << " (FACET_UPDATE_GOLDEN=1 rewrites)";
+        facet::test::expectGolden(expectedPath, result.output);
         ++checked;
     }
     EXPECT_GE(checked, 4u);

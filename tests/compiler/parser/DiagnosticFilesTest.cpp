@@ -2,11 +2,13 @@
 // formatDiagnostics prints them, are exactly its .expected. FACET_UPDATE_GOLDEN=1 rewrites the .expected files.
 #include <gtest/gtest.h>
 
-#include "GoldenFiles.h"
+#include "Golden.h"
 #include "ParserTestUtil.h"
 
 namespace facet::compiler::test {
 namespace {
+
+using namespace facet::test;
 
 const char* kDiagnosticsDir = "tests/diagnostics/parser";
 
@@ -27,13 +29,7 @@ TEST_P(DiagnosticFile, ReportsExactlyTheExpectedDiagnostics) {
         EXPECT_TRUE(isParseCode(d.code)) << "only parse diagnostics belong here: " << actual;
     const std::filesystem::path expectedPath =
         sourcePath(kDiagnosticsDir) / (name.substr(0, name.size() - 6) + ".expected");
-    if (updatingGoldens()) {
-        writeText(expectedPath, actual);
-        return;
-    }
-    std::string expected;
-    ASSERT_TRUE(readText(expectedPath, expected)) << expectedPath << " is missing";
-    EXPECT_EQ(actual, expected);
+    expectGolden(expectedPath, actual);
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, DiagnosticFile, ::testing::ValuesIn(listFiles(sourcePath(kDiagnosticsDir), ".slang")),

@@ -2,11 +2,13 @@
 // module). FACET_UPDATE_GOLDEN=1 rewrites the .ast files instead.
 #include <gtest/gtest.h>
 
-#include "GoldenFiles.h"
+#include "Golden.h"
 #include "ParserTestUtil.h"
 
 namespace facet::compiler::test {
 namespace {
+
+using namespace facet::test;
 
 const char* kGoldenDir = "tests/compiler/parser/golden";
 
@@ -20,15 +22,7 @@ TEST_P(GoldenAst, MatchesTheExpectedDump) {
     EXPECT_TRUE(parsed.diagnostics.diagnostics().empty()) << parsed.diags();
     const std::string actual = parsed.ast();
     const std::filesystem::path expectedPath = sourcePath(kGoldenDir) / (name.substr(0, name.size() - 6) + ".ast");
-    if (updatingGoldens()) {
-        writeText(expectedPath, actual);
-        return;
-    }
-    std::string expected;
-    ASSERT_TRUE(readText(expectedPath, expected))
-        << expectedPath << " is missing; run the tests with FACET_UPDATE_GOLDEN=1 to write it";
-    EXPECT_EQ(actual, expected) << "the AST of " << name << " changed; if that is intended, run the tests with "
-                                << "FACET_UPDATE_GOLDEN=1 and review the difference";
+    expectGolden(expectedPath, actual);
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, GoldenAst, ::testing::ValuesIn(listFiles(sourcePath(kGoldenDir), ".slang")),

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "Golden.h"
 #include "PreprocessorTestUtil.h"
 
 namespace facet::compiler::testing {
@@ -27,12 +28,6 @@ std::vector<fs::path> corpus() {
     return files;
 }
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 /// Changes the working folder for its lifetime.
 class WorkingDirectory {
@@ -43,11 +38,6 @@ public:
 private:
     fs::path m_saved;
 };
-
-bool updating() {
-    const char* flag = std::getenv("FACET_UPDATE_GOLDEN");
-    return flag && std::string(flag) == "1";
-}
 
 TEST(PreprocessorGolden, CorpusMatchesExpected) {
     std::vector<fs::path> files = corpus();
@@ -65,12 +55,7 @@ TEST(PreprocessorGolden, CorpusMatchesExpected) {
         std::string actual = formatDiagnostics(sources, sink);
         fs::path expected = file;
         expected.replace_extension(".expected");
-        if (updating()) {
-            std::ofstream(expected, std::ios::binary) << actual;
-            continue;
-        }
-        ASSERT_TRUE(fs::exists(expected)) << expected << " is missing; FACET_UPDATE_GOLDEN=1 writes it";
-        EXPECT_EQ(actual, readFile(expected)) << relative << " (FACET_UPDATE_GOLDEN=1 rewrites the .expected files)";
+        facet::test::expectGolden(expected, actual);
     }
 }
 
@@ -88,7 +73,7 @@ TEST(PreprocessorGolden, EveryPreprocessorCodeHasAFileThatReportsIt) {
         }
         fs::path expected = *file;
         expected.replace_extension(".expected");
-        EXPECT_NE(readFile(expected).find(" " + name + ": "), std::string::npos)
+        EXPECT_NE(facet::test::readText(expected).find(" " + name + ": "), std::string::npos)
             << expected << " does not report " << name;
     }
 }

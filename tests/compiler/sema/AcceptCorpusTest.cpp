@@ -5,6 +5,8 @@
 // The paper's module set also has --emit=ast goldens (FACET_UPDATE_GOLDEN=1 rewrites them).
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -21,12 +23,6 @@ namespace fs = std::filesystem;
 const fs::path kAccept = fs::path(FACET_SOURCE_DIR) / "tests/compiler/sema/accept";
 const fs::path kGolden = fs::path(FACET_SOURCE_DIR) / "tests/compiler/sema/golden";
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 /// A module part: its first token (after comments) is `implementing`.
 bool isModulePart(const std::string& text) {
@@ -47,7 +43,7 @@ bool isModulePart(const std::string& text) {
 std::vector<fs::path> acceptFiles() {
     std::vector<fs::path> files;
     for (const auto& entry : fs::recursive_directory_iterator(kAccept))
-        if (entry.path().extension() == ".slang" && !isModulePart(readAll(entry.path()))) files.push_back(entry.path());
+        if (entry.path().extension() == ".slang" && !isModulePart(facet::test::readText(entry.path()))) files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     return files;
 }
@@ -73,12 +69,11 @@ TEST(AcceptCorpus, EveryFileChecksWithoutErrorsOrWarnings) {
 TEST(AcceptCorpus, ThePartsOfAModuleAreCheckedThroughItsPrimaryFile) {
     size_t parts = 0;
     for (const auto& entry : fs::recursive_directory_iterator(kAccept))
-        if (entry.path().extension() == ".slang" && isModulePart(readAll(entry.path()))) ++parts;
+        if (entry.path().extension() == ".slang" && isModulePart(facet::test::readText(entry.path()))) ++parts;
     EXPECT_GE(parts, 1u);
 }
 
 TEST(AcceptCorpus, PaperModuleSetAstMatchesGoldens) {
-    const bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
     size_t checked = 0;
     for (const auto& entry : fs::directory_iterator(kAccept / "paper")) {
         if (entry.path().extension() != ".slang") continue;
@@ -87,12 +82,8 @@ TEST(AcceptCorpus, PaperModuleSetAstMatchesGoldens) {
         driver::FacetcResult result = driver::runFacetc(options);
         EXPECT_EQ(result.diagnostics, "") << entry.path();
         fs::path golden = kGolden / "paper" / (entry.path().stem().string() + ".ast");
-        if (update) {
-            fs::create_directories(golden.parent_path());
-            std::ofstream(golden, std::ios::binary) << result.output;
-        } else {
-            EXPECT_EQ(result.output, readAll(golden)) << "for " << entry.path() << " (FACET_UPDATE_GOLDEN=1 rewrites)";
-        }
+        fs::create_directories(golden.parent_path());
+        facet::test::expectGolden(golden, result.output);
         ++checked;
     }
     EXPECT_EQ(checked, 6u);

@@ -3,6 +3,8 @@
 // code (E03xx, E04xx, E05xx) must have its file, and a file must report its own code (as its first error).
 #include <gtest/gtest.h>
 
+#include "Golden.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -19,12 +21,6 @@ namespace fs = std::filesystem;
 
 const char* kDir = "tests/diagnostics/sema";
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::vector<fs::path> corpus() {
     std::vector<fs::path> files;
@@ -42,7 +38,7 @@ ModuleSources modules() {
     for (const auto& entry : fs::directory_iterator(dir))
         if (entry.path().extension() == ".slang") {
             std::pair<std::string, std::string> file = {std::string(kDir) + "/modules/" + entry.path().filename().string(),
-                                                        readAll(entry.path())};
+                                                        facet::test::readText(entry.path())};
             out[entry.path().stem().string()] = file;
             out[entry.path().filename().string()] = file;
         }
@@ -50,20 +46,16 @@ ModuleSources modules() {
 }
 
 TEST(SemaDiagnosticFiles, EachMatchesItsExpectedOutput) {
-    bool update = std::getenv("FACET_UPDATE_GOLDEN") != nullptr;
     auto files = corpus();
     ASSERT_FALSE(files.empty());
     for (const fs::path& file : files) {
         std::string shown = std::string(kDir) + "/" + file.filename().string();
-        auto c = checkSource(readAll(file), shown, modules());
+        auto c = checkSource(facet::test::readText(file), shown, modules());
         std::string got = c->diagnostics();
         fs::path expectedPath = file;
         expectedPath.replace_extension(".expected");
-        if (update) {
-            std::ofstream(expectedPath, std::ios::binary) << got;
-            continue;
-        }
-        EXPECT_EQ(got, readAll(expectedPath)) << shown;
+        facet::test::expectGolden(expectedPath, got);
+        if (facet::test::updatingGoldens()) continue;
         std::string code = file.filename().string().substr(0, 5);
         ASSERT_FALSE(c->sink.diagnostics().empty()) << shown;
         EXPECT_EQ(diagCodeName(c->sink.diagnostics()[0].code), code) << shown << " must report its own code first";

@@ -1,15 +1,18 @@
 #pragma once
-// Golden-file plumbing shared by the AST and diagnostics tests: listing inputs, reading expected outputs, and
-// rewriting them instead when FACET_UPDATE_GOLDEN=1 is set (the project's one flag for regenerating goldens).
+// Golden-file plumbing shared by every golden test (ASTs, diagnostics, IR, GLSL, reflection JSON, images):
+// listing inputs, reading expected outputs, and rewriting them instead when FACET_UPDATE_GOLDEN=1 is set (the
+// project's one flag for regenerating goldens).
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
 #include <vector>
 
-namespace facet::compiler::test {
+namespace facet::test {
 
 inline bool updatingGoldens() {
     const char* value = std::getenv("FACET_UPDATE_GOLDEN");
@@ -41,9 +44,32 @@ inline bool readText(const std::filesystem::path& path, std::string& out) {
     return true;
 }
 
+/// The whole file, or empty when it cannot be read.
+inline std::string readText(const std::filesystem::path& path) {
+    std::string text;
+    readText(path, text);
+    return text;
+}
+
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << text;
+}
+
+/// `actual` must equal the golden file; under FACET_UPDATE_GOLDEN=1 the file is rewritten instead. A failure
+/// names the file and how to regenerate it.
+inline void expectGolden(const std::filesystem::path& golden, const std::string& actual) {
+    if (updatingGoldens()) {
+        writeText(golden, actual);
+        return;
+    }
+    std::string expected;
+    if (!readText(golden, expected)) {
+        ADD_FAILURE() << golden << " is missing; run the test with FACET_UPDATE_GOLDEN=1 to write it";
+        return;
+    }
+    EXPECT_EQ(actual, expected) << "for " << golden.string()
+                                << " (FACET_UPDATE_GOLDEN=1 rewrites it; review the difference)";
 }
 
 /// A gtest-safe parameter name for a file name: letters and digits only.
@@ -53,4 +79,4 @@ inline std::string testNameOf(const std::string& fileName) {
     return out;
 }
 
-}  // namespace facet::compiler::test
+}  // namespace facet::test
