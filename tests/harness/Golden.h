@@ -72,6 +72,17 @@ inline void expectGolden(const std::filesystem::path& golden, const std::string&
                                 << " (FACET_UPDATE_GOLDEN=1 rewrites it; review the difference)";
 }
 
+/// The options of a golden program's first line `//FACETC-ARGS: -entry main -stage compute ...` (none without
+/// that line): what facetc is run with for its golden.
+inline std::vector<std::string> facetcArgumentsOf(const std::string& source) {
+    const std::string marker = "//FACETC-ARGS:";
+    std::vector<std::string> args;
+    if (source.rfind(marker, 0) != 0) return args;
+    std::istringstream line(source.substr(marker.size(), source.find('\n') - marker.size()));
+    for (std::string word; line >> word;) args.push_back(word);
+    return args;
+}
+
 /// A gtest-safe parameter name for a file name: letters and digits only.
 inline std::string testNameOf(const std::string& fileName) {
     std::string out;

@@ -64,6 +64,18 @@ bool shaderStageOf(const ast::Decl& decl, Stage& stage) {
     return true;
 }
 
+/// An entry point of `module` (the module whose globals the program binds), whichever of its files or imports
+/// declares the function.
+EntryPointRef entryRef(const Module& module, ast::FuncDecl& func, Stage stage) {
+    EntryPointRef ref;
+    ref.module = &module;
+    ref.decl = &func;
+    ref.stage = stage;
+    ref.name = std::string(func.name.text());
+    ref.genericParameterCount = func.generics ? func.generics->params.size() : 0;
+    return ref;
+}
+
 /// `"` and `\` cannot appear in an import string; paths with them are not importable by a type query.
 bool quotable(const std::string& path) { return path.find_first_of("\"\\\n") == std::string::npos; }
 
@@ -203,13 +215,7 @@ std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
             auto* func = m->as<ast::FuncDecl>();
             Stage stage;
             if (!func || !func->body || !shaderStageOf(*func, stage)) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = std::string(func->name.text());
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
-            entries.push_back(ref);
+            entries.push_back(entryRef(module, *func, stage));
         }
     return entries;
 }
@@ -219,13 +225,7 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
         for (ast::Decl* m : file->members) {
             auto* func = m->as<ast::FuncDecl>();
             if (!func || !func->body || func->name.text() != name) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = std::string(name);
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
-            return ref;
+            return entryRef(module, *func, stage);
         }
     return makeError(module.path() + ": error " + diagCodeName(DiagCode::NoSuchEntryPoint) + ": module '" +
                      module.name() + "' has no function named '" + std::string(name) + "'");
@@ -237,13 +237,7 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
             auto* func = m->as<ast::FuncDecl>();
             Stage stage;
             if (!func || !func->body || func->name.text() != name || !shaderStageOf(*func, stage)) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = std::string(name);
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
-            return ref;
+            return entryRef(module, *func, stage);
         }
     return makeError(module.path() + ": error " + diagCodeName(DiagCode::NoSuchEntryPoint) + ": module '" +
                      module.name() + "' has no entry point named '" + std::string(name) +

@@ -17,20 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> argumentsOf(const std::string& source) {
-    const std::string marker = "//FACETC-ARGS:";
-    std::vector<std::string> args;
-    if (source.rfind(marker, 0) != 0) return args;
-    std::istringstream line(source.substr(marker.size(), source.find('\n') - marker.size()));
-    for (std::string word; line >> word;) args.push_back(word);
-    return args;
-}
-
 std::vector<fs::path> goldenPrograms() {
     std::vector<fs::path> files;
     for (const char* dir : {"tests/compiler/glsl/golden", "tests/compiler/ir/golden"})
         for (const auto& entry : fs::directory_iterator(fs::path(FACET_SOURCE_DIR) / dir))
-            if (entry.path().extension() == ".slang" && !argumentsOf(facet::test::readText(entry.path())).empty())
+            if (entry.path().extension() == ".slang" && !facet::test::facetcArgumentsOf(facet::test::readText(entry.path())).empty())
                 files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     return files;
@@ -68,7 +59,7 @@ TEST(FacetcMatchesSession, EveryGoldenProgramAndTarget) {
     fs::create_directories(out);
     size_t compared = 0;
     for (const fs::path& file : goldenPrograms()) {
-        const std::vector<std::string> extra = argumentsOf(facet::test::readText(file));
+        const std::vector<std::string> extra = facet::test::facetcArgumentsOf(facet::test::readText(file));
         for (const char* target : {"glsl-vk", "glsl-gl", "spirv"}) {
             SCOPED_TRACE(file.filename().string() + " " + target);
             std::vector<std::string> args = extra;

@@ -21,15 +21,6 @@ namespace {
 const char* kGoldenDir = "tests/compiler/glsl/golden";
 
 
-std::vector<std::string> argumentsOf(const std::string& source) {
-    const std::string marker = "//FACETC-ARGS:";
-    std::vector<std::string> args;
-    if (source.rfind(marker, 0) != 0) return args;
-    std::istringstream line(source.substr(marker.size(), source.find('\n') - marker.size()));
-    for (std::string word; line >> word;) args.push_back(word);
-    return args;
-}
-
 std::vector<std::string> goldenInputs() {
     std::vector<std::string> names;
     for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(FACET_SOURCE_DIR) / kGoldenDir))
@@ -63,7 +54,7 @@ class GlslGolden : public ::testing::TestWithParam<std::string> {};
 TEST_P(GlslGolden, MatchesGoldenAndCompiles) {
     std::filesystem::current_path(FACET_SOURCE_DIR);
     const std::filesystem::path input = std::filesystem::path(kGoldenDir) / (GetParam() + ".slang");
-    const std::vector<std::string> extra = argumentsOf(facet::test::readText(input));
+    const std::vector<std::string> extra = facet::test::facetcArgumentsOf(facet::test::readText(input));
     for (const char* flavour : {"vk", "gl"}) {
         SCOPED_TRACE(flavour);
         std::vector<std::string> args = extra;
@@ -122,7 +113,7 @@ TEST(GlslStages, VertexOutputsMatchFragmentInputs) {
     for (const std::string& name : goldenInputs()) {
         const std::filesystem::path input = std::filesystem::path(kGoldenDir) / (name + ".slang");
         auto options = parseOptions([&] {
-            std::vector<std::string> args = argumentsOf(facet::test::readText(input));
+            std::vector<std::string> args = facet::test::facetcArgumentsOf(facet::test::readText(input));
             args.insert(args.begin(), input.generic_string());
             return args;
         }());

@@ -17,22 +17,13 @@ namespace facet::compiler::driver {
 namespace {
 
 
-std::vector<std::string> argumentsOf(const std::string& source) {
-    const std::string marker = "//FACETC-ARGS:";
-    std::vector<std::string> args;
-    if (source.rfind(marker, 0) != 0) return args;
-    std::istringstream line(source.substr(marker.size(), source.find('\n') - marker.size()));
-    for (std::string word; line >> word;) args.push_back(word);
-    return args;
-}
-
 TEST(IrGolden, PrintedIrMatchesGoldenFiles) {
     std::filesystem::current_path(FACET_SOURCE_DIR);
     size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator("tests/compiler/ir/golden")) {
         if (entry.path().extension() != ".slang") continue;
         const std::string file = entry.path().generic_string();
-        std::vector<std::string> args = argumentsOf(facet::test::readText(entry.path()));
+        std::vector<std::string> args = facet::test::facetcArgumentsOf(facet::test::readText(entry.path()));
         args.insert(args.begin(), {file, "--emit=ir"});
         auto options = parseOptions(args);
         ASSERT_TRUE(options.ok()) << file << ": " << options.message();
