@@ -65,6 +65,13 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         return e;
     }
 
+    // A struct without constructors built member by member (`S(a, b)`, `S()`), or `S(s)`, a copy (a cast).
+    if ((!decl || decl->is<StructDecl>() || decl->is<TypeAliasDecl>()) && structOf(call->type) &&
+        (!callee->type || callee->type->kind == TypeKind::TypeOf || callee->type->kind == TypeKind::Overloads ||
+         stripTypeOf(callee->type) == call->type)) {
+        if (args.size() == 1 && structOf(args[0]->type)) return coerce(args[0], call->type);
+        return memberwise(call->type, args.size(), [&](size_t i, Type* slot) { return coerce(args[i], slot); }, call->span.begin);
+    }
     // Construction of a builtin type: `float3(v.xy, 1)`, `float4(0)`, `int(x)`.
     if (!decl || (!decl->is<FuncDecl>() && !decl->is<ConstructorDecl>())) {
         Type* type = call->type;
@@ -140,6 +147,18 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
             self = thisRef(call->span.begin);  // `eval(x)` inside another method of the same struct
         }
         if (!self) return unsupported(*call, "calling an instance method without a value", call->type);
+        // A method of a base struct called on a derived value: on its base part.
+        const Decl* owner = fn->owner;
+        if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
+            Type* t = ext->targetType ? ext->targetType->type : nullptr;
+            owner = structOf(stripTypeOf(t));
+        }
+        if (auto* ownerStruct = owner ? const_cast<StructDecl*>(owner->as<StructDecl>()) : nullptr;
+            ownerStruct && structOf(self->type) && structOf(self->type) != ownerStruct) {
+            ir::Expr* base = upcast(self, ownerStruct);
+            if (!base) return unsupported(*call, "this call of a base struct's method", call->type);
+            self = base;
+        }
         ownerType = self->type;
         operands.push_back(self);
     } else if (baseExpr && baseExpr->type && baseExpr->type->kind == TypeKind::TypeOf) {
@@ -163,7 +182,10 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     const size_t first = operands.size();
     for (size_t i = 0; i < args.size(); ++i) {
         const ir::Param* p = first + i < fn->params.size() ? &fn->params[first + i] : nullptr;
-        operands.push_back(!p || isByReference(*p) ? args[i] : coerce(args[i], m_checker.substitute(p->type, subst)));
+        // By reference only a derived struct is converted (to its base part, still assignable).
+        const bool upcastOnly = p && isByReference(*p) && structOf(args[i]->type) && structOf(p->type) &&
+                                structOf(args[i]->type) != structOf(p->type);
+        operands.push_back(!p || (isByReference(*p) && !upcastOnly) ? args[i] : coerce(args[i], m_checker.substitute(p->type, subst)));
     }
     // Default arguments fill the missing trailing parameters.
     for (size_t i = args.size(); i < callable->params.size(); ++i) {

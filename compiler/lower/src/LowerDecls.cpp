@@ -87,6 +87,17 @@ void Lowerer::declareStruct(StructDecl& decl, const std::string& prefix) {
     m_module->structOf[&decl] = def;
     m_structDecls.push_back(&decl);
     const std::string memberPrefix = def->name + "_";
+    // `struct D : B`: the base part is D's first field (so D converts to B as an assignable field access).
+    if (decl.checked)
+        for (Type* base : decl.checked->bases)
+            if (base->kind == TypeKind::Struct && base->decl != &decl) {
+                ir::Field field;
+                field.name = "_base";
+                field.type = base;
+                field.isBase = true;
+                def->fields.push_back(std::move(field));
+                break;
+            }
     for (Decl* member : decl.members) {
         if (auto* var = member->as<VarDecl>()) {
             if (var->modifiers.has(ModifierKind::Static)) {
@@ -209,6 +220,8 @@ void Lowerer::declareGlobal(VarDecl& decl, const std::string& prefix, ir::Unifor
     if (group) group->members.push_back(g);
     if (decl.init && (g->kind == ir::GlobalKind::StaticConst || g->kind == ir::GlobalKind::Static))
         g->init = lowerInit(decl.init, g->type);
+    else if (g->kind == ir::GlobalKind::Static && needsDefaultInit(g->type))
+        g->init = defaultValue(g->type, decl.span.begin);
 }
 
 void Lowerer::collect(ContainerDecl& container, std::string prefix) {
@@ -245,9 +258,18 @@ void Lowerer::collect(ContainerDecl& container, std::string prefix) {
 void Lowerer::buildWitnessTables() {
     for (StructDecl* s : m_structDecls) {
         if (!s->checked) continue;
-        std::vector<Type*> bases = s->checked->bases;
-        for (ExtensionDecl* ext : m_extensions[s])
-            if (ext->checked) bases.insert(bases.end(), ext->checked->bases.begin(), ext->checked->bases.end());
+        // Its own conformances, its extensions', and those it inherits from its base struct (at any depth).
+        std::vector<Type*> bases;
+        const StructDecl* level = s;
+        for (int depth = 0; level && level->checked && depth < 32; ++depth) {
+            bases.insert(bases.end(), level->checked->bases.begin(), level->checked->bases.end());
+            for (ExtensionDecl* ext : m_extensions[level])
+                if (ext->checked) bases.insert(bases.end(), ext->checked->bases.begin(), ext->checked->bases.end());
+            const StructDecl* next = nullptr;
+            for (Type* b : level->checked->bases)
+                if (b->kind == TypeKind::Struct && b->decl != level) next = static_cast<const StructDecl*>(b->decl);
+            level = next;
+        }
         // The conformer seen from inside its own generic parameters (`LightArray<L, N>`).
         Type* conformer = nullptr;
         if (ir::StructDef* def = m_module->structOf[s]) {
@@ -277,6 +299,17 @@ void Lowerer::buildWitnessTables() {
                         auto it = m_module->functionOf.find(witness);
                         if (it == m_module->functionOf.end()) continue;
                         w.function = it->second;
+                        // A method a base struct declares: called on the conformer's base part.
+                        const Decl* owner = w.function->owner;
+                        if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
+                            Type* t = ext->targetType ? ext->targetType->type : nullptr;
+                            if (t && t->kind == TypeKind::TypeOf) t = t->element;
+                            owner = structOf(t);
+                        }
+                        if (owner && owner != s && !w.function->isStatic) {
+                            w.function = inheritedWitness(w.function, *s, conformer);
+                            if (!w.function) continue;
+                        }
                     } else {
                         w.type = typeOf(witness);
                         if (w.type && w.type->kind == TypeKind::TypeOf) w.type = w.type->element;
@@ -304,7 +337,7 @@ void Lowerer::lowerBody(ir::Function& f) {
         ir::Stmt* block = m_module->newStmt(StmtOp::Block, decl.span.begin);
         ir::Stmt* var = m_module->newStmt(StmtOp::Var, decl.span.begin);
         var->local = m_constructed;
-        var->expr = zeroValue(f.result, decl.span.begin);
+        var->expr = memberDefaults(f.result, decl.span.begin);
         block->children.push_back(var);
         block->children.push_back(body);
         ir::Stmt* ret = m_module->newStmt(StmtOp::Return, decl.span.begin);
@@ -320,7 +353,8 @@ void Lowerer::lowerBody(ir::Function& f) {
 std::unique_ptr<ir::Module> Lowerer::run(const std::vector<ModuleDecl*>& modules) {
     for (ModuleDecl* module : modules) collect(*module, "");
     buildWitnessTables();
-    for (ir::Function* f : m_module->functions) lowerBody(*f);
+    for (size_t i = 0; i < m_module->functions.size(); ++i)
+        if (!m_module->functions[i]->body) lowerBody(*m_module->functions[i]);  // thunks come with their body
     return std::move(m_module);
 }
 

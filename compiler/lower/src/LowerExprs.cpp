@@ -57,6 +57,9 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
     };
     // A ParameterBlock<T> or ConstantBuffer<T> read as the T it holds (sema's block-to-element conversion).
     if (isBlock(from) && from->element == to) return wrap(ExprOp::Deref, e, to);
+    // A struct read as the struct it inherits from: its base part (a field access, so still assignable).
+    if (StructDecl* target = structOf(to); target && structOf(from) && structOf(from) != target)
+        if (ir::Expr* base = upcast(e, target)) return base;
     // A scalar widened to a vector whose size is a generic value parameter (`vector<float, N> * s`) is a
     // Splat of that symbolic type; specialization makes it concrete. Same-shape element conversions too.
     const bool symbolicShape = (to->kind == TypeKind::Vector || to->kind == TypeKind::Matrix) && to->hasSymbolicDims();
@@ -82,6 +85,7 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
 }
 
 ir::Expr* Lowerer::thisRef(SourceLoc loc) {
+    if (m_inFieldDefault) return nullptr;  // a field's default value is lowered where no `this` of its struct is
     if (m_constructed) {
         ir::Expr* e = m_module->newExpr(ExprOp::LocalRef, m_constructed->type, loc);
         e->local = m_constructed;
@@ -160,6 +164,9 @@ ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
         // A field named without `this.` inside a member function.
         ir::Expr* self = thisRef(expr->span.begin);
         int index = self ? fieldIndex(structOf(self->type), var) : -1;
+        if (index < 0 && self)  // a field of a base struct
+            if (auto* owner = var->parent->as<StructDecl>(); owner && (self = upcast(self, owner)))
+                index = fieldIndex(owner, var);
         if (index < 0) return unsupported(*expr, "this field access", expr->type);
         ir::Expr* e = newExpr(ExprOp::Field, expr->type, *expr);
         e->index = uint32_t(index);
@@ -185,6 +192,12 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
     }
     if (auto* var = decl ? decl->as<VarDecl>() : nullptr) {
         int index = fieldIndex(structOf(b->type), var);
+        if (index < 0)  // a field of a base struct
+            if (auto* owner = var->parent ? var->parent->as<StructDecl>() : nullptr)
+                if (ir::Expr* base = upcast(b, owner)) {
+                    b = base;
+                    index = fieldIndex(owner, var);
+                }
         if (index < 0) return unsupported(*expr, "the field '" + nameOf(var) + "' here", expr->type);
         ir::Expr* e = newExpr(ExprOp::Field, expr->type, *expr);
         e->index = uint32_t(index);
@@ -272,86 +285,6 @@ ir::Expr* Lowerer::lowerAssign(AssignExpr* expr) {
     return e;
 }
 
-namespace {
-
-/// The elements of an initializer list with nested lists expanded in place: `{{1, 2}, {3, 4}}` -> 1, 2, 3, 4
-/// (HLSL flattens braces when they do not match the type's structure).
-void flattenInitList(InitListExpr* list, std::vector<Expr*>& out) {
-    for (Expr* element : list->elements) {
-        if (auto* nested = stripParens(element)->as<InitListExpr>()) flattenInitList(nested, out);
-        else out.push_back(element);
-    }
-}
-
-}  // namespace
-
-ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
-    auto* list = stripParens(init)->as<InitListExpr>();
-    if (!list) return lowerAs(init, to);
-    const SourceLoc loc = init->span.begin;
-    // Initializer lists are matched structurally when the element count fits the type (one element per
-    // member or array element, nested lists for nested aggregates), and otherwise flattened (HLSL's
-    // `float4x4 m = {1, 0, 0, 0, ...}`); missing trailing elements are zero.
-    std::vector<Type*> members;
-    if (to->kind == TypeKind::Array && to->count.isConst()) {
-        members.assign(size_t(to->count.value), to->element);
-    } else if (StructDecl* s = structOf(to); s && m_module->structOf[s]) {
-        Substitution subst;
-        for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < to->args.size(); ++i)
-            subst.map.push_back({m_module->structOf[s]->generics[i].decl, to->args[i]});
-        for (const ir::Field& f : m_module->structOf[s]->fields) members.push_back(m_checker.substitute(f.type, subst));
-    }
-    bool structured = !members.empty() && list->elements.size() <= members.size() &&
-                      (list->elements.size() == members.size() || to->kind == TypeKind::Array);
-    // An array of aggregates written as a flat list (`S items[2] = {1, 2, 3, 4}`) is not structured.
-    if (structured && to->kind == TypeKind::Array && !to->element->isNumericShape())
-        for (Expr* element : list->elements)
-            if (!stripParens(element)->is<InitListExpr>() && element->type != to->element) structured = false;
-    if (structured) {
-        ir::Expr* c = m_module->newExpr(ExprOp::Construct, to, loc);
-        for (size_t i = 0; i < members.size(); ++i) {
-            if (i < list->elements.size()) c->operands.push_back(lowerInit(list->elements[i], members[i]));
-            else c->operands.push_back(zeroValue(members[i], loc));
-        }
-        return c;
-    }
-    std::vector<Expr*> flat;
-    flattenInitList(list, flat);
-    std::vector<ir::Expr*> leaves;
-    for (Expr* element : flat) leaves.push_back(lowerExpr(element));
-    size_t next = 0;
-    std::function<ir::Expr*(Type*)> build = [&](Type* type) -> ir::Expr* {
-        auto take = [&](Type* want) -> ir::Expr* {
-            if (next < leaves.size()) return coerce(leaves[next++], want);
-            return zeroValue(want, loc);
-        };
-        if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) return take(type);
-        if (type->kind == TypeKind::Vector || type->kind == TypeKind::Matrix) {
-            if (next < leaves.size() && leaves[next]->type == type) return leaves[next++];
-            ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
-            const uint32_t n = ast::elementCount(type);
-            for (uint32_t i = 0; i < n; ++i) c->operands.push_back(take(m_types.scalar(type->scalar)));
-            return c;
-        }
-        // A whole struct value among the leaves (`S items[2] = {a, b}` with a, b of type S) is one element.
-        if (next < leaves.size() && leaves[next]->type == type) return leaves[next++];
-        ir::Expr* c = m_module->newExpr(ExprOp::Construct, type, loc);
-        if (type->kind == TypeKind::Array && type->count.isConst()) {
-            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element));
-        } else if (StructDecl* s = structOf(type); s && m_module->structOf[s]) {
-            Substitution subst;
-            for (size_t i = 0; i < m_module->structOf[s]->generics.size() && i < type->args.size(); ++i)
-                subst.map.push_back({m_module->structOf[s]->generics[i].decl, type->args[i]});
-            for (const ir::Field& f : m_module->structOf[s]->fields)
-                c->operands.push_back(build(m_checker.substitute(f.type, subst)));
-        }
-        return c;
-    };
-    ir::Expr* result = build(to);
-    if (next < leaves.size()) unsupported(*init, "an initializer list with more elements than its type", nullptr);
-    return result;
-}
-
 ir::Expr* Lowerer::lowerExpr(Expr* expr) {
     switch (expr->kind) {
         case NodeKind::ParenExpr: return lowerExpr(static_cast<ParenExpr*>(expr)->inner);
@@ -407,7 +340,9 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             if (structOf(expr->type) && constantValue(c->operand, value) && value == 0) return zeroValue(expr->type, expr->span.begin);
             return lowerAs(c->operand, expr->type);
         }
-        case NodeKind::InitListExpr: return unsupported(*expr, "an initializer list outside a declaration", expr->type);
+        case NodeKind::InitListExpr:
+            if (auto* call = static_cast<InitListExpr*>(expr)->construction) return lowerCall(call);
+            return unsupported(*expr, "an initializer list outside a declaration", expr->type);
         case NodeKind::StringLiteralExpr: return unsupported(*expr, "strings", expr->type);
         case NodeKind::TypeTestExpr: return unsupported(*expr, "`is` and `as`", expr->type);
         default: return unsupported(*expr, std::string("the expression ") + std::string(nodeKindName(expr->kind)), expr->type);

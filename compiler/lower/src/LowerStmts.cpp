@@ -28,6 +28,7 @@ void Lowerer::lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out) {
     ir::Stmt* s = m_module->newStmt(StmtOp::Var, var->span.begin);
     s->local = local;
     if (var->init) s->expr = lowerInit(var->init, type);
+    else if (needsDefaultInit(type)) s->expr = defaultValue(type, var->span.begin);  // `S s;` runs S's `__init()`
     out.push_back(s);
 }
 

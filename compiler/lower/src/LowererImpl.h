@@ -1,6 +1,7 @@
 #pragma once
 // The lowering pass's shared state, split over LowerDecls.cpp (module structure), LowerExprs.cpp and
 // LowerStmts.cpp.
+#include <functional>
 #include <map>
 
 #include "facet/compiler/lower/LowerToIr.h"
@@ -44,6 +45,28 @@ public:
     ir::Expr* thisRef(SourceLoc loc);
     ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
     bool constantValue(Expr* expr, int64_t& value);
+
+    // ---- LowerInit.cpp ----------------------------------------------------------------------------
+    /// The value a variable of `type` declared without an initializer starts with when Slang initializes it:
+    /// a call of the struct's `__init()` (one callable without arguments), else its members' defaults.
+    ir::Expr* defaultValue(Type* type, SourceLoc loc);
+    /// A struct's members each at its default (its field initializer, or its type's defaultValue), the base
+    /// part by the base's defaultValue: what a constructor starts from and what `S()`, `{}` build.
+    ir::Expr* memberDefaults(Type* structType, SourceLoc loc);
+    /// True when defaultValue(type) does something (a constructor, a field default somewhere inside), so a
+    /// declaration without an initializer must be given one.
+    bool needsDefaultInit(Type* type, uint32_t depth = 0);
+    /// The memberwise initializer: `count` leading members (the base's first) from `arg(i, type)`, the rest
+    /// at their defaults.
+    ir::Expr* memberwise(Type* structType, size_t count, const std::function<ir::Expr*(size_t, Type*)>& arg, SourceLoc loc);
+    /// `e` (a struct deriving from `target`, at any depth) as its `target` part; null when it is not one.
+    ir::Expr* upcast(ir::Expr* e, StructDecl* target);
+    /// The types of a struct type's IR fields with its generic arguments substituted.
+    std::vector<Type*> fieldTypes(Type* structType);
+    /// A method of a base struct as the witness of a conformance of struct `s`: a function taking `s` as
+    /// `this` that calls it on the base part.
+    ir::Function* inheritedWitness(ir::Function* method, StructDecl& s, Type* conformer);
+    bool m_inFieldDefault = false;  // lowering a field's default value: there is no `this`
 
     // ---- LowerStmts.cpp ---------------------------------------------------------------------------
     ir::Stmt* lowerStmt(Stmt* stmt);

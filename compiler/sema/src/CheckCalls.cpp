@@ -251,8 +251,10 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
 }
 
 Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<Type*>& args) {
-    for (Type* a : args)
+    for (Type* a : args) {
         if (a->isError()) return types.errorType();
+        if (a->kind == TypeKind::Struct) resolveHeader(a->decl);  // its base struct, for the conversion to it
+    }
     struct Failure {
         CallableDecl* fn;
         enum { Arity, Conversion, Infer, Bound } why;
@@ -417,34 +419,7 @@ Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& a
             if (have == want || (args.size() == 1 && args[0]->kind == TypeKind::Scalar)) return type;
             return bad("expected " + std::to_string(want) + " elements, got " + std::to_string(have));
         }
-        case TypeKind::Struct: {
-            Callee ctor;
-            ctor.kind = Callee::Kind::Functions;
-            auto* decl = static_cast<StructDecl*>(type->decl);
-            auto addCtors = [&](ContainerDecl* c) {
-                for (Decl* m : c->members)
-                    if (m->is<ConstructorDecl>()) ctor.functions.push_back(m);
-            };
-            addCtors(decl);
-            for (ExtensionDecl* ext : extensionsOf(decl)) addCtors(ext);
-            if (!ctor.functions.empty()) {
-                ctor.subst = lookupMember(type, "").subst;
-                Type* t = callFunctions(expr, ctor, args);
-                return t->isError() ? t : type;
-            }
-            // No constructor declared: `S()` default-initialises, and `S(a, b)` initialises the fields in order.
-            std::vector<Type*> fields;
-            Substitution s = lookupMember(type, "").subst;
-            for (Decl* m : decl->members)
-                if (auto* v = m->as<VarDecl>(); v && !v->modifiers.has(ModifierKind::Static)) {
-                    resolveHeader(v);
-                    fields.push_back(substitute(info(v).type, s));
-                }
-            if (args.empty()) return type;
-            if (args.size() != fields.size()) return bad("it has " + std::to_string(fields.size()) + " fields and no constructor");
-            for (size_t i = 0; i < args.size(); ++i) requireConvertible(expr->args[i], args[i], fields[i], "field initializer");
-            return type;
-        }
+        case TypeKind::Struct: return constructStruct(expr, type, args);
         case TypeKind::GenericParam:
         case TypeKind::Associated:
         case TypeKind::This: {

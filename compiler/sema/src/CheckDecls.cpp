@@ -69,6 +69,14 @@ void Checker::resolveHeader(Decl* decl) {
             bool isInterface = decl->is<InterfaceDecl>();
             keepInterfaces(*this, agg->bases, di.bases, isInterface ? "a base of an interface" : "a conformance",
                            decl->is<StructDecl>());
+            // Slang structs inherit from one struct at most (any number of interfaces).
+            if (decl->is<StructDecl>()) {
+                uint32_t structBases = 0;
+                for (size_t i = 0; i < di.bases.size() && i < agg->bases.size(); ++i)
+                    if (di.bases[i]->kind == TypeKind::Struct && ++structBases == 2)
+                        error(DiagCode::SeveralBaseStructs, *agg->bases[i],
+                              "'" + std::string(decl->name.text()) + "' already inherits from a struct: a struct may inherit from one struct only");
+            }
             if (!decl->is<ExtensionDecl>()) di.type = selfTypeOf(agg);
             else if (di.type == nullptr) di.type = types.errorType();
             if (agg->generics) {

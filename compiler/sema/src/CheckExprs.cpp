@@ -324,34 +324,6 @@ bool Checker::isLValue(Expr* expr) {
     }
 }
 
-Type* Checker::checkInitList(InitListExpr* list, Type* target) {
-    std::vector<Type*> fieldTypes;
-    if (target && target->kind == TypeKind::Struct) {
-        Found all = lookupMember(target, "");  // for the substitution of a generic struct
-        for (Decl* m : static_cast<StructDecl*>(target->decl)->members)
-            if (auto* v = m->as<VarDecl>(); v && !v->modifiers.has(ModifierKind::Static)) {
-                resolveHeader(v);
-                fieldTypes.push_back(substitute(info(v).type, all.subst));
-            }
-    } else if (target && target->kind == TypeKind::Array) {
-        uint64_t n = target->count.isConst() ? uint64_t(target->count.value) : list->elements.size();
-        if (list->elements.size() <= n) fieldTypes.assign(list->elements.size(), target->element);
-    } else if (target && target->kind == TypeKind::Vector && list->elements.size() == target->cols) {
-        fieldTypes.assign(target->cols, types.scalar(target->scalar));
-    }
-    // Elements match the target's fields one to one; otherwise HLSL flattens the list, which is only checked
-    // for its elements being values.
-    bool direct = !fieldTypes.empty() && fieldTypes.size() == list->elements.size();
-    for (uint32_t i = 0; i < list->elements.size(); ++i) {
-        if (direct) checkExprAs(list->elements[i], fieldTypes[i], "initializer");
-        else if (auto* nested = list->elements[i]->as<InitListExpr>()) list->elements[i]->type = checkInitList(nested, nullptr);
-        else checkValue(list->elements[i]);
-    }
-    Type* t = target ? target : types.errorType();
-    list->type = t;
-    return t;
-}
-
 Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
     if (auto* list = expr->as<InitListExpr>()) return checkInitList(list, to);
     Type* from = checkValue(expr);
@@ -360,6 +332,7 @@ Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
 }
 
 void Checker::requireConvertible(Expr* expr, Type* from, Type* to, const char* what) {
+    if (from->kind == TypeKind::Struct) resolveHeader(from->decl);  // its base struct, for the conversion to it
     if (convertible(from, to)) return;
     Diagnostic& d = error(DiagCode::TypeMismatch, *expr,
                           std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);

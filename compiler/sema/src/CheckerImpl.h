@@ -179,6 +179,22 @@ public:
     Type* callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args);
     Type* construct(CallExpr* expr, Type* type, const std::vector<Type*>& args);
     bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
+
+    // ---- CheckInit.cpp ---------------------------------------------------------------------------
+    /// The `__init`s of a struct, its extensions' included.
+    std::vector<Decl*> constructorsOf(StructDecl* decl);
+    /// The struct a struct type inherits from, seen with the type's generic arguments (null when none).
+    Type* baseStructOf(Type* structType);
+    /// The parameters of the memberwise initializer Slang synthesizes for a struct without constructors: its
+    /// base's (when the base has none either), then its own fields. False, with the base that has
+    /// constructors in `blocking`, when there is no such initializer.
+    bool memberwiseSlots(Type* structType, std::vector<Type*>& slots, Type*& blocking, uint32_t depth = 0);
+    /// `S(args)` or `S s = {args}` for a struct: a call of its constructors when it has any, else its
+    /// memberwise initializer.
+    Type* constructStruct(CallExpr* expr, Type* type, const std::vector<Type*>& args);
+    /// A call of `type`'s constructors with `args`, standing for an initializer list (or null after a
+    /// diagnostic).
+    CallExpr* constructorCallFor(InitListExpr* list, Type* type);
     void checkOutArguments(CallExpr* expr, CallableDecl* callee);
 
     // ---- CheckStmts.cpp --------------------------------------------------------------------------

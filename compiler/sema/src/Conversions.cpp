@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "facet/compiler/sema/Builtins.h"
+#include "facet/compiler/sema/SemanticChecker.h"
 
 namespace facet::compiler::sema {
 
@@ -49,6 +50,26 @@ int conversionCost(const Type* from, const Type* to) {
     if (from->kind == TypeKind::Resource && isBlockResource(from->resource) && from->element == to) return 1;
     // An enum converts to its integers (HLSL enums are weakly typed).
     if (from->kind == TypeKind::Enum && to->kind == TypeKind::Scalar && ast::isIntegerScalar(to->scalar)) return 30;
+    // A struct converts to the struct it inherits from (and that one's base ...), dearer with each level so that
+    // an overload taking the nearest type wins. A generic base seen through the derived type's arguments is
+    // not followed (no conversion: an error, never a wrong one).
+    if (from->kind == TypeKind::Struct && to->kind == TypeKind::Struct) {
+        const Type* t = from;
+        int cost = 0;
+        for (int depth = 0; depth < 32 && t && t->decl->checked; ++depth) {
+            const Type* base = nullptr;
+            for (const Type* b : t->decl->checked->bases)
+                if (b->kind == TypeKind::Struct && b->decl != t->decl) {
+                    base = b;
+                    break;
+                }
+            if (base == nullptr || (!t->args.empty() && !base->args.empty())) break;
+            cost += 2;
+            if (base == to) return cost;
+            t = base;
+        }
+        return kNoConversion;
+    }
     if (from->kind == TypeKind::Array && to->kind == TypeKind::Array && from->element == to->element &&
         to->count.kind == ast::IntVal::Kind::None)
         return 1;  // a sized array passes to an unsized parameter

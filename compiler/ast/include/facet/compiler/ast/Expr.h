@@ -81,6 +81,12 @@ class InitListExpr : public Expr {
 public:
     FACET_AST_CONCRETE(InitListExpr)
     ArenaSpan<Expr*> elements;
+    /// Filled by the checker for a list that initializes a struct. With constructors, the list is a call of
+    /// one (`S s = {1, 2}` is `S(1, 2)`, Slang's rule): the call it stands for. Without, `elementsAreMembers`
+    /// says whether the elements initialize the struct's members one to one (its base part first, missing
+    /// trailing members from their defaults) or are read flat, C style, into its leaves.
+    class CallExpr* construction = nullptr;
+    bool elementsAreMembers = false;
 };
 
 /// `base.member`: a field, method, swizzle (`v.xyz`), or a member type (`M.Pattern`).

@@ -212,6 +212,8 @@ struct Field {
     Interpolation interpolation = Interpolation::Default;
     bool rowMajor = false, columnMajor = false;
     const ast::VarDecl* decl = nullptr;
+    /// The base part of a struct that inherits from a struct (`struct D : B`): its first field, of type B.
+    bool isBase = false;
 };
 
 /// A struct declaration with its fields. A generic struct has one definition; its applications
