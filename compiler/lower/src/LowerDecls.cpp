@@ -220,8 +220,22 @@ void Lowerer::declareGlobal(VarDecl& decl, const std::string& prefix, ir::Unifor
     if (group) group->members.push_back(g);
     if (decl.init && (g->kind == ir::GlobalKind::StaticConst || g->kind == ir::GlobalKind::Static))
         g->init = lowerInit(decl.init, g->type);
-    else if (g->kind == ir::GlobalKind::Static && needsDefaultInit(g->type))
+    else if (g->kind == ir::GlobalKind::Static && needsDefaultInit(g->type)) {
         g->init = defaultValue(g->type, decl.span.begin);
+        // A global's initializer is evaluated before any function runs: a constructor call cannot be one.
+        std::vector<const ir::Expr*> stack{g->init};
+        bool callsConstructor = false;
+        while (!stack.empty() && !callsConstructor) {
+            const ir::Expr* e = stack.back();
+            stack.pop_back();
+            callsConstructor = e->op == ExprOp::Call;
+            for (const ir::Expr* o : e->operands) stack.push_back(o);
+        }
+        if (callsConstructor) {
+            unsupported(decl, "a `static` global initialized by its type's `__init()`", nullptr);
+            g->init = nullptr;
+        }
+    }
 }
 
 void Lowerer::collect(ContainerDecl& container, std::string prefix) {

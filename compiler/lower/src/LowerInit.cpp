@@ -3,6 +3,7 @@
 // lists (a constructor call, member by member, or read flat into the leaves), and the base part of a struct
 // that inherits from another.
 #include "LowererImpl.h"
+#include "facet/compiler/ast/AstWalk.h"
 
 namespace facet::compiler::lower {
 
@@ -33,7 +34,39 @@ ConstructorDecl* defaultConstructorOf(StructDecl* decl, const std::vector<Extens
     return defaulted;
 }
 
+/// True when a field's default value mentions its struct's generic parameters (a type or value of them):
+/// lowered outside the struct's own methods, those would not be in scope.
+bool dependsOnGenerics(const Expr& init) {
+    bool depends = false;
+    walkPreorder(init, [&](const Node& n) {
+        auto* e = n.as<Expr>();
+        if (!e || depends) return;
+        if (e->type && (e->type->kind == TypeKind::GenericParam || e->type->kind == TypeKind::Associated ||
+                        e->type->kind == TypeKind::This || e->type->hasSymbolicDims()))
+            depends = true;
+        if (e->resolvedDecl && (e->resolvedDecl->is<GenericValueParamDecl>() || e->resolvedDecl->is<GenericTypeParamDecl>()))
+            depends = true;
+    });
+    return depends;
+}
+
 }  // namespace
+
+ir::Expr* Lowerer::fieldDefault(const ir::Field& field, Type* fieldType, Type* structType, SourceLoc loc) {
+    if (!field.decl || !field.decl->init) return defaultValue(fieldType, loc);
+    StructDecl* s = structOf(structType);
+    const Decl* owner = m_function ? m_function->owner : nullptr;
+    if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr)
+        owner = ext->targetType && ext->targetType->type ? structOf(ext->targetType->type->kind == TypeKind::TypeOf ? ext->targetType->type->element : ext->targetType->type) : nullptr;
+    const bool ownContext = owner && owner == s;
+    if (!ownContext && !structType->args.empty() && dependsOnGenerics(*field.decl->init))
+        return unsupported(*field.decl->init, "a field default value that depends on the struct's generic parameters, outside the struct's own methods", fieldType);
+    const bool saved = m_inFieldDefault;
+    m_inFieldDefault = true;
+    ir::Expr* e = lowerInit(field.decl->init, fieldType);
+    m_inFieldDefault = saved;
+    return e;
+}
 
 std::vector<Type*> Lowerer::fieldTypes(Type* type) {
     std::vector<Type*> out;
@@ -115,9 +148,6 @@ ir::Expr* Lowerer::memberwise(Type* type, size_t count, const std::function<ir::
         if (!def || depth > 32) return zeroValue(t, loc);
         std::vector<Type*> types = fieldTypes(t);
         ir::Expr* c = m_module->newExpr(ExprOp::Construct, t, loc);
-        // The function lowering the field defaults may be another struct's: `this` and the struct's own
-        // generic parameters are not in scope there.
-        const bool ownContext = m_function && m_function->owner == s;
         for (size_t i = 0; i < def->fields.size(); ++i) {
             const ir::Field& f = def->fields[i];
             if (f.isBase) {
@@ -125,17 +155,8 @@ ir::Expr* Lowerer::memberwise(Type* type, size_t count, const std::function<ir::
                 c->operands.push_back(next < count ? build(types[i], depth + 1) : defaultValue(types[i], loc));
             } else if (next < count) {
                 c->operands.push_back(arg(next++, types[i]));
-            } else if (f.decl && f.decl->init) {
-                if (!ownContext && !t->args.empty()) {
-                    c->operands.push_back(unsupported(*f.decl->init, "the default value of a field of a generic struct outside its own methods", types[i]));
-                    continue;
-                }
-                const bool saved = m_inFieldDefault;
-                m_inFieldDefault = true;
-                c->operands.push_back(lowerInit(f.decl->init, types[i]));
-                m_inFieldDefault = saved;
             } else {
-                c->operands.push_back(defaultValue(types[i], loc));
+                c->operands.push_back(fieldDefault(f, types[i], t, loc));
             }
         }
         return c;
@@ -212,17 +233,8 @@ ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
         }
         return coerce(s, want);
     };
-    std::function<ir::Expr*(Type*, const ir::Field*)> build = [&](Type* type, const ir::Field* field) -> ir::Expr* {
-        if (next >= leaves.size()) {
-            if (field && field->decl && field->decl->init) {
-                const bool saved = m_inFieldDefault;
-                m_inFieldDefault = true;
-                ir::Expr* e = lowerInit(field->decl->init, type);
-                m_inFieldDefault = saved;
-                return e;
-            }
-            return defaultValue(type, loc);
-        }
+    std::function<ir::Expr*(Type*, const ir::Field*, Type*)> build = [&](Type* type, const ir::Field* field, Type* owner) -> ir::Expr* {
+        if (next >= leaves.size()) return field ? fieldDefault(*field, type, owner, loc) : defaultValue(type, loc);
         if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) return takeScalar(type);
         // A whole value of the type among the leaves (`S items[2] = {a, b}`, a float4 for a float4) is one element.
         if (component == 0 && (leaves[next]->type == type || (type->isNumericShape() && leaves[next]->type->sameShape(type) && type->kind != TypeKind::Scalar)))
@@ -232,15 +244,15 @@ ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
             const uint32_t n = ast::elementCount(type);
             for (uint32_t i = 0; i < n; ++i) c->operands.push_back(next < leaves.size() ? takeScalar(m_types.scalar(type->scalar)) : zeroValue(m_types.scalar(type->scalar), loc));
         } else if (type->kind == TypeKind::Array && type->count.isConst()) {
-            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element, nullptr));
+            for (int64_t i = 0; i < type->count.value; ++i) c->operands.push_back(build(type->element, nullptr, nullptr));
         } else if (StructDecl* s = structOf(type); s && m_module->structOf[s]) {
             std::vector<Type*> types = fieldTypes(type);
             const std::vector<ir::Field>& fields = m_module->structOf[s]->fields;
-            for (size_t i = 0; i < fields.size(); ++i) c->operands.push_back(build(types[i], &fields[i]));
+            for (size_t i = 0; i < fields.size(); ++i) c->operands.push_back(build(types[i], &fields[i], type));
         }
         return c;
     };
-    ir::Expr* result = build(to, nullptr);
+    ir::Expr* result = build(to, nullptr, nullptr);
     if (next < leaves.size()) unsupported(*init, "an initializer list with more elements than its type", nullptr);
     return result;
 }

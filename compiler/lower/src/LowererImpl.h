@@ -59,6 +59,8 @@ public:
     /// The memberwise initializer: `count` leading members (the base's first) from `arg(i, type)`, the rest
     /// at their defaults.
     ir::Expr* memberwise(Type* structType, size_t count, const std::function<ir::Expr*(size_t, Type*)>& arg, SourceLoc loc);
+    /// A field's default value (its initializer; else its type's defaultValue) in a value of `structType`.
+    ir::Expr* fieldDefault(const ir::Field& field, Type* fieldType, Type* structType, SourceLoc loc);
     /// `e` (a struct deriving from `target`, at any depth) as its `target` part; null when it is not one.
     ir::Expr* upcast(ir::Expr* e, StructDecl* target);
     /// The types of a struct type's IR fields with its generic arguments substituted.
