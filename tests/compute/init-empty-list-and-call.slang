@@ -1,5 +1,6 @@
-// `S s = {}` and `S()` for a struct without constructors: every member at its default (0 where none is given).
-//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0], stride=4):out,name=outputBuffer
+// `S s = {}`, `S()` and `(S)0` for a struct without constructors: every member at its default (0 where none
+// is given); `(S)0` of a struct with an `__init()` calls it.
+//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
 RWStructuredBuffer<int> outputBuffer;
 
 struct Mixed {
@@ -7,6 +8,11 @@ struct Mixed {
     int b;
     float2 c = float2(1.5, 2.5);
     uint d;
+};
+
+struct WithInit {
+    int v;
+    __init() { v = 42; }
 };
 
 [numthreads(1, 1, 1)]
@@ -20,4 +26,8 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     outputBuffer[4] = n.a + n.b;
     Mixed o;
     outputBuffer[5] = o.a + int(o.c.y * 2.0);
+    Mixed z = (Mixed)0;
+    outputBuffer[6] = z.a + z.b;
+    WithInit w = (WithInit)0;
+    outputBuffer[7] = w.v;
 }

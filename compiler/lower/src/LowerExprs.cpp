@@ -337,7 +337,8 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
         case NodeKind::CastExpr: {
             auto* c = static_cast<CastExpr*>(expr);
             int64_t value = 1;
-            if (structOf(expr->type) && constantValue(c->operand, value) && value == 0) return zeroValue(expr->type, expr->span.begin);
+            // `(S)0` is `S s = {}` (Slang, SP#004): S's `__init()`, else its members' defaults.
+            if (structOf(expr->type) && constantValue(c->operand, value) && value == 0) return defaultValue(expr->type, expr->span.begin);
             return lowerAs(c->operand, expr->type);
         }
         case NodeKind::InitListExpr:

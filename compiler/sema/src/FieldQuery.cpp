@@ -52,10 +52,16 @@ void collectFields(sema::Checker& c, Type* type, std::vector<FieldInfo>& out, ui
     c.resolveHeader(decl);
     Substitution subst = c.genericSubst(decl->generics, type->args);
     subst.thisType = type;
-    // HLSL struct inheritance: the base's fields come first, as in C++ (interface bases hold no data).
+    // Struct inheritance: the base part is the first member, a value of the base type (as lowering builds
+    // it, so `D` converts to `B` as a field access); interface bases hold no data.
     for (Type* base : c.info(decl).bases)
-        if (base->kind == TypeKind::Struct && base->decl != decl)
-            collectFields(c, normalizeDeep(c, c.substitute(base, subst), 0), out, depth + 1);
+        if (base->kind == TypeKind::Struct && base->decl != decl) {
+            FieldInfo field;
+            field.name = "_base";
+            field.type = normalizeDeep(c, c.substitute(base, subst), 0);
+            out.push_back(field);
+            break;
+        }
     for (Decl* member : decl->members) {
         auto* var = member->as<VarDecl>();
         if (var == nullptr || var->modifiers.has(ModifierKind::Static)) continue;  // statics are no storage

@@ -111,7 +111,7 @@ def case_init_default_ctor_array():
 def case_init_empty_list_and_call():
     m = {'a': 11, 'b': 0, 'c': (1.5, 2.5), 'd': 0}
     return ints([m['a'], m['b'], int(m['c'][0] * 2.0 + m['c'][1] * 20.0), m['d'], m['a'] + m['b'],
-                 m['a'] + int(m['c'][1] * 2.0)])
+                 m['a'] + int(m['c'][1] * 2.0), m['a'] + m['b'], 42])
 
 
 def case_init_memberwise_call():
@@ -254,3 +254,11 @@ def case_init_derived_ctor():
 
     s, t = square(1), square(5)
     return ints([s[0], s[1], s[2], t[0] * t[1] + t[2]])
+
+
+def case_init_derived_buffer():
+    # std430: Derived { Base _base (float3 p, 16 bytes); float q at 16 } is 32 bytes; padding stays 0.
+    out = []
+    for p, q in [((1.0, 2.0, 3.0), 4.0), ((5.0, 6.0, 7.0), 8.0)]:
+        out += floats([2 * x for x in p]) + [0] + floats([sum(p) + q]) + [0, 0, 0]
+    return out

@@ -102,7 +102,8 @@ public:
     ast::Type* substitute(ast::Type* type, const ast::Substitution& subst);
     /// The interfaces `iface` inherits, itself first (extensions of interfaces included).
     std::vector<ast::InterfaceDecl*> interfaceClosure(ast::InterfaceDecl* iface);
-    /// The non-static fields of a struct type (its base struct's first), in declaration order; empty for a
+    /// The non-static fields of a struct type in declaration order, after its base part (a field `_base` of
+    /// the base struct's type, null decl) when it inherits from a struct; empty for a
     /// type that is not a struct. The types are as concrete as `concreteStruct`'s arguments make them.
     std::vector<FieldInfo> fieldsOf(ast::Type* concreteStruct);
 
