@@ -262,3 +262,9 @@ def case_init_derived_buffer():
     for p, q in [((1.0, 2.0, 3.0), 4.0), ((5.0, 6.0, 7.0), 8.0)]:
         out += floats([2 * x for x in p]) + [0] + floats([sum(p) + q]) + [0, 0, 0]
     return out
+
+
+def case_init_derived_generic():
+    three = 3
+    e_k, e_m, d_k, d_m = 4, 1, 2, 5
+    return ints([three + e_k + e_k, (three + e_k) * 10 + e_m, three + d_k + d_m])

@@ -1,0 +1,30 @@
+// Inheritance with generic structs: a struct deriving from an applied generic struct (`GE : GB<Three>`)
+// converts to it; a generic struct deriving from one (`GD<T> : GB<T>`) has its fields and methods.
+//TEST_INPUT:ubuffer(data=[0 0 0], stride=4):out,name=outputBuffer
+RWStructuredBuffer<int> outputBuffer;
+
+interface IVal { int get(); };
+struct Three : IVal { int get() { return 3; } };
+
+struct GB<T : IVal> {
+    T t;
+    int k;
+    int val() { return t.get() + k; }
+};
+struct GD<T : IVal> : GB<T> { int m; };
+struct GE : GB<Three> { int m; };
+
+int useBase(GB<Three> b) { return b.val() * 10; }
+
+[numthreads(1, 1, 1)]
+void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
+    GE e;
+    e.k = 4;
+    e.m = 1;
+    outputBuffer[0] = e.val() + e.k;
+    outputBuffer[1] = useBase(e) + e.m;
+    GD<Three> d;
+    d.k = 2;
+    d.m = 5;
+    outputBuffer[2] = d.val() + d.m;
+}
