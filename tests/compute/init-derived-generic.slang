@@ -1,6 +1,7 @@
 // Inheritance with generic structs: a struct deriving from an applied generic struct (`GE : GB<Three>`)
-// converts to it; a generic struct deriving from one (`GD<T> : GB<T>`) has its fields and methods.
-//TEST_INPUT:ubuffer(data=[0 0 0], stride=4):out,name=outputBuffer
+// converts to it; a generic struct deriving from one (`GD<T> : GB<T>`) has its fields and methods and
+// converts to its base seen with its arguments (`GD<Three>` to `GB<Three>`).
+//TEST_INPUT:ubuffer(data=[0 0 0 0], stride=4):out,name=outputBuffer
 RWStructuredBuffer<int> outputBuffer;
 
 interface IVal { int get(); };
@@ -27,4 +28,5 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     d.k = 2;
     d.m = 5;
     outputBuffer[2] = d.val() + d.m;
+    outputBuffer[3] = useBase(d);
 }

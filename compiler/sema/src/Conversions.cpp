@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "facet/compiler/sema/Builtins.h"
+#include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/sema/SemanticChecker.h"
 
 namespace facet::compiler::sema {
@@ -21,6 +22,27 @@ int scalarCost(ScalarKind from, ScalarKind to) {
     if (from == to) return 0;
     int f = int(from), t = int(to);
     return t > f ? 10 + (t - f) : 100 + (f - t);
+}
+
+// True when `base`, the base struct of `derived`'s declaration (written with its generic parameters: the
+// `B<T>` of `struct D<T> : B<T>`), seen with `derived`'s arguments is `to`. Compared argument by argument, so
+// no substituted type has to be made.
+bool isBaseSeenAs(const Type* base, const Type* derived, const Type* to) {
+    if (base == to) return true;
+    if (base->decl != to->decl || base->args.size() != to->args.size()) return false;
+    const ast::GenericParamList* generics = static_cast<const ast::AggregateDecl*>(derived->decl)->generics;
+    auto argumentFor = [&](const ast::Decl* param, ast::GenericArg& out) {
+        for (uint32_t j = 0; generics && j < generics->params.size() && j < derived->args.size(); ++j)
+            if (generics->params[j] == param) return out = derived->args[j], true;
+        return false;
+    };
+    for (size_t i = 0; i < base->args.size(); ++i) {
+        ast::GenericArg seen = base->args[i];
+        if (seen.type && seen.type->kind == TypeKind::GenericParam && !argumentFor(seen.type->decl, seen)) return false;
+        if (!seen.type && seen.value.kind == ast::IntVal::Kind::Param && !argumentFor(seen.value.param, seen)) return false;
+        if (!(seen == to->args[i])) return false;
+    }
+    return true;
 }
 
 }  // namespace
@@ -51,8 +73,8 @@ int conversionCost(const Type* from, const Type* to) {
     // An enum converts to its integers (HLSL enums are weakly typed).
     if (from->kind == TypeKind::Enum && to->kind == TypeKind::Scalar && ast::isIntegerScalar(to->scalar)) return 30;
     // A struct converts to the struct it inherits from (and that one's base ...), dearer with each level so that
-    // an overload taking the nearest type wins. A generic base seen through the derived type's arguments is
-    // not followed (no conversion: an error, never a wrong one).
+    // an overload taking the nearest type wins. Past a generic base seen through the derived type's arguments
+    // the chain is not followed (no conversion: an error, never a wrong one).
     if (from->kind == TypeKind::Struct && to->kind == TypeKind::Struct) {
         const Type* t = from;
         int cost = 0;
@@ -63,9 +85,11 @@ int conversionCost(const Type* from, const Type* to) {
                     base = b;
                     break;
                 }
-            if (base == nullptr || (!t->args.empty() && !base->args.empty())) break;
+            if (base == nullptr) break;
             cost += 2;
-            if (base == to) return cost;
+            if (isBaseSeenAs(base, t, to)) return cost;
+            // Further up only through a base written without the derived type's parameters (a concrete one).
+            if (!t->args.empty() && !base->args.empty()) break;
             t = base;
         }
         return kNoConversion;
