@@ -1,12 +1,17 @@
 // `S(a, b)` for a struct without constructors: its memberwise initializer, members in order, the rest from
-// their defaults; `S(s)` copies.
-//TEST_INPUT:ubuffer(data=[0 0 0 0 0], stride=4):out,name=outputBuffer
+// their defaults; `S(s)` copies, `Wrap(s)` of a struct whose first member is an S initializes that member.
+//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0], stride=4):out,name=outputBuffer
 RWStructuredBuffer<int> outputBuffer;
 
 struct Point {
     int x;
     int y = 9;
     float w = 0.25;
+};
+
+struct Wrap {
+    Point p;
+    int n = 2;
 };
 
 [numthreads(1, 1, 1)]
@@ -19,4 +24,6 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     outputBuffer[2] = int(q.w * 8.0);
     outputBuffer[3] = r.x + r.y;
     outputBuffer[4] = Point(4, 5).y + Point(6).x;
+    Wrap w = Wrap(q);
+    outputBuffer[5] = w.p.x * 100 + w.p.y * 10 + w.n;
 }

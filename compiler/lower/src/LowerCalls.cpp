@@ -69,7 +69,9 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     if ((!decl || decl->is<StructDecl>() || decl->is<TypeAliasDecl>()) && structOf(call->type) &&
         (!callee->type || callee->type->kind == TypeKind::TypeOf || callee->type->kind == TypeKind::Overloads ||
          stripTypeOf(callee->type) == call->type)) {
-        if (args.size() == 1 && structOf(args[0]->type)) return coerce(args[0], call->type);
+        if (args.size() == 1 && args[0]->type == call->type) return args[0];
+        if (args.size() == 1 && structOf(args[0]->type))
+            if (ir::Expr* base = upcast(args[0], structOf(call->type))) return base;
         return memberwise(call->type, args.size(), [&](size_t i, Type* slot) { return coerce(args[i], slot); }, call->span.begin);
     }
     // Construction of a builtin type: `float3(v.xy, 1)`, `float4(0)`, `int(x)`.

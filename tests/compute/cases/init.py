@@ -123,7 +123,7 @@ def case_init_memberwise_call():
     p, q = point(1, 2, 2.0), point(3)
     r = list(q)
     return ints([p[0] * 100 + p[1] * 10 + int(p[2]), q[0] * 100 + q[1], int(q[2] * 8.0), r[0] + r[1],
-                 point(4, 5)[1] + point(6)[0]])
+                 point(4, 5)[1] + point(6)[0], q[0] * 100 + q[1] * 10 + 2])
 
 
 def case_init_list_nested():
