@@ -259,8 +259,9 @@ ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
 
 ir::Function* Lowerer::inheritedWitness(ir::Function* method, StructDecl& s, Type* conformer) {
     ir::StructDef* def = m_module->structOf[&s];
-    if (!def || !method->generics.empty() || !def->generics.empty()) {
-        unsupported(s, "a requirement of a generic struct, or a generic requirement, satisfied by a method of its base struct", nullptr);
+    const size_t ownGenerics = method->decl && method->decl->generics ? method->decl->generics->params.size() : 0;
+    if (!def || ownGenerics > 0) {
+        unsupported(s, "a generic requirement satisfied by a generic method of a base struct", nullptr);
         return nullptr;
     }
     ir::Function* f = m_module->newFunction();
@@ -272,21 +273,33 @@ ir::Function* Lowerer::inheritedWitness(ir::Function* method, StructDecl& s, Typ
     f->isMutating = method->isMutating;
     f->params = method->params;
     f->params[0].type = conformer;
-    f->result = method->result;
+    // A generic conformer's thunk has its generic parameters; the method gets those of the base part's type
+    // (`GB<T>` of `struct GD<T> : GB<T>`), and its types are seen with them.
+    f->generics = def->generics;
     const SourceLoc loc = s.span.begin;
-    ir::Expr* call = m_module->newExpr(ExprOp::Call, method->result, loc);
-    call->callee = method;
-    for (uint32_t i = 0; i < f->params.size(); ++i) {
-        ir::Expr* p = m_module->newExpr(ExprOp::ParamRef, f->params[i].type, loc);
-        p->index = i;
-        call->operands.push_back(i == 0 ? upcast(p, structOf(method->params[0].type)) : p);
-    }
-    if (!call->operands[0]) {
+    ir::Expr* self = m_module->newExpr(ExprOp::ParamRef, conformer, loc);
+    self->index = 0;
+    ir::Expr* base = upcast(self, structOf(method->params[0].type));
+    if (!base || base->type->args.size() != method->generics.size()) {
         unsupported(s, "this conformance through a base struct", nullptr);
         return nullptr;
     }
+    Substitution subst;
+    for (size_t i = 0; i < method->generics.size(); ++i) subst.map.push_back({method->generics[i].decl, base->type->args[i]});
+    auto seen = [&](Type* t) { return subst.map.empty() || !t ? t : m_checker.substitute(t, subst); };
+    for (size_t i = 1; i < f->params.size(); ++i) f->params[i].type = seen(f->params[i].type);
+    f->result = seen(method->result);
+    ir::Expr* call = m_module->newExpr(ExprOp::Call, f->result, loc);
+    call->callee = method;
+    call->genericArgs = base->type->args;
+    call->operands.push_back(base);
+    for (uint32_t i = 1; i < f->params.size(); ++i) {
+        ir::Expr* p = m_module->newExpr(ExprOp::ParamRef, f->params[i].type, loc);
+        p->index = i;
+        call->operands.push_back(p);
+    }
     ir::Stmt* body = m_module->newStmt(StmtOp::Block, loc);
-    const bool isVoid = !method->result || method->result == m_types.voidType();
+    const bool isVoid = !f->result || f->result == m_types.voidType();
     if (isVoid) {
         ir::Stmt* eval = m_module->newStmt(StmtOp::Eval, loc);
         eval->expr = call;

@@ -267,4 +267,5 @@ def case_init_derived_buffer():
 def case_init_derived_generic():
     three = 3
     e_k, e_m, d_k, d_m = 4, 1, 2, 5
-    return ints([three + e_k + e_k, (three + e_k) * 10 + e_m, three + d_k + d_m, (three + d_k) * 10])
+    return ints([three + e_k + e_k, (three + e_k) * 10 + e_m, three + d_k + d_m, (three + d_k) * 10,
+                 three * 100 + d_k, three * 100 + e_k])
