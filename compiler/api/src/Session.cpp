@@ -65,6 +65,18 @@ bool shaderStageOf(const ast::Decl& decl, Stage& stage) {
     return true;
 }
 
+/// An entry point of `module` (the module whose globals the program binds), whichever of its files or imports
+/// declares the function.
+EntryPointRef entryRef(const Module& module, ast::FuncDecl& func, Stage stage) {
+    EntryPointRef ref;
+    ref.module = &module;
+    ref.decl = &func;
+    ref.stage = stage;
+    ref.name = std::string(func.name.text());
+    ref.genericParameterCount = func.generics ? func.generics->params.size() : 0;
+    return ref;
+}
+
 /// `"` and `\` cannot appear in an import string; paths with them are not importable by a type query.
 bool quotable(const std::string& path) { return path.find_first_of("\"\\\n") == std::string::npos; }
 
@@ -240,12 +252,8 @@ std::vector<EntryPointRef> Session::entryPoints(const Module& module) const {
         for (auto& [name, func] : callables) {
             Stage stage;
             if (!shaderStageOf(*func, stage)) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = name;
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            EntryPointRef ref = entryRef(module, *func, stage);
+            ref.name = name;  // `Kernels.fill` for a static method
             entries.push_back(ref);
         }
     }
@@ -259,12 +267,8 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
         collectCallables(*file, "", false, callables);
         for (auto& [qualified, func] : callables) {
             if (qualified != wanted) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = std::string(name);
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            EntryPointRef ref = entryRef(module, *func, stage);
+            ref.name = qualified;
             return ref;
         }
     }
@@ -280,12 +284,8 @@ Result<EntryPointRef> Session::findEntryPoint(const Module& module, std::string_
         for (auto& [qualified, func] : callables) {
             Stage stage;
             if (qualified != wanted || !shaderStageOf(*func, stage)) continue;
-            EntryPointRef ref;
-            ref.module = &module;
-            ref.decl = func;
-            ref.stage = stage;
-            ref.name = std::string(name);
-            ref.genericParameterCount = func->generics ? func->generics->params.size() : 0;
+            EntryPointRef ref = entryRef(module, *func, stage);
+            ref.name = qualified;
             return ref;
         }
     }
