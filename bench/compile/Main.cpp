@@ -102,6 +102,9 @@ void runOnce(const Options& options, const std::vector<Variant>& list, RunResult
         request.entryPoints = {entry.value()};
         request.args = {SpecializationArg::ofType(material.value()), SpecializationArg::ofType(lights.value())};
         request.target = Target::Spirv;
+        // Compile cost alone, as before spirv-val became a request option: validation is a check of the
+        // result (on by default, and in every test), not part of making it.
+        request.code.validateSpirv = false;
         auto program = session.compileProgram(request);
         if (!program.ok()) {
             std::fprintf(stderr, "%s + %s: %s\n", list[i].material.c_str(), list[i].lights.c_str(),
