@@ -180,13 +180,13 @@ const std::vector<OptionSpec>& optionTable() {
          }},
         {"-profile", "P", "glsl_450, spirv_1_0 ... spirv_1_6 (SPIR-V version); sm_* are accepted and ignored",
          [](Parser& p, const std::string& v) { return applyProfile(p.options, v, p.pendingStage); }},
-        {"-matrix-layout-row-major", nullptr, "matrices without a layout modifier are row-major in memory",
+        {"-matrix-layout-row-major", nullptr, "matrices without a layout modifier store rows contiguously (Facet's default)",
          [](Parser& p, const std::string&) {
              p.sawRowMajor = true;
              p.options.matrixLayout = MatrixLayoutOption::RowMajor;
              return Status::success();
          }},
-        {"-matrix-layout-column-major", nullptr, "matrices without a layout modifier are column-major (default)",
+        {"-matrix-layout-column-major", nullptr, "matrices without a layout modifier store columns (slangc's default)",
          [](Parser& p, const std::string&) {
              p.sawColumnMajor = true;
              p.options.matrixLayout = MatrixLayoutOption::ColumnMajor;

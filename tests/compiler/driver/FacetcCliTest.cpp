@@ -187,7 +187,17 @@ TEST(FacetcCli, ProfileSetsTheSpirvVersionAndWarnsWhereItDoesNotApply) {
 TEST(FacetcCli, MatrixLayoutOptions) {
     fs::path dir = scratch();
     const std::string source = (kCli / "compute.slang").string();
-    EXPECT_EQ(facetc({source, "-matrix-layout-column-major", "-target", "glsl"}, dir).exitCode, 0);
+    // A matrix in a block: each option lays it out its own way, and both compile.
+    const std::string matrices = (dir / "matrices.slang").string();
+    std::ofstream(matrices) << "struct T { float2x3 m; };\nConstantBuffer<T> gT;\nRWStructuredBuffer<float> outputBuffer;\n"
+                               "[numthreads(1, 1, 1)] void computeMain() { outputBuffer[0] = gT.m[1][2]; }\n";
+    CliRun rows = facetc({matrices, "-matrix-layout-row-major", "-target", "glsl"}, dir);
+    CliRun columns = facetc({matrices, "-matrix-layout-column-major", "-target", "glsl"}, dir);
+    CliRun plain = facetc({matrices, "-target", "glsl"}, dir);
+    ASSERT_EQ(rows.exitCode, 0) << rows.err;
+    ASSERT_EQ(columns.exitCode, 0) << columns.err;
+    EXPECT_EQ(plain.out, rows.out);  // Facet's default is row-major
+    EXPECT_NE(rows.out, columns.out);
     expectUsageError(facetc({source, "-matrix-layout-row-major", "-matrix-layout-column-major"}, dir), "conflict");
 }
 
