@@ -72,13 +72,13 @@ void ParserImpl::parseFunctionRest(const Container& container, Prefix& prefix, E
                      "a function cannot be declared inside a function body");
 }
 
-void ParserImpl::parseParams(CallableDecl* callable) {
+void ParserImpl::parseParams(CallableDecl* callable, bool modern) {
     Token open = peek();
     if (!expect(TokenKind::LParen)) return;
     size_t params = mark();
-    if (atWord("void") && peekAt(1).is(TokenKind::RParen)) advance();  // `f(void)`
+    if (!modern && atWord("void") && peekAt(1).is(TokenKind::RParen)) advance();  // `f(void)`
     if (!at(TokenKind::RParen)) {
-        do push(parseParam());
+        do push(modern ? parseModernParam() : parseParam());
         while (accept(TokenKind::Comma));
     }
     callable->params = popList<ParamDecl>(params);
@@ -97,6 +97,47 @@ ParamDecl* ParserImpl::parseParam() {
     param->semantics = parseSemantics(false);
     if (accept(TokenKind::Equal)) param->init = parseAssignment();
     return finish(param);
+}
+
+ParamDecl* ParserImpl::parseModernParam() {
+    Prefix prefix = parsePrefix(true);
+    ParamDecl* param = make<ParamDecl>(prefix.begin);
+    applyPrefix(param, prefix);
+    param->name = expectName("a parameter name");
+    if (param->name.empty()) {
+        param->typeExpr = makeError();
+        return finish(param);
+    }
+    if (!expect(TokenKind::Colon)) {
+        param->typeExpr = makeError();
+        return finish(param);
+    }
+    // `x : inout int`, `x : in out int`: the direction may follow the colon.
+    Prefix after = parsePrefix(true);
+    if (param->modifiers.empty()) param->modifiers = after.modifiers;
+    else param->modifiers.mask |= after.modifiers.mask;
+    param->typeExpr = parseArrayDeclarators(parseType());
+    if (accept(TokenKind::Equal)) param->init = parseAssignment();
+    return finish(param);
+}
+
+void ParserImpl::parseFuncDeclaration(const Container& container, Prefix& prefix) {
+    advance();  // `func`
+    FuncDecl* func = make<FuncDecl>(prefix.begin);
+    applyPrefix(func, prefix);
+    func->name = takeName();
+    func->generics = takePendingGenerics();
+    if (at(TokenKind::Less)) func->generics = parseGenericParams(false);
+    parseParams(func, true);
+    // No result clause means void (the null result type, as the checker reads it).
+    if (accept(TokenKind::Arrow)) func->returnType = parseType();
+    func->generics = parseWhereClauses(func->generics, func->span.begin);
+    adoptGenerics(func->generics, func);
+    func->body = parseFunctionBody();
+    push(finish(func));
+    if (container.context == DeclContext::Local)
+        reportMisuse(DiagCode::LocalFunction, SourceSpan{func->name.loc, uint32_t(func->name.text().size())},
+                     "a function cannot be declared inside a function body");
 }
 
 BlockStmt* ParserImpl::parseFunctionBody() {

@@ -114,6 +114,11 @@ void ParserImpl::parseDeclarationAfterPrefix(const Container& container, Prefix&
                 }
             }
             return parseTypedDeclaration(container, prefix, parseType());
+        case Keyword::Func:
+            // `func name(` or `func name<` declares a function; otherwise `func` is an ordinary name.
+            if (peekAt(1).is(TokenKind::Identifier) && (peekAt(2).is(TokenKind::LParen) || peekAt(2).is(TokenKind::Less)))
+                return parseFuncDeclaration(container, prefix);
+            return parseTypedDeclaration(container, prefix, parseType());
         case Keyword::Let:
         case Keyword::Var:
             return parseLetOrVar(container, prefix, keyword == Keyword::Let ? VarSyntax::Let : VarSyntax::Var);

@@ -58,6 +58,7 @@ enum class Keyword : uint8_t {
     Operator,
     Property,
     Subscript,
+    Func,
 };
 Keyword keywordOf(std::string_view word);
 /// Keywords (and the storage modifiers static, const, in ...) that cannot be used as names.
@@ -275,8 +276,12 @@ public:
     /// `type name ...`: a function (name followed by `(` or `<`) or variables; pushes the decls.
     void parseTypedDeclaration(const Container& container, Prefix& prefix, Expr* type);
     void parseFunctionRest(const Container& container, Prefix& prefix, Expr* type, Identifier name);
-    void parseParams(CallableDecl* callable);
+    void parseParams(CallableDecl* callable, bool modern = false);
     ParamDecl* parseParam();
+    /// Slang's `func name<G>(x : T, y : inout T = 1) -> R where ... { ... }` (`func` already current).
+    void parseFuncDeclaration(const Container& container, Prefix& prefix);
+    /// A parameter in the `name : T` form of `func` declarations (modifiers before the name or the type).
+    ParamDecl* parseModernParam();
     /// Declarators after `type`, the first name already read: pushes one VarDecl each; consumes the `;`.
     void parseVarDeclarators(const Container& container, Prefix& prefix, Expr* type, Identifier firstName);
     /// `let x : T = e;` and `var x = e;`.

@@ -39,6 +39,7 @@ constexpr KeywordEntry kKeywords[] = {
     {"extern", Keyword::None, true},
     {"false", Keyword::False, true},
     {"for", Keyword::For, true},
+    {"func", Keyword::Func, false},
     {"groupshared", Keyword::None, true},
     {"if", Keyword::If, true},
     {"implementing", Keyword::Implementing, false},

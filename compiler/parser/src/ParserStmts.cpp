@@ -94,6 +94,9 @@ bool ParserImpl::atLocalDeclarationStart() {
     const Token& t = peek();
     if (!t.is(TokenKind::Identifier)) return false;
     if (startsDeclarationKeyword(keywordOf(t.text))) return true;
+    if (keywordOf(t.text) == Keyword::Func && peekAt(1).is(TokenKind::Identifier) &&
+        (peekAt(2).is(TokenKind::LParen) || peekAt(2).is(TokenKind::Less)))
+        return true;  // a local `func` declaration (diagnosed as a local function)
     ModifierKind modifier;
     return modifierFromSpelling(t.text, modifier) && !isParameterOnlyModifier(modifier) &&
            peekAt(1).is(TokenKind::Identifier);
