@@ -14,6 +14,7 @@ add_library(facet_compiler_sema STATIC
   src/CheckExprs.cpp
   src/CheckOperators.cpp
   src/CheckCalls.cpp
+  src/CheckMembers.cpp
   src/CheckStmts.cpp
   src/WitnessQuery.cpp
   src/FieldQuery.cpp

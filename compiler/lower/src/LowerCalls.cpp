@@ -123,6 +123,14 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     auto it = m_module->functionOf.find(callable);
     if (it == m_module->functionOf.end()) return unsupported(*call, "calling '" + nameOf(callable) + "', which has no body", call->type);
     ir::Function* fn = it->second;
+    // Out arguments and a [mutating] method's object are written back: not possible through a getter.
+    for (size_t i = 0; i < call->args.size() && i < callable->params.size(); ++i) {
+        const ModifierSet& m = callable->params[i]->modifiers;
+        if ((m.has(ModifierKind::Out) || m.has(ModifierKind::InOut)) && rejectAccessorReference(call->args[i], "passing an out argument"))
+            return constInt(0, call->type, call->span.begin);
+    }
+    if (fn->isMutating && baseExpr && rejectAccessorReference(baseExpr, "calling a [mutating] method"))
+        return constInt(0, call->type, call->span.begin);
     ir::Expr* e = newExpr(ExprOp::Call, call->type, *call);
     e->callee = fn;
     std::vector<ir::Expr*> operands;

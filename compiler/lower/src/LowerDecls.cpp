@@ -106,9 +106,12 @@ void Lowerer::declareStruct(StructDecl& decl, const std::string& prefix) {
             declareStruct(*nested, memberPrefix);
         }
     }
-    for (Decl* member : decl.members)
+    for (Decl* member : decl.members) {
         if (auto* callable = member->as<CallableDecl>(); callable && (member->is<FuncDecl>() || member->is<ConstructorDecl>()))
             declareFunction(*callable, &decl, memberPrefix);
+        else if (member->is<PropertyDecl>() || member->is<SubscriptDecl>())
+            declareAccessors(*member, &decl, memberPrefix);
+    }
 }
 
 void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string& prefix) {
@@ -116,6 +119,8 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
     ir::Function* f = m_module->newFunction();
     f->name = nameOf(&decl);
     if (decl.is<ConstructorDecl>()) f->name = "__init";
+    auto* accessor = decl.as<AccessorDecl>();
+    if (accessor) f->name = accessorFunctionName(*accessor);  // `hi_get`, `subscript_set`
     f->qualifiedName = (owner ? prefix.substr(0, prefix.size() - 1) + "." : prefix) + f->name;
     // Overloads share a source name; the qualified name stays unique so that printed IR is unambiguous.
     size_t same = 0;
@@ -143,7 +148,8 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
     for (ir::GenericParam& g : genericsOf(decl.generics)) f->generics.push_back(std::move(g));
     const bool isConstructor = decl.is<ConstructorDecl>();
     f->isStatic = !owner || isConstructor || decl.modifiers.has(ModifierKind::Static);
-    f->isMutating = hasAttribute(decl, "mutating");
+    // A setter writes its object (Slang's accessors: `set` is mutating, `get` is not).
+    f->isMutating = hasAttribute(decl, "mutating") || (accessor && accessor->accessorKind == AccessorKind::Set);
     if (!f->isStatic) {
         ir::Param self;
         self.name = "this";
@@ -152,9 +158,13 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
         self.direction = f->isMutating ? ir::ParamDirection::InOut : ir::ParamDirection::In;
         f->params.push_back(self);
     }
-    const std::vector<Type*>& paramTypes = decl.checked->paramTypes;
-    for (size_t i = 0; i < decl.params.size(); ++i) {
-        ParamDecl* p = decl.params[i];
+    // An accessor's parameters: its subscript's indices (typed by the subscript), then its value.
+    const std::vector<ParamDecl*> params = loweredParams(decl);
+    const auto* subscript = accessor && accessor->parent ? accessor->parent->as<SubscriptDecl>() : nullptr;
+    const std::vector<Type*>& paramTypes =
+        subscript && subscript->checked ? subscript->checked->paramTypes : decl.checked->paramTypes;
+    for (size_t i = 0; i < params.size(); ++i) {
+        ParamDecl* p = params[i];
         ir::Param param;
         param.name = p->name.empty() ? "_" + std::to_string(i) : nameOf(p);
         param.type = i < paramTypes.size() ? paramTypes[i] : typeOf(p);
@@ -224,9 +234,12 @@ void Lowerer::collect(ContainerDecl& container, std::string prefix) {
             if (!targetStruct) continue;  // interface extensions add conformances, their methods are not lowered
             m_extensions[targetStruct].push_back(ext);
             const std::string memberPrefix = prefix + nameOf(targetStruct) + "_";
-            for (Decl* d : ext->members)
+            for (Decl* d : ext->members) {
                 if (auto* callable = d->as<CallableDecl>(); callable && (d->is<FuncDecl>() || d->is<ConstructorDecl>()))
                     declareFunction(*callable, ext, memberPrefix);
+                else if (d->is<PropertyDecl>() || d->is<SubscriptDecl>())
+                    declareAccessors(*d, ext, memberPrefix);
+            }
         } else if (auto* fn = member->as<FuncDecl>()) {
             declareFunction(*fn, nullptr, prefix);
         } else if (auto* var = member->as<VarDecl>()) {
@@ -269,9 +282,14 @@ void Lowerer::buildWitnessTables() {
                 table->iface = iface;
                 Type* ifaceType = iface == base->decl ? base : m_types.declType(TypeKind::Interface, iface);
                 for (Decl* req : iface->members) {
-                    if (!req->is<FuncDecl>() && !req->is<AssociatedTypeDecl>()) continue;
+                    const bool accessors = req->is<PropertyDecl>() || req->is<SubscriptDecl>();
+                    if (!req->is<FuncDecl>() && !req->is<AssociatedTypeDecl>() && !accessors) continue;
                     Decl* witness = m_checker.witnessFor(conformer, ifaceType, req);
                     if (!witness) continue;  // already diagnosed by the checker
+                    if (accessors) {
+                        addAccessorWitnesses(*table, *s, *req, *witness);
+                        continue;
+                    }
                     ir::Witness w;
                     if (req->is<FuncDecl>()) {
                         auto it = m_module->functionOf.find(witness);
@@ -295,8 +313,8 @@ void Lowerer::lowerBody(ir::Function& f) {
     m_locals.clear();
     m_constructed = nullptr;
     const CallableDecl& decl = *f.decl;
-    const uint32_t first = f.isStatic ? 0 : 1;
-    for (uint32_t i = 0; i < decl.params.size(); ++i) m_params[decl.params[i]] = first + i;
+    for (uint32_t i = 0; i < f.params.size(); ++i)
+        if (f.params[i].decl) m_params[f.params[i].decl] = i;
     // A constructor builds its result in a local `this` (zero-initialised) and returns it.
     if (decl.is<ConstructorDecl>()) m_constructed = m_module->newLocal(f, "this", f.result, nullptr);
     ir::Stmt* body = lowerStmt(decl.body);
@@ -320,7 +338,9 @@ void Lowerer::lowerBody(ir::Function& f) {
 std::unique_ptr<ir::Module> Lowerer::run(const std::vector<ModuleDecl*>& modules) {
     for (ModuleDecl* module : modules) collect(*module, "");
     buildWitnessTables();
-    for (ir::Function* f : m_module->functions) lowerBody(*f);
+    // Functions made by lowering (a field's accessors for a property requirement) have their bodies already.
+    for (size_t i = 0; i < m_module->functions.size(); ++i)
+        if (m_module->functions[i]->decl && !m_module->functions[i]->body) lowerBody(*m_module->functions[i]);
     return std::move(m_module);
 }
 

@@ -2,8 +2,10 @@
 // calls, witness calls, intrinsics, resource methods and constructions.
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 #include "LowererImpl.h"
+#include "facet/compiler/ast/Members.h"
 #include "facet/compiler/sema/Conversions.h"
 
 namespace facet::compiler::lower {
@@ -82,6 +84,7 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
 }
 
 ir::Expr* Lowerer::thisRef(SourceLoc loc) {
+    if (m_inline) return inlinedThis(loc);  // `this` in an inlined `ref` accessor is the accessed object
     if (m_constructed) {
         ir::Expr* e = m_module->newExpr(ExprOp::LocalRef, m_constructed->type, loc);
         e->local = m_constructed;
@@ -134,6 +137,8 @@ ir::Expr* Lowerer::zeroValue(Type* type, SourceLoc loc) {
 
 ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
     if (!decl) return unsupported(*expr, "this name", expr->type);
+    if (ir::Expr* e = inlinedArgument(decl)) return e;
+    if (decl->is<PropertyDecl>()) return lowerAccessorRead(AccessorUse{expr, decl, nullptr, {}});  // `hi` inside its type
     if (auto it = m_params.find(decl); it != m_params.end()) {
         ir::Expr* e = newExpr(ExprOp::ParamRef, m_function->params[it->second].type, *expr);
         e->index = it->second;
@@ -177,6 +182,7 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
         return lowerName(expr, decl);
     if (base->type && (base->type->kind == TypeKind::TypeOf || base->type->kind == TypeKind::Namespace))
         return decl ? lowerName(expr, decl) : unsupported(*expr, "this static member", expr->type);
+    if (decl && decl->is<PropertyDecl>()) return lowerAccessorRead(AccessorUse{expr, decl, base, {}});
     ir::Expr* b = lowerExpr(base);
     if (isBlock(b->type)) {
         ir::Expr* d = newExpr(ExprOp::Deref, b->type->element, *expr);
@@ -200,11 +206,12 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
         e->operands.push_back(b);
         return e;
     }
-    if (decl && decl->is<PropertyDecl>()) return unsupported(*expr, "properties", expr->type);
+    if (decl && decl->is<PropertyDecl>()) return lowerAccessorRead(AccessorUse{expr, decl, base, {}});
     return unsupported(*expr, "the member '" + std::string(member.text()) + "'", expr->type);
 }
 
 ir::Expr* Lowerer::lowerBinary(BinaryExpr* expr) {
+    if (const CallExpr* call = m_checker.operatorCall(expr)) return lowerCall(const_cast<CallExpr*>(call));
     ir::Expr* a = lowerExpr(expr->lhs);
     ir::Expr* b = lowerExpr(expr->rhs);
     ir::Expr* e = newExpr(ExprOp::Binary, expr->type, *expr);
@@ -242,7 +249,18 @@ ir::Expr* Lowerer::lowerBinary(BinaryExpr* expr) {
     return e;
 }
 
-ir::Expr* Lowerer::lowerUnary(UnaryExpr* expr) {
+ir::Expr* Lowerer::lowerUnary(UnaryExpr* expr, bool discarded) {
+    if (const CallExpr* call = m_checker.operatorCall(expr)) return lowerCall(const_cast<CallExpr*>(call));
+    const bool incDec = expr->op == UnaryOp::PreIncrement || expr->op == UnaryOp::PreDecrement ||
+                        expr->op == UnaryOp::PostIncrement || expr->op == UnaryOp::PostDecrement;
+    if (incDec) {
+        // ++/-- of a property or subscript: its setter with the getter's value plus or minus one.
+        if (auto use = accessorUse(expr->operand); use && !findAccessor(use->member, AccessorKind::Ref)) {
+            const bool up = expr->op == UnaryOp::PreIncrement || expr->op == UnaryOp::PostIncrement;
+            return lowerAccessorWrite(*use, expr, up ? BinaryOp::Add : BinaryOp::Sub, nullptr, nullptr, discarded);
+        }
+        if (rejectAccessorReference(expr->operand, "incrementing or decrementing a value")) return constInt(0, expr->type, expr->span.begin);
+    }
     ir::Expr* operand = lowerExpr(expr->operand);
     switch (expr->op) {
         case UnaryOp::PreIncrement:
@@ -264,7 +282,34 @@ ir::Expr* Lowerer::lowerUnary(UnaryExpr* expr) {
     }
 }
 
-ir::Expr* Lowerer::lowerAssign(AssignExpr* expr) {
+ir::Expr* Lowerer::lowerAssign(AssignExpr* expr, bool discarded) {
+    const CallExpr* overloaded = m_checker.operatorCall(expr);
+    const bool explicitCompound = overloaded && overloaded->resolvedDecl && overloaded->resolvedDecl->name.text().size() >= 2 &&
+                                  overloaded->resolvedDecl->name.text().back() == '=' && expr->op != AssignOp::Assign;
+    if (explicitCompound) {
+        // `a += b` through a declared `operator+=`: that call is the whole assignment.
+        if (rejectAccessorReference(expr->lhs, "a compound assignment through an operator function")) return unsupported(*expr, "it", expr->type);
+        ir::Expr* call = lowerCall(const_cast<CallExpr*>(overloaded));
+        if (!discarded && call->type != expr->type) return unsupported(*expr, "the value of a compound assignment through an operator function that returns another type", expr->type);
+        return call;
+    }
+    static constexpr BinaryOp kBinary[] = {BinaryOp::Add, BinaryOp::Add, BinaryOp::Sub, BinaryOp::Mul, BinaryOp::Div, BinaryOp::Mod,
+                                           BinaryOp::Shl, BinaryOp::Shr, BinaryOp::BitAnd, BinaryOp::BitOr, BinaryOp::BitXor};
+    if (auto use = accessorUse(expr->lhs); use && !findAccessor(use->member, AccessorKind::Ref)) {
+        std::optional<BinaryOp> combine;
+        if (expr->op != AssignOp::Assign) combine = kBinary[size_t(expr->op)];
+        return lowerAccessorWrite(*use, expr, combine, expr->rhs, overloaded, discarded);
+    }
+    if (rejectAccessorReference(expr->lhs, "assigning to part of a value")) return unsupported(*expr, "it", expr->type);
+    if (overloaded) {
+        // `a += b` through `operator+`: `a = a + b`, which reads `a` again.
+        if (hasSideEffects(expr->lhs)) return unsupported(*expr, "a compound assignment through an operator function to a target with side effects", expr->type);
+        ir::Expr* target = lowerExpr(expr->lhs);
+        ir::Expr* e = newExpr(ExprOp::Assign, target->type, *expr);
+        e->assignOp = AssignOp::Assign;
+        e->operands = {target, coerce(lowerCall(const_cast<CallExpr*>(overloaded)), target->type)};
+        return e;
+    }
     ir::Expr* lhs = lowerExpr(expr->lhs);
     ir::Expr* e = newExpr(ExprOp::Assign, lhs->type, *expr);
     e->assignOp = expr->op;
@@ -353,6 +398,8 @@ ir::Expr* Lowerer::lowerInit(Expr* init, Type* to) {
 }
 
 ir::Expr* Lowerer::lowerExpr(Expr* expr) {
+    // Whether the statement around this expression drops its value (only the outermost expression's).
+    const bool discarded = std::exchange(m_discardValue, false);
     switch (expr->kind) {
         case NodeKind::ParenExpr: return lowerExpr(static_cast<ParenExpr*>(expr)->inner);
         case NodeKind::IntLiteralExpr: return constInt(int64_t(static_cast<IntLiteralExpr*>(expr)->value), expr->type, expr->span.begin);
@@ -377,6 +424,7 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
         }
         case NodeKind::IndexExpr: {
             auto* ix = static_cast<IndexExpr*>(expr);
+            if (auto use = accessorUse(expr)) return lowerAccessorRead(*use);  // a `__subscript`
             ir::Expr* e = newExpr(ExprOp::Index, expr->type, *expr);
             ir::Expr* base = lowerExpr(ix->base);
             ir::Expr* index = ix->index ? lowerExpr(ix->index) : nullptr;
@@ -390,9 +438,9 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             return e;
         }
         case NodeKind::CallExpr: return lowerCall(static_cast<CallExpr*>(expr));
-        case NodeKind::UnaryExpr: return lowerUnary(static_cast<UnaryExpr*>(expr));
+        case NodeKind::UnaryExpr: return lowerUnary(static_cast<UnaryExpr*>(expr), discarded);
         case NodeKind::BinaryExpr: return lowerBinary(static_cast<BinaryExpr*>(expr));
-        case NodeKind::AssignExpr: return lowerAssign(static_cast<AssignExpr*>(expr));
+        case NodeKind::AssignExpr: return lowerAssign(static_cast<AssignExpr*>(expr), discarded);
         case NodeKind::ConditionalExpr: {
             auto* c = static_cast<ConditionalExpr*>(expr);
             ir::Expr* e = newExpr(ExprOp::Select, expr->type, *expr);

@@ -57,6 +57,7 @@ ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
         }
         case NodeKind::ExprStmt: {
             ir::Stmt* s = m_module->newStmt(StmtOp::Eval, loc);
+            m_discardValue = true;
             s->expr = lowerExpr(static_cast<ExprStmt*>(stmt)->expr);
             return s;
         }
@@ -74,7 +75,10 @@ ir::Stmt* Lowerer::lowerStmt(Stmt* stmt) {
             s->loopHint = loopHintOf(*stmt);
             if (f->init) s->init = lowerStmt(f->init);
             if (f->condition) s->expr = condition(f->condition);
-            if (f->step) s->step = lowerExpr(f->step);
+            if (f->step) {
+                m_discardValue = true;
+                s->step = lowerExpr(f->step);
+            }
             s->body = lowerStmt(f->body);
             return s;
         }

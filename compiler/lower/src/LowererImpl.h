@@ -2,6 +2,7 @@
 // The lowering pass's shared state, split over LowerDecls.cpp (module structure), LowerExprs.cpp and
 // LowerStmts.cpp.
 #include <map>
+#include <optional>
 
 #include "facet/compiler/lower/LowerToIr.h"
 #include "facet/compiler/sema/Builtins.h"
@@ -39,11 +40,55 @@ public:
     ir::Expr* lowerMember(Expr* expr, Expr* base, Identifier member);
     ir::Expr* lowerCall(CallExpr* call);
     ir::Expr* lowerBinary(BinaryExpr* expr);
-    ir::Expr* lowerUnary(UnaryExpr* expr);
-    ir::Expr* lowerAssign(AssignExpr* expr);
+    ir::Expr* lowerUnary(UnaryExpr* expr, bool discarded);
+    ir::Expr* lowerAssign(AssignExpr* expr, bool discarded);
     ir::Expr* thisRef(SourceLoc loc);
     ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
     bool constantValue(Expr* expr, int64_t& value);
+
+    // ---- LowerMembers.cpp: properties, subscripts (their accessors as member functions) ------------
+    /// A read or write of a property or subscript: the expression, the member, its object (null: `this`).
+    struct AccessorUse {
+        Expr* at = nullptr;
+        Decl* member = nullptr;
+        Expr* base = nullptr;
+        std::vector<Expr*> indices;
+    };
+    /// `s.p`, `p` inside its type, `s[i, j]` when they resolve to a property or subscript.
+    std::optional<AccessorUse> accessorUse(Expr* expr);
+    static std::string accessorFunctionName(const AccessorDecl& accessor);
+    /// The parameters of a callable as lowered: an accessor's are its subscript's indices, then its value.
+    static std::vector<ParamDecl*> loweredParams(const CallableDecl& decl);
+    void declareAccessors(Decl& member, Decl* owner, const std::string& prefix);
+    ir::Expr* accessorSelf(const AccessorUse& use);
+    /// A call of accessor `key` (a requirement's through a witness) with the use's indices and `extra`.
+    ir::Expr* callAccessor(const AccessorUse& use, Decl* key, std::vector<ir::Expr*> extra, Type* result);
+    ir::Expr* lowerAccessorRead(const AccessorUse& use);
+    /// `use = rhs`, `use op= rhs` (combine), ++/-- (combine, null rhs), or through an overloaded operator.
+    ir::Expr* lowerAccessorWrite(const AccessorUse& use, Expr* whole, std::optional<BinaryOp> combine, Expr* rhs,
+                                 const CallExpr* overloaded, bool discarded);
+    ir::Expr* inlineRef(const AccessorUse& use, AccessorDecl& ref);
+    /// Inside an inlined `ref` body: the caller's index for `param` (null when not inlining it), its object.
+    ir::Expr* inlinedArgument(const Decl* param);
+    ir::Expr* inlinedThis(SourceLoc loc);
+    bool hasSideEffects(Expr* e);
+    /// The first property or subscript access without `ref` on the access path of `lvalue` (null: none).
+    Expr* accessorInPath(Expr* lvalue);
+    /// E0002 when `lvalue` would be written through an accessor that is not a `ref`; true when reported.
+    bool rejectAccessorReference(Expr* lvalue, const char* what);
+    /// Accessor functions made for a field that satisfies a property requirement.
+    ir::Function* fieldAccessor(StructDecl& conformer, VarDecl& field, AccessorKind kind);
+    void addAccessorWitnesses(ir::WitnessTable& table, StructDecl& conformer, Decl& requirement, Decl& witness);
+    struct InlineFrame {
+        Expr* at = nullptr;
+        Expr* base = nullptr;
+        std::map<const Decl*, Expr*> args;
+        InlineFrame* outer = nullptr;
+    };
+    InlineFrame* m_inline = nullptr;
+    std::map<std::pair<const Decl*, AccessorKind>, ir::Function*> m_fieldAccessors;
+    /// Set by statements that discard their expression's value (an assignment to a property needs that).
+    bool m_discardValue = false;
 
     // ---- LowerStmts.cpp ---------------------------------------------------------------------------
     ir::Stmt* lowerStmt(Stmt* stmt);

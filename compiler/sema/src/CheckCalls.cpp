@@ -368,9 +368,8 @@ void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {
     for (uint32_t i = 0; i < expr->args.size() && i < fn->params.size(); ++i) {
         const ModifierSet& m = fn->params[i]->modifiers;
         if ((m.has(ModifierKind::Out) || m.has(ModifierKind::InOut)) && !isLValue(expr->args[i]))
-            error(DiagCode::NotAssignable, *expr->args[i],
-                  "argument " + std::to_string(i + 1) + " of " + quoted(fn->name.text()) +
-                      " is an out parameter: it must be an assignable variable");
+            reportNotAssignable(expr->args[i], "argument " + std::to_string(i + 1) + " of " + quoted(fn->name.text()) +
+                                                   " is an out parameter: it must be an assignable variable");
     }
 }
 

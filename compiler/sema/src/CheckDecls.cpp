@@ -53,6 +53,11 @@ void Checker::resolveHeader(Decl* decl) {
             if (var->typeExpr) di.type = resolveType(var->typeExpr);
             else if (var->init) di.type = checkExpr(var->init);
             else di.type = types.errorType();
+            if (auto* v = decl->as<VarDecl>(); v && ((v->syntax == VarSyntax::Let && !v->init) ||
+                                                     (v->syntax == VarSyntax::Var && !v->init && !v->typeExpr)))
+                error(DiagCode::UntypedVariable, nameSpan(v),
+                      v->syntax == VarSyntax::Let ? "'let " + std::string(v->name.text()) + "' needs an initial value: a let value cannot be assigned later"
+                                                  : "'var " + std::string(v->name.text()) + "' needs a type or an initial value to take its type from");
             if (di.type->kind == TypeKind::Overloads || di.type->kind == TypeKind::TypeOf) di.type = types.errorType();
             // `static const int N = 4;` is a compile-time integer (array sizes, generic arguments).
             if (var->init && var->modifiers.has(ModifierKind::Const) && di.type->kind == TypeKind::Scalar &&
@@ -241,6 +246,9 @@ void Checker::checkDecl(Decl* decl) {
             for (Decl* m : static_cast<ContainerDecl*>(decl)->members) checkDecl(m);
             break;
         case NodeKind::FuncDecl:
+            if (static_cast<FuncDecl*>(decl)->isOperator) checkOperatorDecl(static_cast<FuncDecl*>(decl));
+            checkCallableBody(static_cast<CallableDecl*>(decl));
+            break;
         case NodeKind::ConstructorDecl: checkCallableBody(static_cast<CallableDecl*>(decl)); break;
         case NodeKind::PropertyDecl:
             checkAccessors(decl, static_cast<PropertyDecl*>(decl)->accessors, info(decl).type);
@@ -281,6 +289,7 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
             ni.state = DeclInfo::State::Resolved;
             ni.type = valueType;
             declare(scope, implicit);
+            acc->implicitValue = implicit;  // lowering passes the assigned value as this parameter
         }
         if (acc->body) {
             CallableDecl* savedFn = currentFunction;

@@ -2,6 +2,7 @@
 // bounds), indexing, operators with HLSL's conversions and scalar-to-vector promotion, casts, initialiser
 // lists. Every expression gets a type; the error type after a diagnostic, which suppresses follow-on errors.
 #include "CheckerImpl.h"
+#include "facet/compiler/ast/Members.h"
 
 namespace facet::compiler::sema {
 
@@ -101,6 +102,7 @@ Type* Checker::checkExprInner(Expr* expr) {
             }
             if (!f.decls.empty()) {
                 resolved[expr] = f.decls[0];
+                if (f.decls[0]->is<PropertyDecl>()) checkReadable(expr, f.decls[0]);  // `hi` inside its struct
                 return valueTypeOfDecl(f.decls[0], f.subst, *expr);
             }
             if (f.builtinType) return types.typeOf(f.builtinType);
@@ -185,7 +187,9 @@ Type* Checker::checkMember(MemberExpr* expr) {
     if (base->isError()) return base;
     if (base->kind == TypeKind::Scalar || base->kind == TypeKind::Vector || base->kind == TypeKind::Matrix)
         return checkSwizzle(expr, base);
-    return memberType(base, expr->member, *expr);
+    Type* t = memberType(base, expr->member, *expr);
+    if (Decl* d = expr->resolvedDecl; d && d->is<PropertyDecl>()) checkReadable(expr, d);
+    return t;
 }
 
 Type* Checker::checkSwizzle(MemberExpr* expr, Type* base) {
@@ -230,6 +234,10 @@ Type* Checker::checkSwizzle(MemberExpr* expr, Type* base) {
 Type* Checker::checkIndex(IndexExpr* expr) {
     Type* base = checkExpr(expr->base);
     if (base->kind == TypeKind::TypeOf) return types.typeOf(resolveType(expr));  // `float[4]`
+    // `__subscript`s of a struct, or required by the bounds of a type parameter (several indices, or none).
+    if (base->kind == TypeKind::Struct || base->kind == TypeKind::GenericParam || base->kind == TypeKind::Associated ||
+        base->kind == TypeKind::This)
+        if (Type* t = checkSubscript(expr, base)) return t;
     if (expr->index == nullptr) {
         error(DiagCode::NotIndexable, *expr, "an index is required");
         return types.errorType();
@@ -243,22 +251,6 @@ Type* Checker::checkIndex(IndexExpr* expr) {
         case TypeKind::Vector: result = types.scalar(base->scalar); break;
         case TypeKind::Matrix: result = types.vector(base->scalar, base->cols); break;
         case TypeKind::Resource: result = resourceIndexResult(types, base, wantIndex); break;
-        case TypeKind::Struct: {
-            // A `__subscript` with one index (of this struct or an extension of it).
-            Found all = lookupMember(base, "");
-            auto scan = [&](ContainerDecl* c) {
-                for (Decl* m : c->members)
-                    if (auto* sub = m->as<SubscriptDecl>(); sub && sub->params.size() == 1 && !result) {
-                        resolveHeader(sub);
-                        result = substitute(info(sub).type, all.subst);
-                        wantIndex = substitute(info(sub).paramTypes[0], all.subst);
-                        resolved[expr] = sub;
-                    }
-            };
-            scan(static_cast<StructDecl*>(base->decl));
-            for (ExtensionDecl* ext : extensionsOf(base->decl)) scan(ext);
-            break;
-        }
         default: break;
     }
     if (result == nullptr) {
@@ -290,20 +282,17 @@ bool Checker::isLValue(Expr* expr) {
                         if (s.find(s[i], i + 1) != std::string_view::npos && s[i] != '_' && s[i] != 'm') return false;
                     return isLValue(m->base);
                 }
-                if (target)
-                    if (auto* prop = target->as<PropertyDecl>()) {
-                        for (AccessorDecl* a : prop->accessors)
-                            if (a->accessorKind != AccessorKind::Get) return isLValue(m->base);
-                        return false;
-                    }
+                if (target && target->is<PropertyDecl>()) return isWritableMember(target) && isLValue(m->base);
                 if (!target || !target->is<VarDecl>()) return false;
-                if (target->modifiers.has(ModifierKind::Const)) return false;
+                if (target->modifiers.has(ModifierKind::Const) || static_cast<VarDecl*>(target)->syntax == VarSyntax::Let) return false;
                 return target->modifiers.has(ModifierKind::Static) || isLValue(m->base);
             }
             if (!target) return false;
             Decl* d = target;
             if (d->is<ParamDecl>()) return !d->modifiers.has(ModifierKind::Const);
+            if (d->is<PropertyDecl>()) return isWritableMember(d);  // `hi = 1` inside the property's struct
             if (!d->is<VarDecl>() || d->modifiers.has(ModifierKind::Const)) return false;
+            if (static_cast<VarDecl*>(d)->syntax == VarSyntax::Let) return false;
             // Globals are uniform (read-only) unless static or groupshared.
             bool global = d->parent && (d->parent->is<ModuleDecl>() || d->parent->is<NamespaceDecl>() || d->parent->is<CBufferDecl>());
             return !global || d->modifiers.has(ModifierKind::Static) || d->modifiers.has(ModifierKind::Groupshared);
@@ -313,11 +302,7 @@ bool Checker::isLValue(Expr* expr) {
             Type* b = idx->base->type;
             if (b && b->kind == TypeKind::Resource) return isRWResource(b->resource);
             if (Decl* target = expr->resolvedDecl)
-                if (auto* sub = target->as<SubscriptDecl>()) {
-                    for (AccessorDecl* a : sub->accessors)
-                        if (a->accessorKind != AccessorKind::Get) return isLValue(idx->base);
-                    return false;
-                }
+                if (target->is<SubscriptDecl>()) return isWritableMember(target) && isLValue(idx->base);
             return isLValue(idx->base);
         }
         default: return false;

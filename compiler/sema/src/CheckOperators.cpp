@@ -21,7 +21,17 @@ Type* Checker::checkBinary(BinaryExpr* expr) {
     Type* a = checkValue(spine.back()->lhs);
     for (size_t i = spine.size(); i-- > 0;) {
         Type* b = checkValue(spine[i]->rhs);
-        a = binaryResultType(spine[i], a, b);
+        BinaryExpr* e = spine[i];
+        // An operand of struct type: the operator functions declared for it (Slang overloads every operator
+        // but `&&`, `||` and `,`).
+        if ((a->kind == TypeKind::Struct || b->kind == TypeKind::Struct) && e->op != BinaryOp::Comma &&
+            e->op != BinaryOp::LogicalAnd && e->op != BinaryOp::LogicalOr)
+            if (Type* t = checkOverloadedOperator(e, binaryOpSpelling(e->op), {e->lhs, e->rhs}, {a, b})) {
+                a = t;
+                if (i > 0) e->type = a;
+                continue;
+            }
+        a = binaryResultType(e, a, b);
         if (i > 0) spine[i]->type = a;  // checkExpr sets the outermost one's
     }
     return a;
@@ -79,6 +89,9 @@ Type* Checker::checkUnary(UnaryExpr* expr) {
               "invalid operand to unary '" + std::string(unaryOpSpelling(expr->op)) + "': " + quoted(typeName(t)));
         return types.errorType();
     };
+    if (t->kind == TypeKind::Struct &&
+        (expr->op == UnaryOp::Plus || expr->op == UnaryOp::Minus || expr->op == UnaryOp::Not || expr->op == UnaryOp::BitNot))
+        if (Type* r = checkOverloadedOperator(expr, unaryOpSpelling(expr->op), {expr->operand}, {t})) return r;
     if (t->kind == TypeKind::Enum) t = types.intType();
     if (!t->isNumericShape()) return invalid();
     switch (expr->op) {
@@ -88,22 +101,41 @@ Type* Checker::checkUnary(UnaryExpr* expr) {
         case UnaryOp::Minus: return t->scalar == ScalarKind::Bool ? types.withElement(t, ScalarKind::Int) : t;
         default:  // increments and decrements
             if (!isLValue(expr->operand))
-                error(DiagCode::NotAssignable, *expr->operand,
-                      "the operand of '" + std::string(unaryOpSpelling(expr->op)) + "' must be an assignable variable");
+                reportNotAssignable(expr->operand,
+                                    "the operand of '" + std::string(unaryOpSpelling(expr->op)) + "' must be an assignable variable");
             return t;
     }
 }
 
 Type* Checker::checkAssign(AssignExpr* expr) {
+    Expr* savedTarget = assignTarget;
+    Expr* lhs = expr->lhs;
+    while (auto* p = lhs->as<ParenExpr>()) lhs = p->inner;
+    // A plain `=` only writes its target: a write-only property is fine there.
+    assignTarget = expr->op == AssignOp::Assign ? lhs : nullptr;
     Type* target = checkValue(expr->lhs);
-    if (!isLValue(expr->lhs))
-        error(DiagCode::NotAssignable, *expr->lhs, "cannot assign to this expression: it is not an assignable variable");
+    assignTarget = savedTarget;
+    if (!isLValue(expr->lhs)) reportNotAssignable(expr->lhs, "cannot assign to this expression: it is not an assignable variable");
     if (expr->op == AssignOp::Assign) {
         checkExprAs(expr->rhs, target, "assignment");
         return target;
     }
     Type* value = checkValue(expr->rhs);
     if (target->isError() || value->isError()) return target;
+    if (target->kind == TypeKind::Struct || value->kind == TypeKind::Struct) {
+        // Slang's compound assignment: an `operator+=` declared for the operands, else `a = a + b` through
+        // the `operator+` declared for them.
+        if (Type* t = checkOverloadedOperator(expr, assignOpSpelling(expr->op), {expr->lhs, expr->rhs}, {target, value}))
+            return t->isError() ? t : target;
+        static constexpr BinaryOp kBinary[] = {BinaryOp::Add,    BinaryOp::Add,   BinaryOp::Sub,   BinaryOp::Mul,
+                                               BinaryOp::Div,    BinaryOp::Mod,   BinaryOp::Shl,   BinaryOp::Shr,
+                                               BinaryOp::BitAnd, BinaryOp::BitOr, BinaryOp::BitXor};
+        std::string_view binary = binaryOpSpelling(kBinary[size_t(expr->op)]);
+        if (Type* t = checkOverloadedOperator(expr, binary, {expr->lhs, expr->rhs}, {target, value})) {
+            if (!t->isError()) requireConvertible(expr->rhs, t, target, "compound assignment");
+            return target;
+        }
+    }
     bool bits = expr->op == AssignOp::Shl || expr->op == AssignOp::Shr || expr->op == AssignOp::BitAnd ||
                 expr->op == AssignOp::BitOr || expr->op == AssignOp::BitXor;
     Type* common = commonNumericType(types, target, value, true);

@@ -181,6 +181,27 @@ public:
     bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
     void checkOutArguments(CallExpr* expr, CallableDecl* callee);
 
+    // ---- CheckMembers.cpp ------------------------------------------------------------------------
+    /// `s[i, j]`, `s[i]`, `s[]` on a type with `__subscript`s (its own, an extension's, a base's, a bound's):
+    /// overload resolution among them; null when the type has none.
+    Type* checkSubscript(IndexExpr* expr, Type* base);
+    /// E0337 when `expr` reads property or subscript `member`, which has no getter (not for an `=` target).
+    void checkReadable(Expr* expr, Decl* member);
+    /// Diagnoses `target` as not assignable with the reason found on its access path: a `let` value (E0335),
+    /// a property or subscript without a setter (E0336), otherwise E0310 with `message`.
+    void reportNotAssignable(Expr* target, const std::string& message);
+    /// An operator applied to a struct operand: the operator functions declared for it (free, static members
+    /// of the operand types, instance members of the first operand's type), resolved as a call that is
+    /// recorded in operatorCalls; null when no operator function of that spelling exists.
+    Type* checkOverloadedOperator(Expr* expr, std::string_view op, const std::vector<Expr*>& operands,
+                                  const std::vector<Type*>& argTypes);
+    /// E0339 for an operator overload with a parameter count its operator does not take.
+    void checkOperatorDecl(FuncDecl* fn);
+    /// The call an overloaded operator expression (binary, unary, compound assignment) resolved to.
+    std::unordered_map<const Expr*, CallExpr*> operatorCalls;
+    /// The target of the `=` being checked: it is written, so a property there needs no getter.
+    Expr* assignTarget = nullptr;
+
     // ---- CheckStmts.cpp --------------------------------------------------------------------------
     void checkStmt(Stmt* stmt);
     void checkCondition(Expr* condition);

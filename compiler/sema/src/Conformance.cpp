@@ -84,6 +84,24 @@ bool Checker::findWitness(Type* concrete, Decl* req, const Substitution& subst, 
         }
         return false;
     }
+    if (auto* sub = req->as<SubscriptDecl>()) {
+        // A subscript requirement is met by a subscript with the same index and element types.
+        resolveHeader(sub);
+        Type* want = substitute(info(sub).type, subst);
+        for (Decl* d : f.decls) {
+            auto* cand = d->as<SubscriptDecl>();
+            if (!cand || cand == sub) continue;
+            resolveHeader(cand);
+            nearMiss = cand;
+            const DeclInfo& ci = info(cand);
+            if (ci.paramTypes.size() != info(sub).paramTypes.size()) continue;
+            bool same = substitute(ci.type, f.subst) == want || want->isError();
+            for (size_t i = 0; same && i < ci.paramTypes.size(); ++i)
+                same = substitute(ci.paramTypes[i], f.subst) == substitute(info(sub).paramTypes[i], subst);
+            if (same) return true;
+        }
+        return false;
+    }
     return true;  // other members of an interface (fields, nested declarations) are not requirements
 }
 
@@ -105,7 +123,7 @@ void Checker::checkConformances(AggregateDecl* agg) {
                 if (findWitness(concrete, req, subst, nearMiss)) continue;
                 std::string key = typeName(concrete) + "|" + std::to_string(reinterpret_cast<uintptr_t>(req));
                 if (!m_reportedMissing.insert(key).second) continue;
-                std::string what = req->is<AssociatedTypeDecl>() ? "associated type" : req->is<PropertyDecl>() ? "property" : "method";
+                std::string what = req->is<AssociatedTypeDecl>() ? "associated type" : req->is<PropertyDecl>() ? "property" : req->is<SubscriptDecl>() ? "subscript" : "method";
                 Diagnostic& d = error(DiagCode::MissingRequirement, *agg->bases[i],
                                       "type '" + typeName(concrete) + "' does not conform to interface '" +
                                           std::string(iface->name.text()) + "': missing " + what + " '" +

@@ -151,6 +151,8 @@ class AccessorDecl : public CallableDecl {
 public:
     FACET_AST_CONCRETE(AccessorDecl)
     AccessorKind accessorKind = AccessorKind::Get;
+    /// A `set` written without a parameter: the checker's implicit `newValue` parameter (null otherwise).
+    ParamDecl* implicitValue = nullptr;
 };
 
 /// `__subscript(int i, int j) -> T { get { ... } set { ... } }`: params are the indices.

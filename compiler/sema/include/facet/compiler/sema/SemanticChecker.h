@@ -89,6 +89,10 @@ public:
     const std::vector<ast::GenericArg>& genericArguments(const ast::CallExpr* call) const;
     /// The intrinsic a call resolved to (`dot`, `mul` ...), or null when it called something else.
     const sema::Intrinsic* resolvedIntrinsic(const ast::CallExpr* call) const;
+    /// The call of an operator function a binary, unary or compound-assignment expression resolved to (its
+    /// operands are the call's arguments, or its callee's base and arguments for an instance operator); null
+    /// for builtin operators. A compound assignment's call is to `operator+=` itself or to `operator+`.
+    const ast::CallExpr* operatorCall(const ast::Expr* expr) const;
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
