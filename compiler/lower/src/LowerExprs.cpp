@@ -439,7 +439,19 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
         }
         case NodeKind::CallExpr: return lowerCall(static_cast<CallExpr*>(expr));
         case NodeKind::UnaryExpr: return lowerUnary(static_cast<UnaryExpr*>(expr), discarded);
-        case NodeKind::BinaryExpr: return lowerBinary(static_cast<BinaryExpr*>(expr));
+        case NodeKind::BinaryExpr: {
+            auto* b = static_cast<BinaryExpr*>(expr);
+            if (b->op == BinaryOp::Comma && discarded && !m_checker.operatorCall(b)) {
+                // `a = 1, b.p = 2` as a statement: both sides' values are dropped.
+                ir::Expr* e = newExpr(ExprOp::Comma, expr->type, *expr);
+                m_discardValue = true;
+                ir::Expr* lhs = lowerExpr(b->lhs);
+                m_discardValue = true;
+                e->operands = {lhs, lowerExpr(b->rhs)};
+                return e;
+            }
+            return lowerBinary(b);
+        }
         case NodeKind::AssignExpr: return lowerAssign(static_cast<AssignExpr*>(expr), discarded);
         case NodeKind::ConditionalExpr: {
             auto* c = static_cast<ConditionalExpr*>(expr);
