@@ -297,6 +297,12 @@ bool Checker::isLValue(Expr* expr) {
             bool global = d->parent && (d->parent->is<ModuleDecl>() || d->parent->is<NamespaceDecl>() || d->parent->is<CBufferDecl>());
             return !global || d->modifiers.has(ModifierKind::Static) || d->modifiers.has(ModifierKind::Groupshared);
         }
+        case NodeKind::StaticMemberExpr: {
+            // `S::count = 1`: a static field of a type (its constants and `let`s are not assignable).
+            auto* v = expr->resolvedDecl ? expr->resolvedDecl->as<VarDecl>() : nullptr;
+            return v && v->modifiers.has(ModifierKind::Static) && !v->modifiers.has(ModifierKind::Const) &&
+                   v->syntax != VarSyntax::Let;
+        }
         case NodeKind::IndexExpr: {
             auto* idx = static_cast<IndexExpr*>(expr);
             Type* b = idx->base->type;
