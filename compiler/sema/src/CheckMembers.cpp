@@ -38,6 +38,10 @@ Type* Checker::checkSubscript(IndexExpr* expr, Type* base) {
     std::vector<Expr*> indices = subscriptIndices(expr);
     std::vector<Type*> args;
     for (Expr* i : indices) args.push_back(checkValue(i));
+    // The commas that separate the indices are no operators: each gets its right index's type.
+    for (Expr* e = expr->index; e && e->is<BinaryExpr>() && static_cast<BinaryExpr*>(e)->op == BinaryOp::Comma;
+         e = static_cast<BinaryExpr*>(e)->lhs)
+        e->type = static_cast<BinaryExpr*>(e)->rhs->type;
     for (Type* a : args)
         if (a->isError()) return a;
     SubscriptDecl* best = nullptr;
@@ -64,7 +68,7 @@ Type* Checker::checkSubscript(IndexExpr* expr, Type* base) {
     }
     auto candidates = [&](Diagnostic& d) {
         for (size_t i = 0; i < all.size() && i < 4; ++i)
-            d.note(all[i]->span, "candidate __subscript" + typeList(info(all[i]).paramTypes));
+            d.note(nameSpan(all[i]), "candidate __subscript" + typeList(info(all[i]).paramTypes));
     };
     std::string owner = quoted(typeName(base));
     if (!arityMatched) {

@@ -334,7 +334,7 @@ bool isSquare(IShape s) { return s is Square; }
     EXPECT_EQ(c->diagnostics(), "");
     EXPECT_EQ(initType(*c, "h"), "uint");
     EXPECT_EQ(initType(*c, "e"), "int");
-    EXPECT_CODES("struct P { uint f; property uint low { get { return f; } } };\nstatic P p;\nvoid g() { p.low = 1; }", "E0310");
+    EXPECT_CODES("struct P { uint f; property uint low { get { return f; } } };\nstatic P p;\nvoid g() { p.low = 1; }", "E0336");
     EXPECT_CODES("struct P { property uint low { get { return missing; } } };", "E0301");
     EXPECT_CODES("interface IShape { property float area { get; } };\nstruct Blob : IShape { float volume; };", "E0401");
 }
