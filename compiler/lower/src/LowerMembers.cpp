@@ -149,6 +149,7 @@ ir::Expr* Lowerer::accessorSelf(const AccessorUse& use) {
 
 ir::Expr* Lowerer::callAccessor(const AccessorUse& use, Decl* key, std::vector<ir::Expr*> extra, Type* result) {
     const Node& at = *use.at;
+    if (use.member->modifiers.has(ModifierKind::Static)) return unsupported(at, "static properties and subscripts", result);
     ir::Expr* self = accessorSelf(use);
     if (!self) return unsupported(at, "this use of '" + nameOf(use.member) + "' outside a member of its type", result);
     std::vector<ir::Expr*> args;

@@ -25,6 +25,23 @@ bool isTypeDecl(const Decl* d) {
 }  // namespace
 
 Type* Checker::checkCall(CallExpr* expr) {
+    // `f(args)` where `f` names a value of a struct type with an `operator()`: Slang's function-call operator,
+    // a method call `f.()(args)` (the callee is rewritten so that lowering sees a member call).
+    Expr* named = expr->callee;
+    while (auto* p = named->as<ParenExpr>()) named = p->inner;
+    if (auto* n = named->as<NameExpr>()) {
+        Found f = lookupName(n->name.text());
+        if (!f.decls.empty() && f.decls[0]->is<VarDeclBase>()) {
+            Type* t = valueTypeOfDecl(f.decls[0], f.subst, *n);
+            if (t->kind == TypeKind::Struct && !lookupMember(t, "()").decls.empty()) {
+                auto* member = m_context.make<MemberExpr>();
+                member->span = expr->callee->span;
+                member->base = expr->callee;
+                member->member = Identifier("()", n->name.loc);
+                expr->callee = member;
+            }
+        }
+    }
     // The callee first, so diagnostics come in source order; its resolution needs no argument types.
     Callee callee = resolveCallee(expr->callee);
     if (expr->callee->type == nullptr)

@@ -259,3 +259,44 @@ def case_members_this_type():
     lo = min([1000] + [s[0] for s in spans])
     hi = max([-1000] + [s[1] for s in spans])
     return ints([lo, hi, (3 + 10) * 100 + (5 + 10), 1000])
+
+
+def case_members_operator_call():
+    c0, c1, c2 = 1, 2, 3
+    p = lambda x: c0 + c1 * x + c2 * x * x
+    return ints([p(2), c0, p(-1) * 10 + p(0), p(1) + p(3)])
+
+
+def case_members_operator_generic():
+    swap = lambda p: (p[1], p[0])
+    plus = lambda x, y: (x[0], y[1])
+
+    def turn(p, n):
+        for _ in range(n):
+            p = swap(p)
+        return p
+    p, q = (3, 4), (5, 6)
+    r = plus(p, swap(q))
+    s = plus(turn(p, 3), q)
+    f = (0.5, 1.25)
+    g = plus(swap(f), turn(f, 2))
+    return ints([r[0] * 10 + r[1], s[0] * 10 + s[1], int(g[0] * 4.0), int(g[1] * 8.0), turn(p, 2)[0]])
+
+
+def case_members_property_implied_get():
+    apple = (7, 180)
+    count = 3
+    crate = (900 + count, count * 150)
+    describe = lambda item: item[0] * 1000 + item[1]
+    return ints([describe(apple), describe(crate), apple[0] + crate[0], crate[1]])
+
+
+def case_members_subscript_generic():
+    items = [i + 1 for i in range(3)]
+    items[4 % 3] += 10
+    f = [1.5, 0.0]
+    f[1] = f[0] * 3.0
+    slot = [[1, 2], [3, 4]]
+    slot[1][1] += slot[0][0]
+    return ints([items[0] * 100 + items[1] * 10 + items[2], int(f[1] * 2.0), slot[1][1], slot[1][0] + slot[0][1],
+                 3 * 10 + 2])
