@@ -89,6 +89,10 @@ void Lowerer::declareStruct(StructDecl& decl, const std::string& prefix) {
     const std::string memberPrefix = def->name + "_";
     for (Decl* member : decl.members) {
         if (auto* var = member->as<VarDecl>()) {
+            if (var->syntax == VarSyntax::Let && !var->modifiers.has(ModifierKind::Static)) {
+                unsupported(*var, "a 'let' member of a struct", nullptr);
+                continue;
+            }
             if (var->modifiers.has(ModifierKind::Static)) {
                 declareGlobal(*var, memberPrefix, nullptr);
                 continue;
@@ -211,7 +215,9 @@ void Lowerer::declareGlobal(VarDecl& decl, const std::string& prefix, ir::Unifor
     const ModifierSet& m = decl.modifiers;
     if (group) g->kind = ir::GlobalKind::CBufferMember;
     else if (m.has(ModifierKind::Groupshared)) g->kind = ir::GlobalKind::Groupshared;
-    else if (m.has(ModifierKind::Static) && m.has(ModifierKind::Const)) g->kind = ir::GlobalKind::StaticConst;
+    // A `let` outside functions is a constant (as `static const`), never a shader parameter.
+    else if ((m.has(ModifierKind::Static) && m.has(ModifierKind::Const)) || decl.syntax == VarSyntax::Let)
+        g->kind = ir::GlobalKind::StaticConst;
     else if (m.has(ModifierKind::Static)) g->kind = ir::GlobalKind::Static;
     else g->kind = ir::GlobalKind::Uniform;
     m_module->globals.push_back(g);

@@ -60,7 +60,9 @@ void Checker::resolveHeader(Decl* decl) {
                                                   : "'var " + std::string(v->name.text()) + "' needs a type or an initial value to take its type from");
             if (di.type->kind == TypeKind::Overloads || di.type->kind == TypeKind::TypeOf) di.type = types.errorType();
             // `static const int N = 4;` is a compile-time integer (array sizes, generic arguments).
-            if (var->init && var->modifiers.has(ModifierKind::Const) && di.type->kind == TypeKind::Scalar &&
+            const bool immutable = var->modifiers.has(ModifierKind::Const) ||
+                                   (decl->is<VarDecl>() && static_cast<VarDecl*>(decl)->syntax == VarSyntax::Let);
+            if (var->init && immutable && di.type->kind == TypeKind::Scalar &&
                 isIntegerScalar(di.type->scalar)) {
                 IntVal v;
                 if (evalInt(var->init, v, false)) di.value = v;

@@ -354,7 +354,7 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
                 out = IntVal::ofParam(vp);
                 return true;
             }
-            if (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && d->modifiers.has(ModifierKind::Const))) {
+            if (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && (d->modifiers.has(ModifierKind::Const) || static_cast<VarDecl*>(d)->syntax == VarSyntax::Let))) {
                 resolveHeader(d);
                 expr->type = info(d).type;
                 if (info(d).value.kind != IntVal::Kind::None) {
@@ -440,7 +440,7 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
             // `TileConfig::kHistory`, `Quality.High`: a static const member or an enum case, by member lookup.
             checkExpr(expr);
             Decl* d = expr->resolvedDecl;
-            if (d && (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && d->modifiers.has(ModifierKind::Const)))) {
+            if (d && (d->is<EnumCaseDecl>() || (d->is<VarDecl>() && (d->modifiers.has(ModifierKind::Const) || static_cast<VarDecl*>(d)->syntax == VarSyntax::Let)))) {
                 resolveHeader(d);
                 if (info(d).value.kind != IntVal::Kind::None) {
                     out = info(d).value;

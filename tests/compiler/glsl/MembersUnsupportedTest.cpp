@@ -72,5 +72,19 @@ TEST(MembersUnsupported, StaticProperty) {
     expectUnsupported("static-property", "    outputBuffer[0] = Box.zero;", "static properties");
 }
 
+TEST(MembersUnsupported, LetMemberOfAStruct) {
+    FrontEndResult r = compileBody("let-member", "    struct Local { int v; };");
+    EXPECT_TRUE(r.succeeded) << r.diagnostics;
+    const std::filesystem::path file = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "members-unsupported" / "let-field.slang";
+    std::ofstream(file, std::ios::binary) << "RWStructuredBuffer<int> o;\nstruct S { let k = 3; int v; };\n"
+                                             "[numthreads(1, 1, 1)] void main() { S s; s.v = 1; o[0] = s.v; }\n";
+    auto options = parseOptions({file.string(), "-target", "glsl-vk", "-entry", "main", "-stage", "compute"});
+    ASSERT_TRUE(options.ok());
+    FrontEndResult f = runFrontEnd(options.value());
+    EXPECT_FALSE(f.succeeded);
+    EXPECT_NE(f.diagnostics.find("let-field.slang:2:12: error E0002"), std::string::npos) << f.diagnostics;
+    EXPECT_NE(f.diagnostics.find("a 'let' member of a struct"), std::string::npos) << f.diagnostics;
+}
+
 }  // namespace
 }  // namespace facet::compiler::driver

@@ -300,3 +300,10 @@ def case_members_subscript_generic():
     slot[1][1] += slot[0][0]
     return ints([items[0] * 100 + items[1] * 10 + items[2], int(f[1] * 2.0), slot[1][1], slot[1][0] + slot[0][1],
                  3 * 10 + 2])
+
+
+def case_members_let_global():
+    count, scale, kmax, n = 4, 2.5, 9, 3
+    values = [i * i for i in range(count)]
+    weights = [scale * j for j in range(n)]
+    return ints([values[count - 1], int(weights[2] * 2.0), kmax + count, n * count])
