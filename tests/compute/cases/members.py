@@ -307,3 +307,13 @@ def case_members_let_global():
     values = [i * i for i in range(count)]
     weights = [scale * j for j in range(n)]
     return ints([values[count - 1], int(weights[2] * 2.0), kmax + count, n * count])
+
+
+def case_members_this_construct():
+    half = (1, 2)
+    b = (3, 4)
+    times = lambda x, y: (x[0] * y[0], x[1] * y[1])
+    inverted = lambda x: (x[1], x[0])
+    c = times(half, b)
+    d = inverted(c)
+    return ints([c[0] * 100 + c[1], d[0] * 100 + d[1], times(b, b)[1], inverted(times(half, half))[0]])
