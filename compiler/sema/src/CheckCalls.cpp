@@ -25,25 +25,24 @@ bool isTypeDecl(const Decl* d) {
 }  // namespace
 
 Type* Checker::checkCall(CallExpr* expr) {
-    // `f(args)` where `f` names a value of a struct type with an `operator()`: Slang's function-call operator,
-    // a method call `f.()(args)` (the callee is rewritten so that lowering sees a member call).
-    Expr* named = expr->callee;
-    while (auto* p = named->as<ParenExpr>()) named = p->inner;
-    if (auto* n = named->as<NameExpr>()) {
-        Found f = lookupName(n->name.text());
-        if (!f.decls.empty() && f.decls[0]->is<VarDeclBase>()) {
-            Type* t = valueTypeOfDecl(f.decls[0], f.subst, *n);
-            if (t->kind == TypeKind::Struct && !lookupMember(t, "()").decls.empty()) {
-                auto* member = m_context.make<MemberExpr>();
-                member->span = expr->callee->span;
-                member->base = expr->callee;
-                member->member = Identifier("()", n->name.loc);
-                expr->callee = member;
-            }
-        }
-    }
     // The callee first, so diagnostics come in source order; its resolution needs no argument types.
     Callee callee = resolveCallee(expr->callee);
+    if (callee.value) {
+        // `f(args)` where `f` names a value: its type's `operator()` (Slang's function-call operator), called
+        // as a method of the value (the callee is rewritten so that lowering sees a member call).
+        Type* t = valueTypeOfDecl(callee.value, callee.subst, *expr->callee);
+        if (t->kind == TypeKind::Struct && !lookupMember(t, "()").decls.empty()) {
+            auto* member = m_context.make<MemberExpr>();
+            member->span = expr->callee->span;
+            member->base = expr->callee;
+            member->member = Identifier("()", expr->callee->span.begin);
+            expr->callee = member;
+            callee = resolveCallee(member);
+        } else {
+            error(DiagCode::NotCallable, *expr->callee, quoted(callee.name) + " is not a function");
+            callee = Callee{};
+        }
+    }
     if (expr->callee->type == nullptr)
         expr->callee->type = callee.kind == Callee::Kind::Error ? types.errorType() : types.overloads();
     std::vector<Type*> args;
@@ -112,6 +111,11 @@ Callee Checker::resolveCallee(Expr* expr) {
                 else c.type = typeOfTypeDecl(d, f.subst);
                 return;
             }
+        if (!f.decls.empty() && f.decls[0]->is<VarDeclBase>() && expr->is<NameExpr>()) {
+            c.value = f.decls[0];  // a value called: checkCall looks for its `operator()`
+            c.subst = f.subst;
+            return;
+        }
         error(DiagCode::NotCallable, *expr, quoted(name) + " is not a function");
     };
     switch (expr->kind) {

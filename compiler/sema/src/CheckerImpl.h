@@ -51,6 +51,7 @@ struct Callee {
     std::string_view name;
     std::vector<GenericArg> explicitArgs;
     bool hasExplicitArgs = false;
+    Decl* value = nullptr;  // a variable named as the callee (its type's `operator()` is called)
 };
 
 class Checker {
