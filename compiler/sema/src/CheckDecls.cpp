@@ -282,6 +282,16 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
             declare(scope, p);
             if (p->init) checkExprAs(p->init, info(p).type, "default argument");
         }
+        // `get` and `ref` take nothing; `set` takes the new value, of the property's (or element's) type.
+        if (acc->accessorKind != AccessorKind::Set && !acc->params.empty())
+            error(DiagCode::AccessorParameters, *acc->params[0], "a '" + std::string(acc->name.text()) + "' accessor takes no parameters");
+        else if (acc->params.size() > 1)
+            error(DiagCode::AccessorParameters, *acc->params[1], "a 'set' accessor takes one parameter, the new value");
+        else if (acc->params.size() == 1 && info(acc->params[0]).type != valueType && !valueType->isError() &&
+                 !info(acc->params[0]).type->isError())
+            error(DiagCode::AccessorParameters, *acc->params[0],
+                  "the parameter of 'set' must have the type '" + typeName(valueType) + "', not '" +
+                      typeName(info(acc->params[0]).type) + "'");
         if (acc->accessorKind == AccessorKind::Set && acc->params.empty()) {
             // `set { flag = newValue; }`: the implicit parameter.
             ParamDecl* implicit = m_context.make<ParamDecl>();
