@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
@@ -25,7 +25,7 @@ void fill(out int x) { x = 1; }
 )";
 
 /// Compiles kPrelude + `body` (the statements of a compute entry point) for Vulkan GLSL.
-FrontEndResult compileBody(const std::string& name, const std::string& body) {
+FacetcResult compileBody(const std::string& name, const std::string& body) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "members-unsupported";
     std::filesystem::create_directories(dir);
     const std::filesystem::path file = dir / (name + ".slang");
@@ -33,14 +33,14 @@ FrontEndResult compileBody(const std::string& name, const std::string& body) {
                                           << "\n}\n";
     auto options = parseOptions({file.string(), "-target", "glsl-vk", "-entry", "main", "-stage", "compute"});
     EXPECT_TRUE(options.ok());
-    return runFrontEnd(options.value());
+    return runFacetc(options.value());
 }
 
 /// The body's last statement (on line 15 + `bodyLine`, after kPrelude and the entry point's first lines)
 /// has an E0002 naming `what`.
 void expectUnsupported(const std::string& name, const std::string& body, const std::string& what, int bodyLine = 0) {
-    FrontEndResult r = compileBody(name, body);
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = compileBody(name, body);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find(name + ".slang:" + std::to_string(15 + bodyLine) + ":"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("error E0002"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find(what), std::string::npos) << r.diagnostics;
@@ -73,15 +73,15 @@ TEST(MembersUnsupported, StaticProperty) {
 }
 
 TEST(MembersUnsupported, LetMemberOfAStruct) {
-    FrontEndResult r = compileBody("let-member", "    struct Local { int v; };");
-    EXPECT_TRUE(r.succeeded) << r.diagnostics;
+    FacetcResult r = compileBody("let-member", "    struct Local { int v; };");
+    EXPECT_TRUE(r.succeeded()) << r.diagnostics;
     const std::filesystem::path file = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "members-unsupported" / "let-field.slang";
     std::ofstream(file, std::ios::binary) << "RWStructuredBuffer<int> o;\nstruct S { let k = 3; int v; };\n"
                                              "[numthreads(1, 1, 1)] void main() { S s; s.v = 1; o[0] = s.v; }\n";
     auto options = parseOptions({file.string(), "-target", "glsl-vk", "-entry", "main", "-stage", "compute"});
     ASSERT_TRUE(options.ok());
-    FrontEndResult f = runFrontEnd(options.value());
-    EXPECT_FALSE(f.succeeded);
+    FacetcResult f = runFacetc(options.value());
+    EXPECT_FALSE(f.succeeded());
     EXPECT_NE(f.diagnostics.find("let-field.slang:2:12: error E0002"), std::string::npos) << f.diagnostics;
     EXPECT_NE(f.diagnostics.find("a 'let' member of a struct"), std::string::npos) << f.diagnostics;
 }
