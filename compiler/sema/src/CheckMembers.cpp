@@ -128,7 +128,10 @@ Type* Checker::checkOverloadedOperator(Expr* expr, std::string_view op, const st
     Callee member;
     member.kind = Callee::Kind::Functions;
     bool memberArity = false;
-    if (argTypes[0]->kind == TypeKind::Struct) {
+    // A type parameter's operators are the instance operators its bounds require (`This operator+(This)`).
+    const Type* first = argTypes[0];
+    const bool parameter = first->kind == TypeKind::GenericParam || first->kind == TypeKind::This || first->kind == TypeKind::Associated;
+    if (first->kind == TypeKind::Struct || parameter) {
         Found f = lookupMember(argTypes[0], op);
         for (Decl* d : f.decls)
             if (auto* fn = d->as<FuncDecl>(); fn && fn->isOperator && !fn->modifiers.has(ModifierKind::Static)) {
@@ -159,6 +162,7 @@ Type* Checker::checkOverloadedOperator(Expr* expr, std::string_view op, const st
                     free.subst = f.subst;
                 }
         }
+    if (parameter && !memberArity) return nullptr;  // the builtin rules (or their diagnostic) apply
     if (!memberArity && free.functions.empty()) return nullptr;
     SourceLoc loc = expr->span.begin;
     CallExpr* call = m_context.make<CallExpr>();

@@ -24,7 +24,8 @@ Type* Checker::checkBinary(BinaryExpr* expr) {
         BinaryExpr* e = spine[i];
         // An operand of struct type: the operator functions declared for it (Slang overloads every operator
         // but `&&`, `||` and `,`).
-        if ((a->kind == TypeKind::Struct || b->kind == TypeKind::Struct) && e->op != BinaryOp::Comma &&
+        const bool parameter = a->kind == TypeKind::GenericParam || a->kind == TypeKind::This || a->kind == TypeKind::Associated;
+        if ((a->kind == TypeKind::Struct || b->kind == TypeKind::Struct || parameter) && e->op != BinaryOp::Comma &&
             e->op != BinaryOp::LogicalAnd && e->op != BinaryOp::LogicalOr)
             if (Type* t = checkOverloadedOperator(e, binaryOpSpelling(e->op), {e->lhs, e->rhs}, {a, b})) {
                 a = t;
@@ -89,7 +90,8 @@ Type* Checker::checkUnary(UnaryExpr* expr) {
               "invalid operand to unary '" + std::string(unaryOpSpelling(expr->op)) + "': " + quoted(typeName(t)));
         return types.errorType();
     };
-    if (t->kind == TypeKind::Struct &&
+    if ((t->kind == TypeKind::Struct || t->kind == TypeKind::GenericParam || t->kind == TypeKind::This ||
+         t->kind == TypeKind::Associated) &&
         (expr->op == UnaryOp::Plus || expr->op == UnaryOp::Minus || expr->op == UnaryOp::Not || expr->op == UnaryOp::BitNot))
         if (Type* r = checkOverloadedOperator(expr, unaryOpSpelling(expr->op), {expr->operand}, {t})) return r;
     if (t->kind == TypeKind::Enum) t = types.intType();

@@ -317,3 +317,14 @@ def case_members_this_construct():
     c = times(half, b)
     d = inverted(c)
     return ints([c[0] * 100 + c[1], d[0] * 100 + d[1], times(b, b)[1], inverted(times(half, half))[0]])
+
+
+def case_members_operator_interface():
+    a, b, c = 5, 4, 6
+    x, y = 12, 10
+    mod_sum = ((a + b) % 7 + c) % 7
+    xor_sum = x ^ y ^ x
+    inverse = lambda v: (7 - v) % 7
+    mod_inverse_ok = 1 if (a + inverse(a)) % 7 == 0 else 0
+    xor_inverse_ok = 1 if (x ^ x) == 0 else 0
+    return ints([mod_sum, xor_sum, mod_inverse_ok + xor_inverse_ok * 10, inverse(b)])
