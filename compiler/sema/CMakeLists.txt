@@ -15,6 +15,7 @@ add_library(facet_compiler_sema STATIC
   src/CheckOperators.cpp
   src/CheckCalls.cpp
   src/CheckMembers.cpp
+  src/CheckInit.cpp
   src/CheckStmts.cpp
   src/WitnessQuery.cpp
   src/FieldQuery.cpp

@@ -365,7 +365,8 @@ ir::Function* Lowerer::fieldAccessor(StructDecl& conformer, VarDecl& field, Acce
     return f;
 }
 
-void Lowerer::addAccessorWitnesses(ir::WitnessTable& table, StructDecl& conformer, Decl& requirement, Decl& witness) {
+void Lowerer::addAccessorWitnesses(ir::WitnessTable& table, StructDecl& conformer, Type* conformerType, Decl& requirement,
+                                   Decl& witness) {
     for (AccessorKind kind : {AccessorKind::Get, AccessorKind::Set}) {
         Decl* key = findAccessor(&requirement, kind);
         if (!key && kind == AccessorKind::Get && accessorsOf(&requirement).empty()) key = &requirement;
@@ -376,6 +377,14 @@ void Lowerer::addAccessorWitnesses(ir::WitnessTable& table, StructDecl& conforme
         } else if (AccessorDecl* acc = findAccessor(&witness, kind)) {
             auto it = m_module->functionOf.find(acc);
             if (it != m_module->functionOf.end()) fn = it->second;
+            // An accessor a base struct declares: called on the conformer's base part.
+            const Decl* owner = fn ? fn->owner : nullptr;
+            if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
+                Type* t = ext->targetType ? ext->targetType->type : nullptr;
+                if (t && t->kind == TypeKind::TypeOf) t = t->element;
+                owner = structOf(t);
+            }
+            if (fn && owner && owner != &conformer) fn = inheritedWitness(fn, conformer, conformerType);
         }
         if (fn) table.entries[key] = ir::Witness{fn, nullptr};
     }
