@@ -27,6 +27,22 @@ bool isTypeDecl(const Decl* d) {
 Type* Checker::checkCall(CallExpr* expr) {
     // The callee first, so diagnostics come in source order; its resolution needs no argument types.
     Callee callee = resolveCallee(expr->callee);
+    if (callee.value) {
+        // `f(args)` where `f` names a value: its type's `operator()` (Slang's function-call operator), called
+        // as a method of the value (the callee is rewritten so that lowering sees a member call).
+        Type* t = valueTypeOfDecl(callee.value, callee.subst, *expr->callee);
+        if (t->kind == TypeKind::Struct && !lookupMember(t, "()").decls.empty()) {
+            auto* member = m_context.make<MemberExpr>();
+            member->span = expr->callee->span;
+            member->base = expr->callee;
+            member->member = Identifier("()", expr->callee->span.begin);
+            expr->callee = member;
+            callee = resolveCallee(member);
+        } else {
+            error(DiagCode::NotCallable, *expr->callee, quoted(callee.name) + " is not a function");
+            callee = Callee{};
+        }
+    }
     if (expr->callee->type == nullptr)
         expr->callee->type = callee.kind == Callee::Kind::Error ? types.errorType() : types.overloads();
     std::vector<Type*> args;
@@ -95,6 +111,11 @@ Callee Checker::resolveCallee(Expr* expr) {
                 else c.type = typeOfTypeDecl(d, f.subst);
                 return;
             }
+        if (!f.decls.empty() && f.decls[0]->is<VarDeclBase>() && expr->is<NameExpr>()) {
+            c.value = f.decls[0];  // a value called: checkCall looks for its `operator()`
+            c.subst = f.subst;
+            return;
+        }
         error(DiagCode::NotCallable, *expr, quoted(name) + " is not a function");
     };
     switch (expr->kind) {
@@ -370,9 +391,8 @@ void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {
     for (uint32_t i = 0; i < expr->args.size() && i < fn->params.size(); ++i) {
         const ModifierSet& m = fn->params[i]->modifiers;
         if ((m.has(ModifierKind::Out) || m.has(ModifierKind::InOut)) && !isLValue(expr->args[i]))
-            error(DiagCode::NotAssignable, *expr->args[i],
-                  "argument " + std::to_string(i + 1) + " of " + quoted(fn->name.text()) +
-                      " is an out parameter: it must be an assignable variable");
+            reportNotAssignable(expr->args[i], "argument " + std::to_string(i + 1) + " of " + quoted(fn->name.text()) +
+                                                   " is an out parameter: it must be an assignable variable");
     }
 }
 

@@ -53,9 +53,16 @@ void Checker::resolveHeader(Decl* decl) {
             if (var->typeExpr) di.type = resolveType(var->typeExpr);
             else if (var->init) di.type = checkExpr(var->init);
             else di.type = types.errorType();
+            if (auto* v = decl->as<VarDecl>(); v && ((v->syntax == VarSyntax::Let && !v->init) ||
+                                                     (v->syntax == VarSyntax::Var && !v->init && !v->typeExpr)))
+                error(DiagCode::UntypedVariable, nameSpan(v),
+                      v->syntax == VarSyntax::Let ? "'let " + std::string(v->name.text()) + "' needs an initial value: a let value cannot be assigned later"
+                                                  : "'var " + std::string(v->name.text()) + "' needs a type or an initial value to take its type from");
             if (di.type->kind == TypeKind::Overloads || di.type->kind == TypeKind::TypeOf) di.type = types.errorType();
             // `static const int N = 4;` is a compile-time integer (array sizes, generic arguments).
-            if (var->init && var->modifiers.has(ModifierKind::Const) && di.type->kind == TypeKind::Scalar &&
+            const bool immutable = var->modifiers.has(ModifierKind::Const) ||
+                                   (decl->is<VarDecl>() && static_cast<VarDecl*>(decl)->syntax == VarSyntax::Let);
+            if (var->init && immutable && di.type->kind == TypeKind::Scalar &&
                 isIntegerScalar(di.type->scalar)) {
                 IntVal v;
                 if (evalInt(var->init, v, false)) di.value = v;
@@ -250,6 +257,9 @@ void Checker::checkDecl(Decl* decl) {
             for (Decl* m : static_cast<ContainerDecl*>(decl)->members) checkDecl(m);
             break;
         case NodeKind::FuncDecl:
+            if (static_cast<FuncDecl*>(decl)->isOperator) checkOperatorDecl(static_cast<FuncDecl*>(decl));
+            checkCallableBody(static_cast<CallableDecl*>(decl));
+            break;
         case NodeKind::ConstructorDecl: checkCallableBody(static_cast<CallableDecl*>(decl)); break;
         case NodeKind::PropertyDecl:
             checkAccessors(decl, static_cast<PropertyDecl*>(decl)->accessors, info(decl).type);
@@ -281,6 +291,16 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
             declare(scope, p);
             if (p->init) checkExprAs(p->init, info(p).type, "default argument");
         }
+        // `get` and `ref` take nothing; `set` takes the new value, of the property's (or element's) type.
+        if (acc->accessorKind != AccessorKind::Set && !acc->params.empty())
+            error(DiagCode::AccessorParameters, *acc->params[0], "a '" + std::string(acc->name.text()) + "' accessor takes no parameters");
+        else if (acc->params.size() > 1)
+            error(DiagCode::AccessorParameters, *acc->params[1], "a 'set' accessor takes one parameter, the new value");
+        else if (acc->params.size() == 1 && info(acc->params[0]).type != valueType && !valueType->isError() &&
+                 !info(acc->params[0]).type->isError())
+            error(DiagCode::AccessorParameters, *acc->params[0],
+                  "the parameter of 'set' must have the type '" + typeName(valueType) + "', not '" +
+                      typeName(info(acc->params[0]).type) + "'");
         if (acc->accessorKind == AccessorKind::Set && acc->params.empty()) {
             // `set { flag = newValue; }`: the implicit parameter.
             ParamDecl* implicit = m_context.make<ParamDecl>();
@@ -290,6 +310,7 @@ void Checker::checkAccessors(Decl* owner, ArenaSpan<AccessorDecl*> accessors, Ty
             ni.state = DeclInfo::State::Resolved;
             ni.type = valueType;
             declare(scope, implicit);
+            acc->implicitValue = implicit;  // lowering passes the assigned value as this parameter
         }
         if (acc->body) {
             CallableDecl* savedFn = currentFunction;
