@@ -17,6 +17,8 @@ add_library(facet_compiler_sema STATIC
   src/CheckStmts.cpp
   src/WitnessQuery.cpp
   src/FieldQuery.cpp
-  src/ControlFlow.cpp)
+  src/ControlFlow.cpp
+  src/CoreInterfaces.cpp
+  src/GenericMath.cpp)
 target_include_directories(facet_compiler_sema PUBLIC include)
 target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

@@ -7,6 +7,11 @@ namespace facet::compiler::lower {
 
 namespace {
 
+bool isSymbolicType(const Type* t) {
+    return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This ||
+                 t->hasSymbolicDims());
+}
+
 Expr* stripParens(Expr* e) {
     while (auto* p = e->as<ParenExpr>()) e = p->inner;
     return e;
@@ -71,6 +76,9 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         // The checker leaves the callee of a construction typed as the type itself (or its TypeOf).
         const bool namesType = !callee->type || stripTypeOf(callee->type) == type || callee->type->kind == TypeKind::TypeOf ||
                                callee->type->kind == TypeKind::Overloads;
+        // `T(x)` on a generic T (the core interfaces' conversion): one argument, converted.
+        if (type && namesType && args.size() == 1 && (isSymbolicType(type) || isSymbolicType(args[0]->type)))
+            return coerce(args[0], type);
         if (!type || !namesType || !type->isNumericShape())
             return unsupported(*call, "this call", call->type);
         if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);

@@ -65,6 +65,12 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
     if (symbolicShape && from->kind == to->kind && from->hasSymbolicDims() && from->symCols == to->symCols &&
         from->symRows == to->symRows && from->rows == to->rows && from->cols == to->cols && from->scalar != to->scalar)
         return wrap(ExprOp::Convert, e, to);
+    // A number converted to a generic T or back (`T(1)`, `float(t)`: the core interfaces' conversions) is an
+    // explicit Convert that specialization makes concrete.
+    const bool genericFrom = isSymbolicType(from) && !from->hasSymbolicDims();
+    const bool genericTo = isSymbolicType(to) && !to->hasSymbolicDims();
+    if ((genericFrom && to->kind == TypeKind::Scalar) || (genericTo && from->kind == TypeKind::Scalar))
+        return wrap(ExprOp::Convert, e, to);
     if (isSymbolicType(e->type) || isSymbolicType(to)) return e;
     if (to->isNumericShape() && from->isNumericShape()) {
         if (from->kind == TypeKind::Scalar && to->kind != TypeKind::Scalar)
@@ -175,8 +181,15 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
     if (decl && (decl->is<EnumCaseDecl>() || decl->is<GenericValueParamDecl>() ||
                  (decl->is<VarDecl>() && m_module->globalOf.count(decl))))
         return lowerName(expr, decl);
-    if (base->type && (base->type->kind == TypeKind::TypeOf || base->type->kind == TypeKind::Namespace))
+    if (base->type && (base->type->kind == TypeKind::TypeOf || base->type->kind == TypeKind::Namespace)) {
+        if (!decl && (member.text() == "maxValue" || member.text() == "minValue")) {
+            // IRangedValue's `T.maxValue`: an intrinsic of the type, a constant once specialization knows it.
+            ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
+            e->name = member.text() == "maxValue" ? "__maxValue" : "__minValue";
+            return e;
+        }
         return decl ? lowerName(expr, decl) : unsupported(*expr, "this static member", expr->type);
+    }
     ir::Expr* b = lowerExpr(base);
     if (isBlock(b->type)) {
         ir::Expr* d = newExpr(ExprOp::Deref, b->type->element, *expr);

@@ -60,6 +60,7 @@ private:
     }
 
     bool conforms(Type* type, const InterfaceDecl* iface) {
+        if (m_checker.isBuiltinConformance(type, iface)) return true;
         return type->kind == TypeKind::Struct && m_source.findWitnessTable(type->decl, iface) != nullptr;
     }
 

@@ -376,7 +376,8 @@ void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {
 
 Type* Checker::callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args) {
     std::vector<Type*> params;
-    Type* result = resolveIntrinsic(types, *callee.intrinsic, args, params);
+    Type* result = genericIntrinsic(*callee.intrinsic, args);  // `sin(x)` with x : T : __BuiltinFloatingPointType
+    if (!result) result = resolveIntrinsic(types, *callee.intrinsic, args, params);
     bool ok = result != nullptr;
     for (size_t i = 0; ok && i < params.size(); ++i) ok = convertible(args[i], params[i]);
     if (!ok) {
@@ -405,6 +406,7 @@ Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& a
     switch (type->kind) {
         case TypeKind::Error: return type;
         case TypeKind::Scalar:
+            if (args.size() == 1 && genericConvertible(args[0], type)) return type;  // `float(t)`, t : __BuiltinArithmeticType
             if (args.size() != 1 || !(args[0]->isNumericShape() || args[0]->kind == TypeKind::Enum)) return bad("expected one numeric value");
             return type;
         case TypeKind::Vector:
@@ -448,6 +450,8 @@ Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& a
         case TypeKind::GenericParam:
         case TypeKind::Associated:
         case TypeKind::This: {
+            // `T(1)` with T : IArithmetic (the core module's `__init(int)` and its builtin conversions).
+            if (args.size() == 1 && (args[0] == type || genericConvertible(args[0], type))) return type;
             // Constructors a bound requires (`__init` in an interface).
             Callee ctor;
             ctor.kind = Callee::Kind::Functions;

@@ -158,6 +158,8 @@ Type* Checker::memberType(Type* base, Identifier member, const Expr& at) {
         return types.overloads();  // a method of the resource: the call checks it
     }
     Found f = lookupMember(owner, member.text());
+    if (f.decls.empty() && staticAccess)
+        if (Type* ranged = rangedValue(owner, member.text())) return ranged;  // `T.maxValue`, `int.minValue`
     if (!f.decls.empty()) {
         resolved[&at] = f.decls[0];
         Decl* d = f.decls[0];

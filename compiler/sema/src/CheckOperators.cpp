@@ -9,6 +9,21 @@ namespace {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+BinaryOp compoundBinaryOp(AssignOp op) {
+    switch (op) {
+        case AssignOp::Sub: return BinaryOp::Sub;
+        case AssignOp::Mul: return BinaryOp::Mul;
+        case AssignOp::Div: return BinaryOp::Div;
+        case AssignOp::Mod: return BinaryOp::Mod;
+        case AssignOp::Shl: return BinaryOp::Shl;
+        case AssignOp::Shr: return BinaryOp::Shr;
+        case AssignOp::BitAnd: return BinaryOp::BitAnd;
+        case AssignOp::BitOr: return BinaryOp::BitOr;
+        case AssignOp::BitXor: return BinaryOp::BitXor;
+        default: return BinaryOp::Add;
+    }
+}
+
 bool isIntegerElement(const Type* t) { return t->isNumericShape() && (isIntegerScalar(t->scalar) || t->scalar == ScalarKind::Bool); }
 
 }  // namespace
@@ -30,6 +45,7 @@ Type* Checker::checkBinary(BinaryExpr* expr) {
 Type* Checker::binaryResultType(BinaryExpr* expr, Type* a, Type* b) {
     if (expr->op == BinaryOp::Comma) return b;
     if (a->isError() || b->isError()) return types.errorType();
+    if (Type* generic = genericBinary(expr, a, b)) return generic;
     auto invalid = [&]() {
         error(DiagCode::InvalidOperands, *expr,
               "invalid operands to binary '" + std::string(binaryOpSpelling(expr->op)) + "': " + quoted(typeName(a)) +
@@ -80,6 +96,7 @@ Type* Checker::checkUnary(UnaryExpr* expr) {
         return types.errorType();
     };
     if (t->kind == TypeKind::Enum) t = types.intType();
+    if (Type* generic = genericUnary(expr, t)) return generic;
     if (!t->isNumericShape()) return invalid();
     switch (expr->op) {
         case UnaryOp::Not: return types.withElement(t, ScalarKind::Bool);
@@ -104,6 +121,12 @@ Type* Checker::checkAssign(AssignExpr* expr) {
     }
     Type* value = checkValue(expr->rhs);
     if (target->isError() || value->isError()) return target;
+    if (target == value && target->kind != TypeKind::Scalar && !target->isNumericShape()) {
+        // `t += u` on a generic T: the operator the bound provides (`t = t + u`).
+        BinaryExpr probe;
+        probe.op = compoundBinaryOp(expr->op);
+        if (genericBinary(&probe, target, value) == target) return target;
+    }
     bool bits = expr->op == AssignOp::Shl || expr->op == AssignOp::Shr || expr->op == AssignOp::BitAnd ||
                 expr->op == AssignOp::BitOr || expr->op == AssignOp::BitXor;
     Type* common = commonNumericType(types, target, value, true);
@@ -143,6 +166,7 @@ Type* Checker::checkCast(CastExpr* expr) {
         ok = ok || from->kind == TypeKind::Scalar || elementCount(from) >= elementCount(to) || elementCount(from) == elementCount(to);
     if (to->kind == TypeKind::Enum && from->kind == TypeKind::Scalar) ok = true;
     if (to->kind == TypeKind::Struct && from->kind == TypeKind::Scalar) ok = true;
+    if (genericConvertible(from, to)) ok = true;
     if (!ok)
         error(DiagCode::TypeMismatch, *expr, "cannot cast " + quoted(typeName(from)) + " to " + quoted(typeName(to)));
     return to;

@@ -13,6 +13,7 @@
 #include "facet/compiler/sema/Builtins.h"
 #include "facet/compiler/sema/Conversions.h"
 #include "facet/compiler/sema/SemanticChecker.h"
+#include "CoreInterfaces.h"
 
 namespace facet::compiler::sema {
 
@@ -181,6 +182,27 @@ public:
     bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
     void checkOutArguments(CallExpr* expr, CallableDecl* callee);
 
+    // ---- GenericMath.cpp: the core interfaces and what their bounds allow ------------------------------
+    /// The core interface's declaration (made on first use, with its bases resolved).
+    InterfaceDecl* coreDecl(CoreInterface c);
+    InterfaceDecl* coreDeclNamed(std::string_view name);
+    bool coreOf(const Decl* decl, CoreInterface& out) const;
+    /// The core interfaces a builtin scalar or vector conforms to, added to `out`.
+    void addBuiltinConformances(Type* type, std::vector<InterfaceDecl*>& out);
+    /// The core interfaces `type` conforms to: a builtin's by the table, a type parameter's through its bounds.
+    CoreSet coreSetOf(Type* type);
+    /// The result of an operator on operands of one generic type that its core bounds provide; null otherwise.
+    Type* genericBinary(BinaryExpr* expr, Type* a, Type* b);
+    Type* genericUnary(UnaryExpr* expr, Type* t);
+    /// True when a number converts explicitly to a generic T (T : IArithmetic) or T to a number.
+    bool genericConvertible(Type* from, Type* to);
+    /// The result of an elementwise intrinsic on arguments of one generic type its bounds allow; null otherwise.
+    Type* genericIntrinsic(const Intrinsic& intrinsic, const std::vector<Type*>& args);
+    /// `T.maxValue` / `T.minValue` (IRangedValue): the type of the value, or null.
+    Type* rangedValue(Type* owner, std::string_view member);
+    /// E0350 when a struct or extension declares a core interface that only builtin types can conform to.
+    void checkCoreConformance(AggregateDecl* agg, uint32_t baseIndex, InterfaceDecl* iface);
+
     // ---- CheckStmts.cpp --------------------------------------------------------------------------
     void checkStmt(Stmt* stmt);
     void checkCondition(Expr* condition);
@@ -218,6 +240,7 @@ private:
     std::unordered_map<const Decl*, GenericParamList*> m_paramLists;  // generic parameter -> its list
     std::vector<AggregateDecl*> m_aggregates;
     std::unordered_set<std::string> m_reportedMissing;
+    InterfaceDecl* m_coreDecls[kCoreInterfaceCount] = {};
     struct LoadedModule {
         ModuleDecl* module = nullptr;
         Scope* root = nullptr;

@@ -94,6 +94,7 @@ void Checker::checkConformances(AggregateDecl* agg) {
     for (uint32_t i = 0; i < agg->bases.size(); ++i) {
         Type* declared = agg->bases[i]->type;
         if (declared == nullptr || declared->kind != TypeKind::Interface) continue;
+        checkCoreConformance(agg, i, static_cast<InterfaceDecl*>(declared->decl));
         std::vector<InterfaceDecl*> closure;
         interfaceClosure(static_cast<InterfaceDecl*>(declared->decl), closure);
         Substitution subst;

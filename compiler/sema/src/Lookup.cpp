@@ -50,6 +50,11 @@ Found Checker::lookupName(std::string_view name) {
             found = Found{};
         }
     }
+    // The core module's interfaces are behind every scope: a module's own `IComparable` shadows them.
+    if (InterfaceDecl* core = coreDeclNamed(name)) {
+        found.decls.push_back(core);
+        return found;
+    }
     found.builtinType = builtinTypeNamed(types, name);
     if (found.builtinType == nullptr) found.intrinsic = findIntrinsic(name);
     return found;
@@ -154,6 +159,8 @@ void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
             resolveHeader(type->decl);
             bases = info(type->decl).bases;
             break;
+        case TypeKind::Scalar:
+        case TypeKind::Vector: addBuiltinConformances(type, out); return;
         default: return;
     }
     for (Type* b : bases)

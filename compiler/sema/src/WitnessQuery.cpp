@@ -29,6 +29,11 @@ ast::Type* SemanticChecker::substitute(ast::Type* type, const ast::Substitution&
     return m_impl->normalize(m_impl->substitute(type, subst));
 }
 
+bool SemanticChecker::isBuiltinConformance(ast::Type* type, const ast::InterfaceDecl* iface) {
+    sema::CoreInterface c;
+    return m_impl->coreOf(iface, c) && (sema::builtinTypeConformances(type) & sema::coreBit(c)) != 0;
+}
+
 std::vector<ast::InterfaceDecl*> SemanticChecker::interfaceClosure(ast::InterfaceDecl* iface) {
     std::vector<ast::InterfaceDecl*> out;
     m_impl->interfaceClosure(iface, out);

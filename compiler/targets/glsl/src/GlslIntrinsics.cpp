@@ -83,6 +83,23 @@ uint32_t width(const ir::Type* t) { return t->kind == TypeKind::Vector ? t->cols
 
 }  // namespace
 
+std::string GlslWriter::rangeLimit(const ir::Type* t, bool max, SourceLoc at) {
+    // IRangedValue's limits, as Slang's core module has them (a float's minValue is the most negative one).
+    if (t->kind != TypeKind::Scalar) return unsupported(at, "maxValue/minValue of " + ast::typeName(t));
+    switch (t->scalar) {
+        case ScalarKind::Int: return max ? "2147483647" : "(-2147483647 - 1)";
+        case ScalarKind::UInt: return max ? "4294967295u" : "0u";
+        case ScalarKind::Int64:
+            return scalarTypeName(t->scalar, at), max ? "9223372036854775807l" : "(-9223372036854775807l - 1l)";
+        case ScalarKind::UInt64: return scalarTypeName(t->scalar, at), max ? "18446744073709551615ul" : "0ul";
+        case ScalarKind::Half:
+            return scalarTypeName(t->scalar, at) + (max ? "(65504.0)" : "(-65504.0)");
+        case ScalarKind::Float: return max ? "uintBitsToFloat(0x7f7fffffu)" : "uintBitsToFloat(0xff7fffffu)";
+        case ScalarKind::Double: return max ? "1.7976931348623157e308lf" : "-1.7976931348623157e308lf";
+        default: return unsupported(at, "maxValue/minValue of " + ast::typeName(t));
+    }
+}
+
 std::string GlslWriter::statementIntrinsic(const ir::Expr* e) {
     if (!e || e->op != ExprOp::Intrinsic) return {};
     const std::string_view n = e->name;
@@ -114,6 +131,7 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
 
     std::string statements = statementIntrinsic(e);
     if (!statements.empty()) return statements;
+    if (n == "__maxValue" || n == "__minValue") return rangeLimit(e->type, n == "__maxValue", e->loc);
 
     if (n.rfind("Interlocked", 0) == 0) {
         if (ops[0]->op == ExprOp::Index && ops[0]->operands[0]->type->kind == TypeKind::Resource &&

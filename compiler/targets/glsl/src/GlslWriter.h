@@ -46,6 +46,8 @@ public:
     /// A helper function emitted once before the functions (`facet_fmod` overloads ...).
     void needHelper(const std::string& key, const std::string& definition);
     void needExtension(const std::string& name) { m_extensions.insert(name); }
+    /// IRangedValue's `maxValue` / `minValue` of a scalar type, as a GLSL constant expression.
+    std::string rangeLimit(const ir::Type* t, bool max, SourceLoc at);
 
     // ---- GlslTypes.cpp ------------------------------------------------------------------------------
     std::string typeName(const ir::Type* type, SourceLoc at);

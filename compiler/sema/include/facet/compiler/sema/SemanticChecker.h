@@ -100,6 +100,9 @@ public:
     ast::Type* normalize(ast::Type* type);
     /// `type` with generic parameters replaced, then normalized.
     ast::Type* substitute(ast::Type* type, const ast::Substitution& subst);
+    /// True when builtin scalar or vector `type` conforms to `iface`, one of the core module's interfaces
+    /// (`int : IArithmetic`); generic code on it is specialized by substitution, without a witness table.
+    bool isBuiltinConformance(ast::Type* type, const ast::InterfaceDecl* iface);
     /// The interfaces `iface` inherits, itself first (extensions of interfaces included).
     std::vector<ast::InterfaceDecl*> interfaceClosure(ast::InterfaceDecl* iface);
     /// The non-static fields of a struct type (its base struct's first), in declaration order; empty for a
