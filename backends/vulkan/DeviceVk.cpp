@@ -235,6 +235,21 @@ Status DeviceVk::createLogicalDevice() {
     use.features.shaderStorageImageReadWithoutFormat = have.features.shaderStorageImageReadWithoutFormat;
     use.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
     use.features.imageCubeArray = have.features.imageCubeArray;
+    // Scalar types of every width (half, int16_t, int64_t, double, int8_t): the SPIR-V capabilities the
+    // compiler's GLSL asks for through GL_EXT_shader_explicit_arithmetic_types and the 8/16-bit storage
+    // extensions, in arithmetic, in buffers and in subgroup operations.
+    use.features.shaderInt64 = have.features.shaderInt64;
+    use.features.shaderInt16 = have.features.shaderInt16;
+    use.features.shaderFloat64 = have.features.shaderFloat64;
+    use12.shaderFloat16 = have12.shaderFloat16;
+    use12.shaderInt8 = have12.shaderInt8;
+    use11.storageBuffer16BitAccess = have11.storageBuffer16BitAccess;
+    use11.uniformAndStorageBuffer16BitAccess = have11.uniformAndStorageBuffer16BitAccess;
+    use11.storagePushConstant16 = have11.storagePushConstant16;
+    use12.storageBuffer8BitAccess = have12.storageBuffer8BitAccess;
+    use12.uniformAndStorageBuffer8BitAccess = have12.uniformAndStorageBuffer8BitAccess;
+    use12.storagePushConstant8 = have12.storagePushConstant8;
+    use12.shaderSubgroupExtendedTypes = have12.shaderSubgroupExtendedTypes;
     m_anisotropy = have.features.samplerAnisotropy;
     m_independentBlend = have.features.independentBlend;
 

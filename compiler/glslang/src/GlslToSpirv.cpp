@@ -37,8 +37,11 @@ Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view s
     const char* name = options.debugName.c_str();
     shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
     shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
-    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
-    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+    // Subgroup (wave) operations are SPIR-V 1.3 (Vulkan 1.1); every other shader stays SPIR-V 1.0, so the
+    // binaries of code that does not use them do not change.
+    const bool subgroups = source.find("GL_KHR_shader_subgroup") != std::string_view::npos;
+    shader.setEnvClient(glslang::EShClientVulkan, subgroups ? glslang::EShTargetVulkan_1_1 : glslang::EShTargetVulkan_1_0);
+    shader.setEnvTarget(glslang::EShTargetSpv, subgroups ? glslang::EShTargetSpv_1_3 : glslang::EShTargetSpv_1_0);
     const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 450, ECoreProfile, false, false, messages))
         return makeError("GLSL compile of '" + options.debugName + "' failed:\n" + shader.getInfoLog());

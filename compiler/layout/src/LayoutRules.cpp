@@ -50,6 +50,11 @@ const LayoutRules& LayoutRules::of(LayoutRule rule) {
 
 uint32_t LayoutRules::scalarSize(ScalarKind kind) {
     switch (kind) {
+        case ScalarKind::Int8:
+        case ScalarKind::UInt8:
+            return 1;
+        case ScalarKind::Int16:
+        case ScalarKind::UInt16:
         case ScalarKind::Half:
             return 2;
         case ScalarKind::Double:

@@ -160,7 +160,10 @@ Expr* ParserImpl::parseFloatLiteral() {
         }
     }
     double value = 0;
-    std::from_chars(body.data(), body.data() + body.size(), value);
+    if (body.size() > 2 && body[0] == '0' && (body[1] == 'x' || body[1] == 'X'))
+        std::from_chars(body.data() + 2, body.data() + body.size(), value, std::chars_format::hex);  // `0x1p-24`
+    else
+        std::from_chars(body.data(), body.data() + body.size(), value);
     literal->value = value;
     return finish(literal);
 }

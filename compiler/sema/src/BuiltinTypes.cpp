@@ -13,11 +13,16 @@ struct ScalarSpelling {
 };
 
 // Longest spellings first where one is a prefix of another (`uint64_t` before `uint`).
+// The sized names (`int16_t`, `float32_t3`, `float16_t3x2`) take vector and matrix dimensions as the short
+// names do.
 constexpr ScalarSpelling kScalars[] = {
-    {"bool", ScalarKind::Bool},       {"int64_t", ScalarKind::Int64}, {"uint64_t", ScalarKind::UInt64},
-    {"int", ScalarKind::Int},         {"uint", ScalarKind::UInt},     {"dword", ScalarKind::UInt},
-    {"half", ScalarKind::Half},       {"float", ScalarKind::Float},   {"double", ScalarKind::Double},
-    {"min16float", ScalarKind::Half}, {"min16int", ScalarKind::Int},  {"min16uint", ScalarKind::UInt},
+    {"bool", ScalarKind::Bool},         {"int64_t", ScalarKind::Int64},     {"uint64_t", ScalarKind::UInt64},
+    {"int32_t", ScalarKind::Int},       {"uint32_t", ScalarKind::UInt},     {"int16_t", ScalarKind::Int16},
+    {"uint16_t", ScalarKind::UInt16},   {"int8_t", ScalarKind::Int8},       {"uint8_t", ScalarKind::UInt8},
+    {"int", ScalarKind::Int},           {"uint", ScalarKind::UInt},         {"dword", ScalarKind::UInt},
+    {"half", ScalarKind::Half},         {"float16_t", ScalarKind::Half},    {"float32_t", ScalarKind::Float},
+    {"float64_t", ScalarKind::Double},  {"float", ScalarKind::Float},       {"double", ScalarKind::Double},
+    {"min16float", ScalarKind::Half},   {"min16int", ScalarKind::Int},      {"min16uint", ScalarKind::UInt},
 };
 
 struct ResourceSpelling {

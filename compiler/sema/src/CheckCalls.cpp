@@ -104,7 +104,8 @@ Callee Checker::resolveCallee(Expr* expr) {
             Found f = lookupName(n->name.text());
             expr->type = types.overloads();
             if (f.empty()) {
-                error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(n->name.text()));
+                if (!reportDerivativeRequest(*expr, n->name.text()))
+                    error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(n->name.text()));
                 expr->type = types.errorType();
                 return c;
             }

@@ -96,7 +96,8 @@ Type* Checker::checkExprInner(Expr* expr) {
             auto* name = static_cast<NameExpr*>(expr);
             Found f = lookupName(name->name.text());
             if (f.empty()) {
-                error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
+                if (!reportDerivativeRequest(*expr, name->name.text()))
+                    error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
                 return types.errorType();
             }
             if (!f.decls.empty()) {

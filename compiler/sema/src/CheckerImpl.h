@@ -202,6 +202,9 @@ public:
     Type* rangedValue(Type* owner, std::string_view member);
     /// E0350 when a struct or extension declares a core interface that only builtin types can conform to.
     void checkCoreConformance(AggregateDecl* agg, uint32_t baseIndex, InterfaceDecl* iface);
+    /// E0352 when `name` (undeclared) is one of the autodiff operators that request a derivative
+    /// (`fwd_diff`, `bwd_diff`, `DifferentialPair` ...); false when it is none of them.
+    bool reportDerivativeRequest(const Node& at, std::string_view name);
 
     // ---- CheckStmts.cpp --------------------------------------------------------------------------
     void checkStmt(Stmt* stmt);

@@ -59,7 +59,8 @@ CoreSet closure(CoreSet direct) {
 }
 
 bool isSignedScalar(ScalarKind k) {
-    return k == ScalarKind::Int || k == ScalarKind::Int64 || ast::isFloatScalar(k);
+    return k == ScalarKind::Int8 || k == ScalarKind::Int16 || k == ScalarKind::Int || k == ScalarKind::Int64 ||
+           ast::isFloatScalar(k);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // `T : IRangedValue` has `T.maxValue` and `T.minValue`. The checker types these on T; lowering emits the
 // ordinary operator, conversion or intrinsic typed T, and specialization substitutes the concrete type, so
 // the target sees the operation on int, float or float3.
+#include <algorithm>
+
 #include "CheckerImpl.h"
 #include "CoreInterfaces.h"
 
@@ -140,6 +142,20 @@ Type* Checker::rangedValue(Type* owner, std::string_view member) {
     if (member != "maxValue" && member != "minValue") return nullptr;
     if (owner->kind != TypeKind::Scalar && !isGenericLike(owner)) return nullptr;
     return coreSetOf(owner) & coreBit(CoreInterface::IRangedValue) ? owner : nullptr;
+}
+
+bool Checker::reportDerivativeRequest(const Node& at, std::string_view name) {
+    // The autodiff attributes and modifiers (`[Differentiable]`, `no_diff`, `detach`) change nothing for code
+    // that is never differentiated, and are accepted; these names ask for a derivative, which Facet cannot
+    // generate.
+    static constexpr std::string_view kDerivative[] = {"fwd_diff", "bwd_diff", "__fwd_diff", "__bwd_diff",
+                                                       "DifferentialPair", "diffPair", "makePair"};
+    if (std::find(std::begin(kDerivative), std::end(kDerivative), name) == std::end(kDerivative)) return false;
+    error(DiagCode::DerivativeNotSupported, at,
+          "automatic differentiation ('" + std::string(name) +
+              "') is not supported: Facet accepts the differentiability attributes and modifiers, but cannot "
+              "generate derivatives");
+    return true;
 }
 
 void Checker::checkCoreConformance(AggregateDecl* agg, uint32_t baseIndex, InterfaceDecl* iface) {

@@ -59,6 +59,25 @@ constexpr Intrinsic kIntrinsics[] = {
     {"DeviceMemoryBarrier", P::Barrier, E::Any}, {"DeviceMemoryBarrierWithGroupSync", P::Barrier, E::Any},
     {"AllMemoryBarrier", P::Barrier, E::Any}, {"AllMemoryBarrierWithGroupSync", P::Barrier, E::Any},
     {"clip", P::Clip, E::Float},
+    // More of HLSL's library.
+    {"select", P::Select, E::Any}, {"asdouble", P::AsDouble, E::Integer}, {"dst", P::Dst, E::Float},
+    {"lit", P::Lit, E::Float}, {"NonUniformResourceIndex", P::Map1, E::Integer},
+    {"detach", P::Map1, E::Any},  // autodiff: the value without its derivative (nothing to drop here)
+    // Wave (subgroup) operations: GL_KHR_shader_subgroup_* in the GLSL, GroupNonUniform in SPIR-V.
+    {"WaveGetLaneCount", P::LaneUInt, E::Any}, {"WaveGetLaneIndex", P::LaneUInt, E::Any},
+    {"WaveIsFirstLane", P::LaneBool, E::Any},
+    {"WaveActiveSum", P::Map1, E::Numeric}, {"WaveActiveProduct", P::Map1, E::Numeric},
+    {"WaveActiveMin", P::Map1, E::Numeric}, {"WaveActiveMax", P::Map1, E::Numeric},
+    {"WaveActiveBitAnd", P::Map1, E::Integer}, {"WaveActiveBitOr", P::Map1, E::Integer},
+    {"WaveActiveBitXor", P::Map1, E::Integer},
+    {"WaveActiveAllTrue", P::BoolToBool, E::Any}, {"WaveActiveAnyTrue", P::BoolToBool, E::Any},
+    {"WaveActiveAllEqual", P::ScalarToBool, E::Any},
+    {"WaveActiveCountBits", P::BoolToUInt, E::Any}, {"WavePrefixCountBits", P::BoolToUInt, E::Any},
+    {"WaveActiveBallot", P::Ballot, E::Any},
+    {"WaveReadLaneFirst", P::Map1, E::Any}, {"WaveReadLaneAt", P::ReadLane, E::Any},
+    {"WavePrefixSum", P::Map1, E::Numeric}, {"WavePrefixProduct", P::Map1, E::Numeric},
+    {"QuadReadAcrossX", P::Map1, E::Any}, {"QuadReadAcrossY", P::Map1, E::Any},
+    {"QuadReadAcrossDiagonal", P::Map1, E::Any}, {"QuadReadLaneAt", P::ReadLane, E::Any},
 };
 
 bool numeric(const Type* t) { return t->isNumericShape(); }
@@ -115,8 +134,56 @@ Type* resolveIntrinsic(TypeContext& types, const Intrinsic& in, const std::vecto
     auto arity = [&](size_t n) { return args.size() == n; };
     for (Type* a : args)
         if (a->isError()) return types.errorType();
+    auto isBoolScalar = [&](size_t i) { return args[i]->kind == TypeKind::Scalar && args[i]->scalar == ScalarKind::Bool; };
     switch (in.pattern) {
         case P::Barrier: return arity(0) ? types.voidType() : nullptr;
+        case P::LaneUInt: return arity(0) ? types.uintType() : nullptr;
+        case P::LaneBool: return arity(0) ? types.boolType() : nullptr;
+        case P::BoolToBool:
+        case P::BoolToUInt:
+        case P::Ballot:
+            // HLSL's bool argument: a number converts to it (as in `if`).
+            if (!arity(1) || args[0]->kind != TypeKind::Scalar) return nullptr;
+            params.assign(1, types.boolType());
+            return in.pattern == P::BoolToBool ? types.boolType()
+                   : in.pattern == P::BoolToUInt ? types.uintType()
+                                                 : types.vector(ScalarKind::UInt, 4);
+        case P::ScalarToBool:
+            if (!arity(1) || args[0]->kind != TypeKind::Scalar) return nullptr;
+            params.assign(1, args[0]);
+            return types.boolType();
+        case P::ReadLane:
+            if (!arity(2) || !numeric(args[0]) || args[0]->kind == TypeKind::Matrix || args[1]->kind != TypeKind::Scalar ||
+                !isIntegerScalar(args[1]->scalar))
+                return nullptr;
+            params = {args[0], types.uintType()};
+            return args[0];
+        case P::Select: {
+            if (!arity(3) || !numeric(args[0]) || !numeric(args[1]) || !numeric(args[2])) return nullptr;
+            std::vector<Type*> values{args[1], args[2]};
+            Type* shape = nullptr;
+            ScalarKind elem;
+            if (!unifyShape(values, shape) || !unifyElement(values, E::Any, elem)) return nullptr;
+            Type* value = types.withElement(shape, elem);
+            // The condition has the values' shape (a scalar condition with vector values selects whole).
+            Type* condition = args[0]->kind == TypeKind::Scalar ? types.boolType() : types.withElement(value, ScalarKind::Bool);
+            if (args[0]->kind != TypeKind::Scalar && !args[0]->sameShape(value)) return nullptr;
+            params = {condition, value, value};
+            return value;
+        }
+        case P::AsDouble: {
+            if (!arity(2) || !numeric(args[0]) || args[0]->kind == TypeKind::Matrix || !args[0]->sameShape(args[1])) return nullptr;
+            params.assign(2, types.withElement(args[0], ScalarKind::UInt));
+            return types.withElement(args[0], ScalarKind::Double);
+        }
+        case P::Dst:
+            if (!arity(2)) return nullptr;
+            params.assign(2, types.vector(ScalarKind::Float, 4));
+            return types.vector(ScalarKind::Float, 4);
+        case P::Lit:
+            if (!arity(3)) return nullptr;
+            params.assign(3, types.floatType());
+            return types.vector(ScalarKind::Float, 4);
         case P::Interlocked:
         case P::Interlocked3: {
             size_t fixed = in.pattern == P::Interlocked ? 2 : 4;

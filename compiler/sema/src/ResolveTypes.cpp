@@ -41,14 +41,17 @@ Type* Checker::resolveType(Expr* expr) {
     // Say why it is not a type: an undeclared name, or something else.
     if (auto* name = expr->as<NameExpr>()) {
         Found f = lookupName(name->name.text());
-        if (f.empty())
-            error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier '" + std::string(name->name.text()) + "'");
+        if (f.empty()) {
+            if (!reportDerivativeRequest(*expr, name->name.text()))
+                error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier '" + std::string(name->name.text()) + "'");
+        }
         else
             error(DiagCode::NotAType, *expr, "'" + std::string(name->name.text()) + "' is not a type");
     } else if (auto* app = expr->as<GenericAppExpr>(); app && app->base->is<NameExpr>() &&
                lookupName(app->base->as<NameExpr>()->name.text()).empty()) {
         std::string_view n = app->base->as<NameExpr>()->name.text();
-        error(DiagCode::UndeclaredIdentifier, *app->base, "undeclared identifier '" + std::string(n) + "'");
+        if (!reportDerivativeRequest(*app->base, n))
+            error(DiagCode::UndeclaredIdentifier, *app->base, "undeclared identifier '" + std::string(n) + "'");
     } else if (expr->type == nullptr || !expr->type->isError()) {
         error(DiagCode::NotAType, *expr, "expression is not a type");
     }

@@ -8,7 +8,8 @@
 namespace facet::compiler::ast {
 
 const char* scalarName(ScalarKind kind) {
-    static const char* const names[] = {"bool", "int", "uint", "int64_t", "uint64_t", "half", "float", "double"};
+    static const char* const names[] = {"bool",    "int8_t",   "uint8_t", "int16_t", "uint16_t", "int",
+                                                "uint",    "int64_t", "uint64_t", "half",   "float",    "double"};
     return names[unsigned(kind)];
 }
 
@@ -56,7 +57,7 @@ TypeContext::TypeContext() {
     m_void = intern(proto);
     proto.kind = TypeKind::Overloads;
     m_overloads = intern(proto);
-    for (unsigned i = 0; i < 8; ++i) {
+    for (unsigned i = 0; i < kScalarKindCount; ++i) {
         Type s;
         s.kind = TypeKind::Scalar;
         s.scalar = ScalarKind(i);
@@ -84,7 +85,7 @@ Type* TypeContext::intern(const Type& proto) {
 }
 
 Type* TypeContext::vector(ScalarKind element, uint32_t size) {
-    Type** cached = size <= 4 && unsigned(element) < 8 ? &m_vectors[unsigned(element)][size] : nullptr;
+    Type** cached = size <= 4 && unsigned(element) < kScalarKindCount ? &m_vectors[unsigned(element)][size] : nullptr;
     if (cached && *cached) return *cached;
     Type t;
     t.kind = TypeKind::Vector;
@@ -98,7 +99,7 @@ Type* TypeContext::vector(ScalarKind element, uint32_t size) {
 
 Type* TypeContext::matrix(ScalarKind element, uint32_t rows, uint32_t cols) {
     Type** cached =
-        rows <= 4 && cols <= 4 && unsigned(element) < 8 ? &m_matrices[unsigned(element)][rows][cols] : nullptr;
+        rows <= 4 && cols <= 4 && unsigned(element) < kScalarKindCount ? &m_matrices[unsigned(element)][rows][cols] : nullptr;
     if (cached && *cached) return *cached;
     Type t;
     t.kind = TypeKind::Matrix;

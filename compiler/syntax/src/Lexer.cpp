@@ -142,7 +142,29 @@ Token Lexer::lexNumber(uint32_t start) {
         m_pos += 2;
         uint32_t digits = m_pos;
         while (isHexDigit(peek())) ++m_pos;
-        malformed = m_pos == digits;
+        bool any = m_pos != digits;
+        // A hexadecimal float (`0x1p-24`, `0x1.8p3`): hex digits, an optional fraction, a binary exponent.
+        if (peek() == '.' || peek() == 'p' || peek() == 'P') {
+            isFloat = true;
+            if (peek() == '.') {
+                ++m_pos;
+                uint32_t fraction = m_pos;
+                while (isHexDigit(peek())) ++m_pos;
+                any = any || m_pos != fraction;
+            }
+            bool exponent = false;
+            if (peek() == 'p' || peek() == 'P') {
+                ++m_pos;
+                if (peek() == '+' || peek() == '-') ++m_pos;
+                while (isDigit(peek())) {
+                    ++m_pos;
+                    exponent = true;
+                }
+            }
+            malformed = !any || !exponent;  // C's rule: the binary exponent is required
+        } else {
+            malformed = !any;
+        }
     } else {
         while (isDigit(peek())) ++m_pos;
         if (peek() == '.') {

@@ -9,6 +9,7 @@ add_library(facet_compiler_target_glsl STATIC
   src/GlslStmts.cpp
   src/GlslExprs.cpp
   src/GlslIntrinsics.cpp
+  src/GlslWaveGl.cpp
   src/GlslResourceCalls.cpp
   src/GlslIntegerMatrices.cpp
   src/TextureSamplerUses.cpp)

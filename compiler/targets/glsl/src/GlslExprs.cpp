@@ -58,7 +58,9 @@ bool isLeafOp(ExprOp op) {
 }
 
 bool isSignedInt(const ir::Type* t) {
-    return t && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) && t->scalar == ScalarKind::Int;
+    return t && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) &&
+           (t->scalar == ScalarKind::Int || t->scalar == ScalarKind::Int64 || t->scalar == ScalarKind::Int16 ||
+            t->scalar == ScalarKind::Int8);
 }
 
 }  // namespace
@@ -106,11 +108,20 @@ std::string GlslWriter::constant(const ir::Expr* e) {
                 if (e->intValue == INT32_MIN) return "(-2147483647 - 1)";
                 return std::to_string(int32_t(e->intValue));
             case ScalarKind::Float:
-            case ScalarKind::Double:
-            case ScalarKind::Half:
                 return std::to_string(e->intValue) + ".0";
-            default:
-                return scalarTypeName(t->scalar, e->loc), "0";
+            case ScalarKind::Double:
+                return std::to_string(e->intValue) + ".0lf";
+            case ScalarKind::Int64:
+                scalarTypeName(t->scalar, e->loc);  // enables the extension
+                if (e->intValue == INT64_MIN) return "(-9223372036854775807l - 1l)";
+                return std::to_string(e->intValue) + "l";
+            case ScalarKind::UInt64:
+                scalarTypeName(t->scalar, e->loc);
+                return std::to_string(uint64_t(e->intValue)) + "ul";
+            case ScalarKind::Half:
+                return scalarTypeName(t->scalar, e->loc) + "(" + std::to_string(e->intValue) + ".0)";
+            default:  // 8- and 16-bit integers: a conversion of the 32-bit literal (GLSL has no suffix for all)
+                return scalarTypeName(t->scalar, e->loc) + "(" + std::to_string(e->intValue) + ")";
         }
     }
     const double v = e->floatValue;
@@ -141,7 +152,7 @@ std::string GlslWriter::constant(const ir::Expr* e) {
     }
     if (text.find_first_of(".e") == std::string::npos) text += ".0";
     if (t->scalar == ScalarKind::Double) text += "lf";
-    if (t->scalar == ScalarKind::Half) scalarTypeName(ScalarKind::Half, e->loc);
+    if (t->scalar == ScalarKind::Half) return scalarTypeName(ScalarKind::Half, e->loc) + "(" + text + ")";
     return text;
 }
 
@@ -158,6 +169,9 @@ std::string GlslWriter::splat(const std::string& scalar, const ir::Type* to, Sou
 }
 
 std::string GlslWriter::zeroOf(const ir::Type* type, SourceLoc at) {
+    if (type->kind == TypeKind::Scalar && type->scalar != ScalarKind::Bool && type->scalar != ScalarKind::Int &&
+        type->scalar != ScalarKind::UInt && type->scalar != ScalarKind::Float)
+        return typeName(type, at) + "(0)";  // other widths: no literal of their own in every GLSL
     if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum)
         return type->kind == TypeKind::Enum       ? "0"
                : type->scalar == ScalarKind::Bool ? "false"
@@ -258,6 +272,13 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             if (e->binaryOp == B::Mod && isSignedInt(a))
                 return signedRemainder(expr(e->operands[0]), expr(e->operands[1]), a, e->loc);
             if (e->binaryOp == B::Comma) return "(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
+            if ((e->binaryOp == B::Shl || e->binaryOp == B::Shr) && b->scalar != ScalarKind::Int && b->scalar != ScalarKind::UInt &&
+                (b->kind == TypeKind::Scalar || b->kind == TypeKind::Vector)) {
+                // A shift count of another width (`x64 >> 20` made it 64-bit): Mesa's GLSL takes 32-bit counts only.
+                return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " +
+                       vectorTypeName(ScalarKind::UInt, b->kind == TypeKind::Vector ? b->cols : 1, e->loc) + "(" +
+                       expr(e->operands[1]) + ")";
+            }
             return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " + op(1);
         }
         case ExprOp::Select:

@@ -100,6 +100,59 @@ std::string GlslWriter::rangeLimit(const ir::Type* t, bool max, SourceLoc at) {
     }
 }
 
+std::string GlslWriter::waveIntrinsic(const ir::Expr* e) {
+    const std::string_view n = e->name;
+    const std::vector<ir::Expr*>& ops = e->operands;
+    auto arg = [&](size_t i) { return expr(ops[i]); };
+    struct Wave {
+        const char* hlsl;
+        const char* glsl;
+        const char* extension;  // GL_KHR_shader_subgroup_<this>
+    };
+    static constexpr Wave kWave[] = {
+        {"WaveIsFirstLane", "subgroupElect", "basic"},
+        {"WaveActiveSum", "subgroupAdd", "arithmetic"},
+        {"WaveActiveProduct", "subgroupMul", "arithmetic"},
+        {"WaveActiveMin", "subgroupMin", "arithmetic"},
+        {"WaveActiveMax", "subgroupMax", "arithmetic"},
+        {"WaveActiveBitAnd", "subgroupAnd", "arithmetic"},
+        {"WaveActiveBitOr", "subgroupOr", "arithmetic"},
+        {"WaveActiveBitXor", "subgroupXor", "arithmetic"},
+        {"WavePrefixSum", "subgroupExclusiveAdd", "arithmetic"},
+        {"WavePrefixProduct", "subgroupExclusiveMul", "arithmetic"},
+        {"WaveActiveAllTrue", "subgroupAll", "vote"},
+        {"WaveActiveAnyTrue", "subgroupAny", "vote"},
+        {"WaveActiveAllEqual", "subgroupAllEqual", "vote"},
+        {"WaveActiveBallot", "subgroupBallot", "ballot"},
+        {"WaveReadLaneFirst", "subgroupBroadcastFirst", "ballot"},
+        {"WaveReadLaneAt", "subgroupShuffle", "shuffle"},
+        {"QuadReadAcrossX", "subgroupQuadSwapHorizontal", "quad"},
+        {"QuadReadAcrossY", "subgroupQuadSwapVertical", "quad"},
+        {"QuadReadAcrossDiagonal", "subgroupQuadSwapDiagonal", "quad"},
+        {"QuadReadLaneAt", "subgroupQuadBroadcast", "quad"},
+    };
+    if (!vulkan()) return waveIntrinsicGl(e);
+    needExtension("GL_KHR_shader_subgroup_basic");
+    if (n == "WaveGetLaneCount") return "gl_SubgroupSize";
+    if (n == "WaveGetLaneIndex") return "gl_SubgroupInvocationID";
+    if (n == "WaveActiveCountBits" || n == "WavePrefixCountBits") {
+        needExtension("GL_KHR_shader_subgroup_ballot");
+        return std::string(n == "WaveActiveCountBits" ? "subgroupBallotBitCount" : "subgroupBallotExclusiveBitCount") +
+               "(subgroupBallot(" + arg(0) + "))";
+    }
+    for (const Wave& w : kWave) {
+        if (n != w.hlsl) continue;
+        needExtension(std::string("GL_KHR_shader_subgroup_") + w.extension);
+        if (ops.empty()) return std::string(w.glsl) + "()";
+        // HLSL's bool results of integer-typed ops stay as GLSL gives them; a bool operand to a sum is not
+        // accepted by sema, so every operand here is as GLSL's overloads take it.
+        std::string call = std::string(w.glsl) + "(" + arg(0);
+        if (ops.size() == 2) call += ", " + arg(1);
+        return call + ")";
+    }
+    return unsupported(e->loc, "the wave intrinsic " + std::string(n));
+}
+
 std::string GlslWriter::statementIntrinsic(const ir::Expr* e) {
     if (!e || e->op != ExprOp::Intrinsic) return {};
     const std::string_view n = e->name;
@@ -132,6 +185,33 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
     std::string statements = statementIntrinsic(e);
     if (!statements.empty()) return statements;
     if (n == "__maxValue" || n == "__minValue") return rangeLimit(e->type, n == "__maxValue", e->loc);
+    if (n.rfind("Wave", 0) == 0 || n.rfind("Quad", 0) == 0) return waveIntrinsic(e);
+    if (n == "detach" || n == "NonUniformResourceIndex") return arg(0);
+    if (n == "select") {
+        if (ops[0]->type->kind == TypeKind::Scalar)
+            return "(" + operand(ops[0]) + " ? " + operand(ops[1]) + " : " + operand(ops[2]) + ")";
+        return "mix(" + arg(2) + ", " + arg(1) + ", " + arg(0) + ")";
+    }
+    if (n == "asdouble") {
+        if (t0->kind == TypeKind::Scalar) return "packDouble2x32(uvec2(" + args(2) + "))";
+        std::string out = typeName(e->type, e->loc) + "(";
+        for (uint32_t i = 0; i < width(t0); ++i) {
+            const std::string c = "[" + std::to_string(i) + "]";
+            out += (i ? ", " : "") + std::string("packDouble2x32(uvec2(") + operand(ops[0]) + c + ", " + operand(ops[1]) + c + "))";
+        }
+        return out + ")";
+    }
+    if (n == "dst") {
+        // HLSL dst: (1, a.y * b.y, a.z, b.w).
+        needHelper("dst", "vec4 facet_dst(vec4 a, vec4 b) { return vec4(1.0, a.y * b.y, a.z, b.w); }\n");
+        return "facet_dst(" + args(2) + ")";
+    }
+    if (n == "lit") {
+        // HLSL lit: (1, max(n.l, 0), n.l < 0 || n.h < 0 ? 0 : pow(n.h, m), 1).
+        needHelper("lit", "vec4 facet_lit(float l, float h, float m) { return vec4(1.0, max(l, 0.0), "
+                          "(l < 0.0 || h < 0.0) ? 0.0 : pow(h, m), 1.0); }\n");
+        return "facet_lit(" + args(3) + ")";
+    }
 
     if (n.rfind("Interlocked", 0) == 0) {
         if (ops[0]->op == ExprOp::Index && ops[0]->operands[0]->type->kind == TypeKind::Resource &&

@@ -16,13 +16,44 @@ std::string GlslWriter::scalarTypeName(ScalarKind kind, SourceLoc at) {
             return "float";
         case ScalarKind::Double:
             return "double";
-        case ScalarKind::Half:
-            return unsupported(at, "half (16-bit floats)"), "float";
-        case ScalarKind::Int64:
-        case ScalarKind::UInt64:
-            return unsupported(at, "64-bit integers"), "int";
+        default:
+            static const char* const names[] = {"bool", "int8_t", "uint8_t", "int16_t", "uint16_t", "int",
+                                                "uint", "int64_t", "uint64_t", "float16_t", "float", "double"};
+            return sizedScalar(kind, at) ? names[unsigned(kind)] : "int";
     }
     return "int";
+}
+
+bool GlslWriter::sizedScalar(ScalarKind kind, SourceLoc at) {
+    // Types of other widths: on Vulkan through GL_EXT_shader_explicit_arithmetic_types (the SPIR-V Int8,
+    // Int16, Int64 and Float16 capabilities, which the Vulkan backend enables where the device has them);
+    // on GL, 64-bit integers through GL_ARB_gpu_shader_int64, and no 8- or 16-bit types (GLSL 450 core on
+    // llvmpipe has neither GL_AMD_gpu_shader_half_float nor GL_AMD_gpu_shader_int16).
+    const bool is64 = kind == ScalarKind::Int64 || kind == ScalarKind::UInt64;
+    if (vulkan()) {
+        needExtension(kind == ScalarKind::Half ? "GL_EXT_shader_explicit_arithmetic_types_float16"
+                      : is64                   ? "GL_EXT_shader_explicit_arithmetic_types_int64"
+                      : kind == ScalarKind::Int16 || kind == ScalarKind::UInt16
+                          ? "GL_EXT_shader_explicit_arithmetic_types_int16"
+                          : "GL_EXT_shader_explicit_arithmetic_types_int8");
+        if (!is64)
+            needExtension(kind == ScalarKind::Int8 || kind == ScalarKind::UInt8 ? "GL_EXT_shader_8bit_storage"
+                                                                                 : "GL_EXT_shader_16bit_storage");
+        return true;
+    }
+    if (is64) {
+        needExtension("GL_ARB_gpu_shader_int64");
+        return true;
+    }
+    m_failed = true;
+    if (m_reportedWidths & (1u << unsigned(kind))) return false;  // once per type
+    m_reportedWidths |= 1u << unsigned(kind);
+    m_diagnostics.report(DiagCode::TypeNotOnTarget, SourceSpan{at, 0},
+                         std::string("the type '") + ast::scalarName(kind) +
+                             "' is not available on the GL target: OpenGL 4.5 (GLSL 450 core) has no " +
+                             (kind == ScalarKind::Half ? "16-bit floats" : kind == ScalarKind::Int16 || kind == ScalarKind::UInt16 ? "16-bit integers" : "8-bit integers") +
+                             "; use the Vulkan target, or a 32-bit type");
+    return false;
 }
 
 std::string GlslWriter::vectorTypeName(ScalarKind kind, uint32_t size, SourceLoc at) {
@@ -39,8 +70,11 @@ std::string GlslWriter::vectorTypeName(ScalarKind kind, uint32_t size, SourceLoc
             return "vec" + n;
         case ScalarKind::Double:
             return "dvec" + n;
-        default:
-            return scalarTypeName(kind, at), "vec" + n;
+        default: {
+            if (!sizedScalar(kind, at)) return "vec" + n;
+            static const char* const prefixes[] = {"", "i8", "u8", "i16", "u16", "", "", "i64", "u64", "f16"};
+            return std::string(prefixes[unsigned(kind)]) + "vec" + n;
+        }
     }
 }
 

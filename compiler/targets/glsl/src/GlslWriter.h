@@ -46,8 +46,16 @@ public:
     /// A helper function emitted once before the functions (`facet_fmod` overloads ...).
     void needHelper(const std::string& key, const std::string& definition);
     void needExtension(const std::string& name) { m_extensions.insert(name); }
+    /// Enables what a scalar of another width than 32 bits needs on this target; false (diagnosed, E0351)
+    /// where the target has no such type.
+    bool sizedScalar(ScalarKind kind, SourceLoc at);
     /// IRangedValue's `maxValue` / `minValue` of a scalar type, as a GLSL constant expression.
     std::string rangeLimit(const ir::Type* t, bool max, SourceLoc at);
+    /// Wave and quad intrinsics as GL_KHR_shader_subgroup_* built-ins.
+    std::string waveIntrinsic(const ir::Expr* e);
+    /// The same on GL, where llvmpipe has GL_ARB_shader_ballot and GL_ARB_shader_group_vote but no
+    /// GL_KHR_shader_subgroup: reductions and scans loop over the active lanes (GlslWaveGl.cpp).
+    std::string waveIntrinsicGl(const ir::Expr* e);
 
     // ---- GlslTypes.cpp ------------------------------------------------------------------------------
     std::string typeName(const ir::Type* type, SourceLoc at);
@@ -131,6 +139,7 @@ public:
     std::map<const ir::Local*, std::string> m_localNames;
 
     std::set<std::string> m_extensions;
+    uint32_t m_reportedWidths = 0;  // scalar kinds already diagnosed as missing on this target
     std::vector<std::string> m_helperOrder;
     std::map<std::string, std::string> m_helpers;
     std::vector<std::string> m_combinedDecls;

@@ -39,6 +39,7 @@ namespace facet::compiler::ast {
     X(Unorm, "unorm")                       \
     X(Snorm, "snorm")                       \
     X(Override, "override")                 \
+    X(NoDiff, "no_diff")                    \
     X(Point, "point")                       \
     X(Line, "line")                         \
     X(Triangle, "triangle")                 \

@@ -48,6 +48,17 @@ enum class IntrinsicPattern : uint8_t {
     Interlocked3, // InterlockedCompareExchange (inout I dest, I compare, I value, out I original) -> void
     Barrier,      // () -> void
     Clip,         // (G) -> void
+    Select,       // (bool-shaped C, G, G) -> G (select: elementwise, both sides evaluated)
+    LaneUInt,     // () -> uint (WaveGetLaneCount, WaveGetLaneIndex)
+    LaneBool,     // () -> bool (WaveIsFirstLane)
+    BoolToBool,   // (bool) -> bool (WaveActiveAllTrue, WaveActiveAnyTrue)
+    BoolToUInt,   // (bool) -> uint (WaveActiveCountBits, WavePrefixCountBits)
+    Ballot,       // (bool) -> uint4 (WaveActiveBallot)
+    ScalarToBool, // (scalar S) -> bool (WaveActiveAllEqual)
+    ReadLane,     // (G, uint lane) -> G (WaveReadLaneAt, QuadReadLaneAt)
+    AsDouble,     // (uint lo, uint hi) -> double, elementwise
+    Dst,          // (float4, float4) -> float4
+    Lit,          // (float, float, float) -> float4
 };
 
 /// Which element types a pattern accepts (and so how mixed arguments are unified).

@@ -32,7 +32,9 @@ enum class TypeKind : uint8_t {
     TypeOf,        // the type of an expression that denotes a type (`float3` in `float3(1, 2, 3)`)
 };
 
-enum class ScalarKind : uint8_t { Bool, Int, UInt, Int64, UInt64, Half, Float, Double };
+/// In widening order (implicit conversions and the common type of mixed operands follow it).
+enum class ScalarKind : uint8_t { Bool, Int8, UInt8, Int16, UInt16, Int, UInt, Int64, UInt64, Half, Float, Double };
+constexpr unsigned kScalarKindCount = 12;
 const char* scalarName(ScalarKind kind);
 inline bool isFloatScalar(ScalarKind k) { return k == ScalarKind::Half || k == ScalarKind::Float || k == ScalarKind::Double; }
 inline bool isIntegerScalar(ScalarKind k) { return k != ScalarKind::Bool && !isFloatScalar(k); }
@@ -186,10 +188,10 @@ private:
     Type* m_error = nullptr;
     Type* m_void = nullptr;
     Type* m_overloads = nullptr;
-    Type* m_scalars[8] = {};
+    Type* m_scalars[kScalarKindCount] = {};
     // float3, float4x4 ...: asked for all the time; kept at hand instead of building and hashing a key.
-    Type* m_vectors[8][5] = {};
-    Type* m_matrices[8][5][5] = {};
+    Type* m_vectors[kScalarKindCount][5] = {};
+    Type* m_matrices[kScalarKindCount][5][5] = {};
     uint64_t m_tooDeep = 0;
 };
 
