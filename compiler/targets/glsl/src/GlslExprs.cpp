@@ -272,9 +272,32 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             if (e->binaryOp == B::Mod && isSignedInt(a))
                 return signedRemainder(expr(e->operands[0]), expr(e->operands[1]), a, e->loc);
             if (e->binaryOp == B::Comma) return "(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
+            if ((e->binaryOp == B::Less || e->binaryOp == B::Greater || e->binaryOp == B::LessEqual ||
+                 e->binaryOp == B::GreaterEqual) &&
+                a->kind == TypeKind::Scalar && a->scalar == ScalarKind::Bool) {
+                // HLSL orders bools as 0 and 1 (IComparable on bool); GLSL's < takes numbers only.
+                return "int(" + expr(e->operands[0]) + ") " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " int(" +
+                       expr(e->operands[1]) + ")";
+            }
             if ((e->binaryOp == B::Shl || e->binaryOp == B::Shr) && b->scalar != ScalarKind::Int && b->scalar != ScalarKind::UInt &&
                 (b->kind == TypeKind::Scalar || b->kind == TypeKind::Vector)) {
                 // A shift count of another width (`x64 >> 20` made it 64-bit): Mesa's GLSL takes 32-bit counts only.
+                if (!vulkan() && isVector(a) && (a->scalar == ScalarKind::Int64 || a->scalar == ScalarKind::UInt64)) {
+                    // llvmpipe (Mesa 22) shifts the third component of a 64-bit vector wrongly: one by one.
+                    const std::string v = typeName(a, e->loc), c = vectorTypeName(ScalarKind::UInt, a->cols, e->loc);
+                    const char* spelling = e->binaryOp == B::Shl ? "<<" : ">>";
+                    const std::string fn = std::string(e->binaryOp == B::Shl ? "facet_shl_" : "facet_shr_") + v;
+                    const std::string scalar = scalarTypeName(a->scalar, e->loc);
+                    std::string body = v + " " + fn + "(" + v + " a, " + c + " b) {\n";
+                    std::string result;
+                    for (uint32_t k = 0; k < a->cols; ++k) {
+                        const std::string x = std::string(1, "xyzw"[k]);
+                        body += "    " + scalar + " " + x + " = a." + x + ";\n    " + x + " = " + x + " " + spelling + " b." + x + ";\n";
+                        result += (k ? ", " : "") + x;
+                    }
+                    needHelper(fn, body + "    return " + v + "(" + result + ");\n}\n");
+                    return fn + "(" + expr(e->operands[0]) + ", " + c + "(" + expr(e->operands[1]) + "))";
+                }
                 return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " +
                        vectorTypeName(ScalarKind::UInt, b->kind == TypeKind::Vector ? b->cols : 1, e->loc) + "(" +
                        expr(e->operands[1]) + ")";

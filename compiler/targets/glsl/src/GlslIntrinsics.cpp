@@ -1,5 +1,7 @@
 // HLSL intrinsics in GLSL. Operands already have the types the intrinsic's signature gives them (lowering
 // made the conversions explicit), so most are a rename; the rest are spelled out here.
+#include <algorithm>
+
 #include "GlslWriter.h"
 
 namespace facet::compiler::targets {
@@ -236,7 +238,16 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
         return "facet_dot(" + args(2) + ")";
     }
     if (n == "sign") return convert("sign(" + arg(0) + ")", t0, e->type, e->loc);
-    if (const char* f = renamed(n)) return std::string(f) + "(" + args(ops.size()) + ")";
+    if (const char* f = renamed(n)) {
+        // GLSL's angle, exponential and hyperbolic functions take 32-bit floats only (and half on Vulkan).
+        static constexpr std::string_view kFloatOnly[] = {"sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh",
+                                                          "tanh", "exp", "exp2", "log", "log2", "pow", "atan2",
+                                                          "radians", "degrees"};
+        if (t0 && t0->scalar == ScalarKind::Double &&
+            std::find(std::begin(kFloatOnly), std::end(kFloatOnly), n) != std::end(kFloatOnly))
+            return unsupported(e->loc, std::string(n) + " of double (GLSL has it for float only)");
+        return std::string(f) + "(" + args(ops.size()) + ")";
+    }
 
     if (n == "saturate") {
         const char* one = t0->scalar == ScalarKind::Double ? "1.0lf" : "1.0";
@@ -245,6 +256,7 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
     }
     if (n == "rcp")
         return "(" + std::string(t0->scalar == ScalarKind::Double ? "1.0lf" : "1.0") + " / " + operand(ops[0]) + ")";
+    if (n == "log10" && t0->scalar == ScalarKind::Double) return unsupported(e->loc, "log10 of double (GLSL has log for float only)");
     if (n == "log10") return "(log(" + arg(0) + ") * 0.4342944819)";
     if (n == "fmod") {
         const std::string t = typeName(t0, e->loc);

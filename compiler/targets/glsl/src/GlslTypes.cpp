@@ -48,7 +48,7 @@ bool GlslWriter::sizedScalar(ScalarKind kind, SourceLoc at) {
     m_failed = true;
     if (m_reportedWidths & (1u << unsigned(kind))) return false;  // once per type
     m_reportedWidths |= 1u << unsigned(kind);
-    m_diagnostics.report(DiagCode::TypeNotOnTarget, SourceSpan{at, 0},
+    m_diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{at, 0},
                          std::string("the type '") + ast::scalarName(kind) +
                              "' is not available on the GL target: OpenGL 4.5 (GLSL 450 core) has no " +
                              (kind == ScalarKind::Half ? "16-bit floats" : kind == ScalarKind::Int16 || kind == ScalarKind::UInt16 ? "16-bit integers" : "8-bit integers") +

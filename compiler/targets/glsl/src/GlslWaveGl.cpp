@@ -69,7 +69,21 @@ std::string GlslWriter::waveIntrinsicGl(const ir::Expr* e) {
     }
     if (!readable) return unsupported(e->loc, std::string(n) + " of " + (t ? ast::typeName(t) : "?") + " on the GL target");
     if (n == "WaveReadLaneFirst") return "readFirstInvocationARB(" + arg(0) + ")";
-    if (n == "WaveReadLaneAt") return "readInvocationARB(" + arg(0) + ", " + arg(1) + ")";
+    if (n == "WaveReadLaneAt") {
+        // readInvocationARB needs a lane index all lanes agree on; HLSL's may differ per lane: every active lane
+        // is read in turn (a uniform index) and each keeps the one it asked for.
+        const std::string type = typeName(t, e->loc);
+        const std::string fn = "facet_readLaneAt_" + type;
+        needHelper(fn, type + " " + fn + "(" + type + " v, uint lane) {\n"
+                   "    uvec2 lanes = unpackUint2x32(ballotARB(true));\n"
+                   "    " + type + " r = v;\n"
+                   "    for (uint i = 0u; i < gl_SubGroupSizeARB; ++i) {\n"
+                   "        if (!facet_laneIn(lanes, i)) continue;\n"
+                   "        " + type + " w = readInvocationARB(v, i);\n"
+                   "        if (i == lane) r = w;\n"
+                   "    }\n    return r;\n}\n");
+        return fn + "(" + arg(0) + ", " + arg(1) + ")";
+    }
     for (const Reduction& r : kReductions) {
         if (n != r.hlsl) continue;
         const std::string type = typeName(t, e->loc);

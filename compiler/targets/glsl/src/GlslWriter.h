@@ -46,7 +46,7 @@ public:
     /// A helper function emitted once before the functions (`facet_fmod` overloads ...).
     void needHelper(const std::string& key, const std::string& definition);
     void needExtension(const std::string& name) { m_extensions.insert(name); }
-    /// Enables what a scalar of another width than 32 bits needs on this target; false (diagnosed, E0351)
+    /// Enables what a scalar of another width than 32 bits needs on this target; false (diagnosed, E0002)
     /// where the target has no such type.
     bool sizedScalar(ScalarKind kind, SourceLoc at);
     /// IRangedValue's `maxValue` / `minValue` of a scalar type, as a GLSL constant expression.
