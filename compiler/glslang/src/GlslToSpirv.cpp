@@ -37,11 +37,22 @@ Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view s
     const char* name = options.debugName.c_str();
     shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
     shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
-    // Subgroup (wave) operations are SPIR-V 1.3 (Vulkan 1.1); every other shader stays SPIR-V 1.0, so the
-    // binaries of code that does not use them do not change.
+    if (options.spirvMinorVersion < 0 || options.spirvMinorVersion > 6)
+        return makeError("SPIR-V 1." + std::to_string(options.spirvMinorVersion) + " is not a SPIR-V version glslang writes");
+    static const glslang::EShTargetLanguageVersion kSpirv[] = {
+        glslang::EShTargetSpv_1_0, glslang::EShTargetSpv_1_1, glslang::EShTargetSpv_1_2, glslang::EShTargetSpv_1_3,
+        glslang::EShTargetSpv_1_4, glslang::EShTargetSpv_1_5, glslang::EShTargetSpv_1_6};
+    // SPIR-V 1.4 and later are only allowed for Vulkan 1.2 clients, 1.6 for Vulkan 1.3.
+    // Subgroup (wave) operations need SPIR-V 1.3 (Vulkan 1.1) at least: a shader using them is raised to it.
     const bool subgroups = source.find("GL_KHR_shader_subgroup") != std::string_view::npos;
-    shader.setEnvClient(glslang::EShClientVulkan, subgroups ? glslang::EShTargetVulkan_1_1 : glslang::EShTargetVulkan_1_0);
-    shader.setEnvTarget(glslang::EShTargetSpv, subgroups ? glslang::EShTargetSpv_1_3 : glslang::EShTargetSpv_1_0);
+    const int minor = subgroups && options.spirvMinorVersion < 3 ? 3 : options.spirvMinorVersion;
+    const glslang::EShTargetClientVersion client = minor >= 6   ? glslang::EShTargetVulkan_1_3
+                                                   : minor >= 4 ? glslang::EShTargetVulkan_1_2
+                                                   : minor >= 3 ? glslang::EShTargetVulkan_1_1
+                                                                : glslang::EShTargetVulkan_1_0;
+    shader.setEnvClient(glslang::EShClientVulkan, client);
+    shader.setEnvTarget(glslang::EShTargetSpv, kSpirv[minor]);
+    if (options.debugInfo) shader.setDebugInfo(true);
     const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 450, ECoreProfile, false, false, messages))
         return makeError("GLSL compile of '" + options.debugName + "' failed:\n" + shader.getInfoLog());
@@ -54,6 +65,7 @@ Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view s
     spvOptions.disableOptimizer = !options.optimize;
     spvOptions.optimizeSize = options.optimize;
     spvOptions.validate = false;
+    spvOptions.generateDebugInfo = options.debugInfo;
     glslang::GlslangToSpv(*program.getIntermediate(language), spirv, &spvOptions);
     return std::vector<uint32_t>(spirv.begin(), spirv.end());
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The blocks of a program and where each sits (design.md section 4, docs/parameter-blocks.md): the loose global
+// The blocks of a program and where each sits (docs/parameter-blocks.md, docs/layout.md): the loose global
 // parameters form an implicit block that comes first when there are any, then the global ParameterBlocks in
 // declaration order, then the entry point's ParameterBlock parameters, then nested sub-blocks. Block i is Vulkan
 // descriptor set i; on GL each block's range of every binding class starts where the previous block's ended.
@@ -20,6 +20,7 @@ struct ShaderParameter {
     ast::ModifierSet modifiers;
     bool isCBuffer = false;
     std::vector<FieldInfo> cbufferFields;  // a cbuffer's members, laid out std140 as one uniform buffer
+    int entryPoint = -1;  // a uniform parameter of an entry point: the entry's index in the program; -1: a global
 };
 
 /// The shader parameters a module declares, in declaration order (namespaces included): globals that are not
@@ -39,6 +40,10 @@ struct ProgramBlock {
     bool loose = false;  // the implicit block of loose parameters
     uint32_t vkSet = 0;
     uint32_t glBase[kGlBindingClassCount] = {};  // first index of the block's range in each GL class
+    int entryPoint = -1;  // a top-level block that is an entry point's parameter: the entry's index; else -1
+    /// The loose block: for each field of layout.data (one per loose parameter), the entry point whose uniform
+    /// parameter it is, or -1 for a global. Reflection lists entry parameters under their entry point.
+    std::vector<int> fieldEntryPoints;
     uint32_t glBaseOf(GlBindingClass c) const { return glBase[size_t(c)]; }
 };
 
