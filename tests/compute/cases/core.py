@@ -194,3 +194,43 @@ def case_core_generic_integer_vectors():
     def pack(h, l):
         return (h << 8) | (l & 0xFF)
     return ints([pack(1, 0x1FF), pack(2, 3), pack(-1, 7), pack(0, 0x100), pack(5, 255), pack(3, 4), pack(-2, 1), 9])
+
+
+def case_core_double_vectors():
+    return ints([6, 3, 10, -30, -20, 55, 7, 13])
+
+
+def case_core_int64_compare_select():
+    return ints([1, 1, 1, 1, -1, 1, 1, 2])
+
+
+def case_core_generic_ranged_wide():
+    return ints([0xFFFFFFFF, 0xFFFFFFFF, 0x80000000, 0, 0x7FFFFFFF, 1, 1, 0x7F7FFFFF])
+
+
+def case_core_wave_divergent():
+    return ints([15] * 16)
+
+
+def case_core_generic_float_vectors():
+    return ints([1, 2, 3, 1, 0, 500, 1000, 160])
+
+
+def case_core_literal_suffixes():
+    return ints([f(1.5), f(2.5), 9, 4000000000, 10, 7, f(3.0), 26])
+
+
+def case_core_generic_inout():
+    return ints([42, 6, 5, 6, 15, 5, 15, tdiv(-7, 2) * 10 + (-7 - tdiv(-7, 2))])
+
+
+def case_core_generic_array_sum():
+    return ints([16, 11, 10, 2, 16, 9, -5, -5])
+
+
+def case_core_double_conversions():
+    d = float(9007199254740993)  # the nearest double: 2**53
+    i64 = int(d)
+    tenth = struct.unpack('<f', struct.pack('<f', 0.1))[0]
+    return ints([lo(i64), hi(i64), 8, f(1.0 / 3.0), lo(tdiv(-123456789012, 1000)), 65536,
+                 int(tenth * 10000000000.0), 10**15 % 1000000007])

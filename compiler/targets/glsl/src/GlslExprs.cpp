@@ -321,14 +321,17 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                 return out + ")";
             }
             const bool scalarTarget = e->type->kind == TypeKind::Scalar || e->type->kind == TypeKind::Enum;
-            if ((from->op == ExprOp::ConstInt || from->op == ExprOp::ConstFloat) && scalarTarget &&
+            const bool halfLiteral = from->op == ExprOp::ConstFloat && from->type->scalar == ScalarKind::Half;
+            if ((from->op == ExprOp::ConstInt || from->op == ExprOp::ConstFloat) && scalarTarget && !halfLiteral &&
                 e->type->scalar != ScalarKind::Half && e->type->scalar != ScalarKind::Int64 &&
                 e->type->scalar != ScalarKind::UInt64) {
                 // A converted literal is written as a literal of the target type (`1.0`, not `float(1)`).
                 ir::Expr folded = *from;
                 folded.type = e->type;
                 const bool toFloat = e->type->kind == TypeKind::Scalar && ast::isFloatScalar(e->type->scalar);
-                const double value = from->op == ExprOp::ConstInt ? double(from->intValue) : from->floatValue;
+                double value = from->op == ExprOp::ConstInt ? double(from->intValue) : from->floatValue;
+                // A float literal is a binary32 value: `double(0.1f)` is 0.100000001490116..., not 0.1.
+                if (from->op == ExprOp::ConstFloat && from->type->scalar == ScalarKind::Float) value = double(float(value));
                 if (toFloat) {
                     folded.op = ExprOp::ConstFloat;
                     folded.floatValue = value;
