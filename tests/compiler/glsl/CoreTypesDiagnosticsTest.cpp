@@ -6,19 +6,19 @@
 #include <filesystem>
 #include <fstream>
 
-#include "FrontEnd.h"
+#include "Facetc.h"
 
 namespace facet::compiler::driver {
 namespace {
 
-FrontEndResult emit(const std::string& name, const std::string& source, const std::string& target) {
+FacetcResult emit(const std::string& name, const std::string& source, const std::string& target) {
     const std::filesystem::path dir = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "core-types-diagnostics";
     std::filesystem::create_directories(dir);
     const std::filesystem::path file = dir / (name + ".slang");
     std::ofstream(file, std::ios::binary) << source;
     auto options = parseOptions({file.string(), "-target", target, "-entry", "main", "-stage", "compute"});
     EXPECT_TRUE(options.ok());
-    return runFrontEnd(options.value());
+    return runFacetc(options.value());
 }
 
 constexpr const char* kHalf = R"(
@@ -31,8 +31,8 @@ RWStructuredBuffer<float> output;
 )";
 
 TEST(CoreTypesDiagnostics, HalfAndInt16OnGlNameTheTypeAndTheTarget) {
-    FrontEndResult r = emit("half-gl", kHalf, "glsl-gl");
-    EXPECT_FALSE(r.succeeded);
+    FacetcResult r = emit("half-gl", kHalf, "glsl-gl");
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("half-gl.slang:4:5: error E0002: the type 'half' is not available on the GL target"),
               std::string::npos)
         << r.diagnostics;
@@ -40,12 +40,12 @@ TEST(CoreTypesDiagnostics, HalfAndInt16OnGlNameTheTypeAndTheTarget) {
 }
 
 TEST(CoreTypesDiagnostics, HalfAndInt16OnVulkanCompile) {
-    FrontEndResult r = emit("half-vk", kHalf, "spirv-asm");
-    EXPECT_TRUE(r.succeeded) << r.diagnostics;
+    FacetcResult r = emit("half-vk", kHalf, "spirv-asm");
+    EXPECT_TRUE(r.succeeded()) << r.diagnostics;
 }
 
 TEST(CoreTypesDiagnostics, DoubleSineIsLocated) {
-    FrontEndResult r = emit("double-sin", R"(
+    FacetcResult r = emit("double-sin", R"(
 RWStructuredBuffer<float> output;
 [numthreads(1, 1, 1)] void main() {
     double d = 0.5l;
@@ -53,13 +53,13 @@ RWStructuredBuffer<float> output;
 }
 )",
                             "glsl-vk");
-    EXPECT_FALSE(r.succeeded);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("double-sin.slang:5:23: error E0002"), std::string::npos) << r.diagnostics;
     EXPECT_NE(r.diagnostics.find("sin of double"), std::string::npos) << r.diagnostics;
 }
 
 TEST(CoreTypesDiagnostics, WaveReadOfBoolOnGlIsLocated) {
-    FrontEndResult r = emit("wave-bool", R"(
+    FacetcResult r = emit("wave-bool", R"(
 RWStructuredBuffer<uint> output;
 [numthreads(4, 1, 1)] void main() {
     bool first = WaveReadLaneFirst(WaveGetLaneIndex() == 0);
@@ -67,7 +67,7 @@ RWStructuredBuffer<uint> output;
 }
 )",
                             "glsl-gl");
-    EXPECT_FALSE(r.succeeded);
+    EXPECT_FALSE(r.succeeded());
     EXPECT_NE(r.diagnostics.find("wave-bool.slang:4:18: error E0002"), std::string::npos) << r.diagnostics;
 }
 
@@ -78,8 +78,8 @@ RWStructuredBuffer<uint> output;
     output[id.x] = WaveActiveSum(id.x) + WavePrefixSum(1u) + WaveActiveCountBits(id.x > 2) + WaveReadLaneAt(id.x, 1);
 }
 )";
-    EXPECT_TRUE(emit("wave-vk", source, "spirv-asm").succeeded);
-    EXPECT_TRUE(emit("wave-gl", source, "glsl-gl").succeeded);
+    EXPECT_TRUE(emit("wave-vk", source, "spirv-asm").succeeded());
+    EXPECT_TRUE(emit("wave-gl", source, "glsl-gl").succeeded());
 }
 
 }  // namespace
