@@ -229,9 +229,26 @@ private:
                     break;
                 }
                 case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
+                case ExprOp::Binary: checkGenericComparison(*out); break;
                 default: break;
             }
             return out;
+        }
+
+        /// A comparison written on a generic `T : IComparable` gives one bool; specialized with a vector it
+        /// would compare elementwise. That is diagnosed rather than given a meaning generic code did not have.
+        void checkGenericComparison(const ir::Expr& e) {
+            using B = ast::BinaryOp;
+            const bool comparison = e.binaryOp == B::Less || e.binaryOp == B::Greater || e.binaryOp == B::LessEqual ||
+                                    e.binaryOp == B::GreaterEqual || e.binaryOp == B::Equal || e.binaryOp == B::NotEqual;
+            if (!comparison || !e.type || e.type->kind != TypeKind::Scalar || e.operands.empty()) return;
+            const Type* operand = e.operands[0]->type;
+            if (!operand || operand->kind == TypeKind::Scalar || !operand->isNumericShape()) return;
+            s.m_diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{e.loc, 0},
+                                   "comparing '" + typeName(operand) +
+                                       "' values through IComparable in generic code: a vector comparison gives a "
+                                       "vector of bools, the generic code expects one bool");
+            s.m_failed = true;
         }
 
         /// The value of an integer or bool expression made of constants, static consts and operators.

@@ -71,6 +71,21 @@ RWStructuredBuffer<uint> output;
     EXPECT_NE(r.diagnostics.find("wave-bool.slang:4:18: error E0002"), std::string::npos) << r.diagnostics;
 }
 
+TEST(CoreTypesDiagnostics, GenericComparisonOfVectorsIsLocated) {
+    FacetcResult r = emit("vector-compare", R"(
+RWStructuredBuffer<uint> output;
+bool before<T : IComparable>(T a, T b) { return a < b; }
+[numthreads(1, 1, 1)] void main() {
+    output[0] = before(float3(1, 2, 3), float3(3, 2, 1)) ? 1 : 0;
+}
+)",
+                             "glsl-vk");
+    EXPECT_FALSE(r.succeeded());
+    EXPECT_NE(r.diagnostics.find("vector-compare.slang:3:49: error E0002: comparing 'float3' values through IComparable"),
+              std::string::npos)
+        << r.diagnostics;
+}
+
 TEST(CoreTypesDiagnostics, WaveOpsOnBothTargetsCompile) {
     const char* source = R"(
 RWStructuredBuffer<uint> output;

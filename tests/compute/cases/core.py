@@ -234,3 +234,9 @@ def case_core_double_conversions():
     tenth = struct.unpack('<f', struct.pack('<f', 0.1))[0]
     return ints([lo(i64), hi(i64), 8, f(1.0 / 3.0), lo(tdiv(-123456789012, 1000)), 65536,
                  int(tenth * 10000000000.0), 10**15 % 1000000007])
+
+
+def case_core_half_packing():
+    def h(x):
+        return struct.unpack('<H', struct.pack('<e', x))[0]
+    return ints([h(1.0), h(-2.5), h(0.5), h(65504.0), h(0.0), f(1.0), f(3.0), f(-4.0)])

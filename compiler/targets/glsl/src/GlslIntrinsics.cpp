@@ -288,13 +288,20 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
             return typeName(e->type, e->loc) + "(" + arg(0) + ")";  // int <-> uint keeps the bits
         return unsupported(e->loc, std::string(n) + " of " + ast::typeName(t0));
     }
-    if (n == "f32tof16") {
-        if (t0->kind != TypeKind::Scalar) return unsupported(e->loc, "f32tof16 of vectors");
-        return "packHalf2x16(vec2(" + arg(0) + ", 0.0))";
-    }
-    if (n == "f16tof32") {
-        if (t0->kind != TypeKind::Scalar) return unsupported(e->loc, "f16tof32 of vectors");
-        return "unpackHalf2x16(" + std::string(t0->scalar == ScalarKind::UInt ? "" : "uint") + operand(ops[0]) + ").x";
+    if (n == "f32tof16" || n == "f16tof32") {
+        // Scalars directly; vectors through a helper per width, one component at a time.
+        const bool pack = n == "f32tof16";
+        auto one = [&](const std::string& x) {
+            return pack ? "packHalf2x16(vec2(" + x + ", 0.0))" : "unpackHalf2x16(uint(" + x + ")).x";
+        };
+        if (t0->kind == TypeKind::Scalar) return one(arg(0));
+        if (t0->kind != TypeKind::Vector) return unsupported(e->loc, std::string(n) + " of " + ast::typeName(t0));
+        const std::string from = typeName(t0, e->loc), to = typeName(e->type, e->loc);
+        const std::string fn = std::string("facet_") + std::string(n) + "_" + from;
+        std::string body = to + " " + fn + "(" + from + " v) { return " + to + "(";
+        for (uint32_t i = 0; i < width(t0); ++i) body += std::string(i ? ", " : "") + one("v[" + std::to_string(i) + "]");
+        needHelper(fn, body + "); }\n");
+        return fn + "(" + arg(0) + ")";
     }
     if (n == "countbits" || n == "firstbithigh" || n == "firstbitlow") {
         const char* f = n == "countbits" ? "bitCount" : n == "firstbithigh" ? "findMSB" : "findLSB";
