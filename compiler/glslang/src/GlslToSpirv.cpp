@@ -43,7 +43,9 @@ Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view s
         glslang::EShTargetSpv_1_0, glslang::EShTargetSpv_1_1, glslang::EShTargetSpv_1_2, glslang::EShTargetSpv_1_3,
         glslang::EShTargetSpv_1_4, glslang::EShTargetSpv_1_5, glslang::EShTargetSpv_1_6};
     // SPIR-V 1.4 and later are only allowed for Vulkan 1.2 clients, 1.6 for Vulkan 1.3.
-    const int minor = options.spirvMinorVersion;
+    // Subgroup (wave) operations need SPIR-V 1.3 (Vulkan 1.1) at least: a shader using them is raised to it.
+    const bool subgroups = source.find("GL_KHR_shader_subgroup") != std::string_view::npos;
+    const int minor = subgroups && options.spirvMinorVersion < 3 ? 3 : options.spirvMinorVersion;
     const glslang::EShTargetClientVersion client = minor >= 6   ? glslang::EShTargetVulkan_1_3
                                                    : minor >= 4 ? glslang::EShTargetVulkan_1_2
                                                    : minor >= 3 ? glslang::EShTargetVulkan_1_1

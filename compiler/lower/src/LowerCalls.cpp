@@ -7,6 +7,11 @@ namespace facet::compiler::lower {
 
 namespace {
 
+bool isSymbolicType(const Type* t) {
+    return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This ||
+                 t->hasSymbolicDims());
+}
+
 Expr* stripParens(Expr* e) {
     while (auto* p = e->as<ParenExpr>()) e = p->inner;
     return e;
@@ -82,6 +87,9 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
                                callee->type->kind == TypeKind::Overloads;
         // `E(x)`: an enum from one integer (the checker allows nothing else).
         if (type && namesType && type->kind == TypeKind::Enum && args.size() == 1) return coerce(args[0], type);
+        // `T(x)` on a generic T (the core interfaces' conversion): one argument, converted.
+        if (type && namesType && args.size() == 1 && (isSymbolicType(type) || isSymbolicType(args[0]->type)))
+            return coerce(args[0], type);
         if (!type || !namesType || !type->isNumericShape())
             return unsupported(*call, "this call", call->type);
         if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);

@@ -99,7 +99,8 @@ Type* Checker::checkExprInner(Expr* expr) {
             auto* name = static_cast<NameExpr*>(expr);
             Found f = lookupName(name->name.text());
             if (f.empty()) {
-                error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
+                if (!reportDerivativeRequest(*expr, name->name.text()))
+                    error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
                 return types.errorType();
             }
             if (!f.decls.empty()) {
@@ -162,6 +163,8 @@ Type* Checker::memberType(Type* base, Identifier member, const Expr& at) {
         return types.overloads();  // a method of the resource: the call checks it
     }
     Found f = lookupMember(owner, member.text());
+    if (f.decls.empty() && staticAccess)
+        if (Type* ranged = rangedValue(owner, member.text())) return ranged;  // `T.maxValue`, `int.minValue`
     if (!f.decls.empty()) {
         resolved[&at] = f.decls[0];
         Decl* d = f.decls[0];

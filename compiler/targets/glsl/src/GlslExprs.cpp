@@ -58,7 +58,9 @@ bool isLeafOp(ExprOp op) {
 }
 
 bool isSignedInt(const ir::Type* t) {
-    return t && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) && t->scalar == ScalarKind::Int;
+    return t && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) &&
+           (t->scalar == ScalarKind::Int || t->scalar == ScalarKind::Int64 || t->scalar == ScalarKind::Int16 ||
+            t->scalar == ScalarKind::Int8);
 }
 
 }  // namespace
@@ -107,11 +109,20 @@ std::string GlslWriter::constant(const ir::Expr* e) {
                 if (e->intValue == INT32_MIN) return "(-2147483647 - 1)";
                 return std::to_string(int32_t(e->intValue));
             case ScalarKind::Float:
-            case ScalarKind::Double:
-            case ScalarKind::Half:
                 return std::to_string(e->intValue) + ".0";
-            default:
-                return scalarTypeName(kind, e->loc), "0";
+            case ScalarKind::Double:
+                return std::to_string(e->intValue) + ".0lf";
+            case ScalarKind::Int64:
+                scalarTypeName(kind, e->loc);  // enables the extension
+                if (e->intValue == INT64_MIN) return "(-9223372036854775807l - 1l)";
+                return std::to_string(e->intValue) + "l";
+            case ScalarKind::UInt64:
+                scalarTypeName(kind, e->loc);
+                return std::to_string(uint64_t(e->intValue)) + "ul";
+            case ScalarKind::Half:
+                return scalarTypeName(kind, e->loc) + "(" + std::to_string(e->intValue) + ".0)";
+            default:  // 8- and 16-bit integers: a conversion of the 32-bit literal (GLSL has no suffix for all)
+                return scalarTypeName(kind, e->loc) + "(" + std::to_string(e->intValue) + ")";
         }
     }
     const double v = e->floatValue;
@@ -142,7 +153,7 @@ std::string GlslWriter::constant(const ir::Expr* e) {
     }
     if (text.find_first_of(".e") == std::string::npos) text += ".0";
     if (t->scalar == ScalarKind::Double) text += "lf";
-    if (t->scalar == ScalarKind::Half) scalarTypeName(ScalarKind::Half, e->loc);
+    if (t->scalar == ScalarKind::Half) return scalarTypeName(ScalarKind::Half, e->loc) + "(" + text + ")";
     return text;
 }
 
@@ -159,6 +170,9 @@ std::string GlslWriter::splat(const std::string& scalar, const ir::Type* to, Sou
 }
 
 std::string GlslWriter::zeroOf(const ir::Type* type, SourceLoc at) {
+    if (type->kind == TypeKind::Scalar && type->scalar != ScalarKind::Bool && type->scalar != ScalarKind::Int &&
+        type->scalar != ScalarKind::UInt && type->scalar != ScalarKind::Float)
+        return typeName(type, at) + "(0)";  // other widths: no literal of their own in every GLSL
     if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) {
         const ScalarKind kind = type->kind == TypeKind::Enum ? ast::enumScalar(type) : type->scalar;
         return kind == ScalarKind::Bool ? "false" : kind == ScalarKind::UInt ? "0u" : ast::isFloatScalar(kind) ? "0.0" : "0";
@@ -259,6 +273,36 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             if (e->binaryOp == B::Mod && isSignedInt(a))
                 return signedRemainder(expr(e->operands[0]), expr(e->operands[1]), a, e->loc);
             if (e->binaryOp == B::Comma) return "(" + expr(e->operands[0]) + ", " + expr(e->operands[1]) + ")";
+            if ((e->binaryOp == B::Less || e->binaryOp == B::Greater || e->binaryOp == B::LessEqual ||
+                 e->binaryOp == B::GreaterEqual) &&
+                a->kind == TypeKind::Scalar && a->scalar == ScalarKind::Bool) {
+                // HLSL orders bools as 0 and 1 (IComparable on bool); GLSL's < takes numbers only.
+                return "int(" + expr(e->operands[0]) + ") " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " int(" +
+                       expr(e->operands[1]) + ")";
+            }
+            if ((e->binaryOp == B::Shl || e->binaryOp == B::Shr) && b->scalar != ScalarKind::Int && b->scalar != ScalarKind::UInt &&
+                (b->kind == TypeKind::Scalar || b->kind == TypeKind::Vector)) {
+                // A shift count of another width (`x64 >> 20` made it 64-bit): Mesa's GLSL takes 32-bit counts only.
+                if (!vulkan() && isVector(a) && (a->scalar == ScalarKind::Int64 || a->scalar == ScalarKind::UInt64)) {
+                    // llvmpipe (Mesa 22) shifts the third component of a 64-bit vector wrongly: one by one.
+                    const std::string v = typeName(a, e->loc), c = vectorTypeName(ScalarKind::UInt, a->cols, e->loc);
+                    const char* spelling = e->binaryOp == B::Shl ? "<<" : ">>";
+                    const std::string fn = std::string(e->binaryOp == B::Shl ? "facet_shl_" : "facet_shr_") + v;
+                    const std::string scalar = scalarTypeName(a->scalar, e->loc);
+                    std::string body = v + " " + fn + "(" + v + " a, " + c + " b) {\n";
+                    std::string result;
+                    for (uint32_t k = 0; k < a->cols; ++k) {
+                        const std::string x = std::string(1, "xyzw"[k]);
+                        body += "    " + scalar + " " + x + " = a." + x + ";\n    " + x + " = " + x + " " + spelling + " b." + x + ";\n";
+                        result += (k ? ", " : "") + x;
+                    }
+                    needHelper(fn, body + "    return " + v + "(" + result + ");\n}\n");
+                    return fn + "(" + expr(e->operands[0]) + ", " + c + "(" + expr(e->operands[1]) + "))";
+                }
+                return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " +
+                       vectorTypeName(ScalarKind::UInt, b->kind == TypeKind::Vector ? b->cols : 1, e->loc) + "(" +
+                       expr(e->operands[1]) + ")";
+            }
             return op(0) + " " + std::string(ast::binaryOpSpelling(e->binaryOp)) + " " + op(1);
         }
         case ExprOp::Select:
@@ -278,14 +322,17 @@ std::string GlslWriter::expr(const ir::Expr* e) {
                 return out + ")";
             }
             const bool scalarTarget = e->type->kind == TypeKind::Scalar || e->type->kind == TypeKind::Enum;
-            if ((from->op == ExprOp::ConstInt || from->op == ExprOp::ConstFloat) && scalarTarget &&
+            const bool halfLiteral = from->op == ExprOp::ConstFloat && from->type->scalar == ScalarKind::Half;
+            if ((from->op == ExprOp::ConstInt || from->op == ExprOp::ConstFloat) && scalarTarget && !halfLiteral &&
                 e->type->scalar != ScalarKind::Half && e->type->scalar != ScalarKind::Int64 &&
                 e->type->scalar != ScalarKind::UInt64) {
                 // A converted literal is written as a literal of the target type (`1.0`, not `float(1)`).
                 ir::Expr folded = *from;
                 folded.type = e->type;
                 const bool toFloat = e->type->kind == TypeKind::Scalar && ast::isFloatScalar(e->type->scalar);
-                const double value = from->op == ExprOp::ConstInt ? double(from->intValue) : from->floatValue;
+                double value = from->op == ExprOp::ConstInt ? double(from->intValue) : from->floatValue;
+                // A float literal is a binary32 value: `double(0.1f)` is 0.100000001490116..., not 0.1.
+                if (from->op == ExprOp::ConstFloat && from->type->scalar == ScalarKind::Float) value = double(float(value));
                 if (toFloat) {
                     folded.op = ExprOp::ConstFloat;
                     folded.floatValue = value;
