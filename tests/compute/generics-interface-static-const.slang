@@ -1,0 +1,23 @@
+// `static const int value;` as an interface requirement, read through a bound (`T.value`) in code and in a
+// constant of a generic struct.
+//TEST_INPUT:ubuffer(data=[0 0 0], stride=4):out,name=outputBuffer
+RWStructuredBuffer<int> outputBuffer;
+
+interface IMyValue {
+    static const int value;
+};
+struct Two : IMyValue { static const int value = 2; };
+struct Seven : IMyValue { static const int value = 7; };
+
+int scaled<T : IMyValue>(int x) { return x * T.value; }
+
+struct PlusOne<T : IMyValue> {
+    static const int value = T.value + 1;
+};
+
+[numthreads(1, 1, 1)]
+void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
+    outputBuffer[0] = scaled<Two>(10);
+    outputBuffer[1] = scaled<Seven>(3);
+    outputBuffer[2] = PlusOne<Seven>.value * 10 + PlusOne<Two>.value;
+}
