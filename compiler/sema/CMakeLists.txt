@@ -8,6 +8,8 @@ add_library(facet_compiler_sema STATIC
   src/SemanticChecker.cpp
   src/Modules.cpp
   src/Lookup.cpp
+  src/Extensions.cpp
+  src/WhereClauses.cpp
   src/ResolveTypes.cpp
   src/CheckDecls.cpp
   src/Conformance.cpp

@@ -102,9 +102,10 @@ UniformGroup* Module::newGroup() { return &m_groups.emplace_back(); }
 StructDef* Module::newStruct() { return &m_structs.emplace_back(); }
 WitnessTable* Module::newWitnessTable() { return &m_tables.emplace_back(); }
 
-const WitnessTable* Module::findWitnessTable(const ast::Decl* conformer, const ast::InterfaceDecl* iface) const {
+const WitnessTable* Module::findWitnessTable(const ast::Decl* conformer, const ast::InterfaceDecl* iface,
+                                             const std::vector<GenericArg>& ifaceArgs) const {
     for (const WitnessTable* table : witnessTables)
-        if (table->conformer == conformer && table->iface == iface) return table;
+        if (table->conformer == conformer && table->iface == iface && table->ifaceArgs == ifaceArgs) return table;
     return nullptr;
 }
 

@@ -194,14 +194,18 @@ std::string printModule(const Module& module) {
         out += "}\n";
     }
     for (const WitnessTable* table : module.witnessTables) {
-        out += "witness " + std::string(table->conformer->name.text()) + " : " +
-               std::string(table->iface->name.text()) + " {\n";
+        // A struct's own conformances by its name; an extension's by the type pattern it applies to.
+        const bool byStruct = table->conformer->is<ast::StructDecl>() || !table->pattern;
+        out += "witness " + (byStruct ? std::string(table->conformer->name.text()) : "extension " + typeText(table->pattern)) +
+               " : " + std::string(table->iface->name.text()) + " {\n";
         // Entries in the order of the interface's requirements, so the text is stable.
         for (const ast::Decl* member : table->iface->members) {
             auto it = table->entries.find(member);
             if (it == table->entries.end()) continue;
             out += "  " + std::string(member->name.text()) + " = " +
-                   (it->second.function ? "@" + it->second.function->qualifiedName : typeText(it->second.type)) + "\n";
+                   (it->second.function ? "@" + it->second.function->qualifiedName
+                                         : it->second.value ? "@" + it->second.value->name
+                                                            : typeText(it->second.type)) + "\n";
         }
         out += "}\n";
     }

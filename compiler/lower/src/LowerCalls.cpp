@@ -83,14 +83,28 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     auto* callable = static_cast<CallableDecl*>(decl);
     const std::vector<GenericArg>& ownArgs = m_checker.genericArguments(call);
 
-    // A requirement called through a bound: `bxdf.eval(wo, wi)`, `T.zero()`.
+    // A requirement called through a bound: `bxdf.eval(wo, wi)`, `T.zero()`, `T(a, b)` (an `__init`
+    // requirement), or a default body found on a concrete type (`t.perimeter(7)`).
     if (callable->parent && callable->parent->is<InterfaceDecl>()) {
         ir::Expr* e = newExpr(ExprOp::WitnessCall, call->type, *call);
         e->decl = callable;
         e->iface = static_cast<InterfaceDecl*>(callable->parent);
         e->genericArgs = ownArgs;
-        const bool isStatic = callable->modifiers.has(ModifierKind::Static);
-        if (baseExpr) {
+        const bool isStatic = callable->modifiers.has(ModifierKind::Static) || callable->is<ConstructorDecl>();
+        if (callable->is<ConstructorDecl>()) {
+            e->subject = call->type;
+        } else if (!baseExpr) {
+            // `sides()` inside a default body or an extension: on `this`, or on the enclosing type when static.
+            ir::Expr* self = thisRef(call->span.begin);
+            if (self) {
+                e->subject = self->type;
+                if (!isStatic) e->operands.push_back(self);
+            } else if (isStatic && m_function && m_function->owner && m_function->owner->is<InterfaceDecl>()) {
+                e->subject = m_types.thisType(const_cast<InterfaceDecl*>(static_cast<const InterfaceDecl*>(m_function->owner)));
+            } else {
+                return unsupported(*call, "calling a requirement without a value or type", call->type);
+            }
+        } else {
             Type* baseType = baseExpr->type;
             if (baseType && baseType->kind == TypeKind::TypeOf) {
                 e->subject = baseType->element;
@@ -104,13 +118,15 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
                 e->subject = self->type;
                 if (!isStatic) e->operands.push_back(self);
             }
-        } else {
-            return unsupported(*call, "calling a requirement without a value or type", call->type);
         }
+        e->ifaceArgs = m_checker.interfaceArgsOf(e->subject, e->iface);
         Substitution subst;
         subst.thisType = e->subject;
         for (size_t i = 0; callable->generics && i < callable->generics->params.size() && i < ownArgs.size(); ++i)
             subst.map.push_back({callable->generics->params[i], ownArgs[i]});
+        if (e->iface->generics)
+            for (size_t i = 0; i < e->iface->generics->params.size() && i < e->ifaceArgs.size(); ++i)
+                subst.map.push_back({e->iface->generics->params[i], e->ifaceArgs[i]});
         const std::vector<Type*>& params = callable->checked->paramTypes;
         for (size_t i = 0; i < args.size(); ++i) {
             const bool byRef = i < callable->params.size() &&
@@ -152,9 +168,10 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     // The owner's generic arguments come first (they are the callee's first generic parameters).
     const size_t ownerGenerics = fn->generics.size() - (callable->generics ? callable->generics->params.size() : 0);
     if (ownerGenerics > 0) {
-        if (!ownerType || ownerType->args.size() != ownerGenerics)
+        std::vector<GenericArg> lead;
+        if (!ownerType || !ownerArgs(fn->owner, ownerType, lead) || lead.size() != ownerGenerics)
             return unsupported(*call, "this call of a method of a generic type", call->type);
-        e->genericArgs = ownerType->args;
+        e->genericArgs = lead;
     }
     e->genericArgs.insert(e->genericArgs.end(), ownArgs.begin(), ownArgs.end());
     Substitution subst;

@@ -128,7 +128,18 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
     if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
         ownerType = ext->targetType ? ext->targetType->type : nullptr;
         if (ownerType && ownerType->kind == TypeKind::TypeOf) ownerType = ownerType->element;
-        if (StructDecl* target = structOf(ownerType)) f->generics = genericsOf(target->generics);
+        // An extension with parameters of its own (`extension<T : IFoo> Holder<T>`, a blanket `extension<T>
+        // T`, `extension<let N : int> vector<float, N>`) was checked in terms of them: they are the
+        // function's leading generics. Without any, a struct's extension takes the struct's.
+        if (ext->generics && !ext->generics->params.empty()) f->generics = genericsOf(ext->generics);
+        else if (StructDecl* target = structOf(ownerType)) f->generics = genericsOf(target->generics);
+    } else if (auto* iface = owner ? owner->as<InterfaceDecl>() : nullptr) {
+        // A default body in an interface is generic over the conforming type: `This` is its first parameter.
+        ir::GenericParam self;
+        self.decl = iface;
+        self.bounds.push_back(iface);
+        f->generics.push_back(self);
+        ownerType = m_types.thisType(iface);
     } else if (auto* s = owner ? owner->as<StructDecl>() : nullptr) {
         f->generics = genericsOf(s->generics);
         std::vector<GenericArg> args;
@@ -221,12 +232,21 @@ void Lowerer::collect(ContainerDecl& container, std::string prefix) {
             Type* target = ext->targetType ? ext->targetType->type : nullptr;
             if (target && target->kind == TypeKind::TypeOf) target = target->element;
             StructDecl* targetStruct = structOf(target);
-            if (!targetStruct) continue;  // interface extensions add conformances, their methods are not lowered
-            m_extensions[targetStruct].push_back(ext);
-            const std::string memberPrefix = prefix + nameOf(targetStruct) + "_";
+            if (!target || target->isError() || target->kind == TypeKind::Interface || target->kind == TypeKind::This)
+                continue;  // interface extensions add conformances, their methods are not lowered
+            m_extensionDecls.push_back(ext);
+            if (targetStruct) m_extensions[targetStruct].push_back(ext);
+            // Builtin and blanket targets are named for what they extend (`int_`, `vector_`, `T_`).
+            std::string targetName = targetStruct ? nameOf(targetStruct) : target->kind == TypeKind::Scalar ? std::string(scalarName(target->scalar))
+                                                                       : target->kind == TypeKind::Vector ? "vector" : target->kind == TypeKind::Matrix ? "matrix" : "ext";
+            const std::string memberPrefix = prefix + targetName + "_";
             for (Decl* d : ext->members)
                 if (auto* callable = d->as<CallableDecl>(); callable && (d->is<FuncDecl>() || d->is<ConstructorDecl>()))
                     declareFunction(*callable, ext, memberPrefix);
+        } else if (auto* iface = member->as<InterfaceDecl>()) {
+            // Requirements with a default body (`int getVal() { return 0; }`).
+            for (Decl* d : iface->members)
+                if (auto* fn = d->as<FuncDecl>(); fn && fn->body) declareFunction(*fn, iface, prefix + nameOf(iface) + "_");
         } else if (auto* fn = member->as<FuncDecl>()) {
             declareFunction(*fn, nullptr, prefix);
         } else if (auto* var = member->as<VarDecl>()) {
@@ -238,53 +258,6 @@ void Lowerer::collect(ContainerDecl& container, std::string prefix) {
             m_module->groups.push_back(group);
             for (Decl* d : cb->members)
                 if (auto* v = d->as<VarDecl>()) declareGlobal(*v, prefix, group);
-        }
-    }
-}
-
-void Lowerer::buildWitnessTables() {
-    for (StructDecl* s : m_structDecls) {
-        if (!s->checked) continue;
-        std::vector<Type*> bases = s->checked->bases;
-        for (ExtensionDecl* ext : m_extensions[s])
-            if (ext->checked) bases.insert(bases.end(), ext->checked->bases.begin(), ext->checked->bases.end());
-        // The conformer seen from inside its own generic parameters (`LightArray<L, N>`).
-        Type* conformer = nullptr;
-        if (ir::StructDef* def = m_module->structOf[s]) {
-            std::vector<GenericArg> args;
-            for (const ir::GenericParam& g : def->generics) {
-                GenericArg a;
-                if (g.isValue) a.value = IntVal::ofParam(static_cast<const GenericValueParamDecl*>(g.decl));
-                else a.type = m_types.genericParam(const_cast<GenericTypeParamDecl*>(static_cast<const GenericTypeParamDecl*>(g.decl)));
-                args.push_back(a);
-            }
-            conformer = m_types.declType(TypeKind::Struct, s, std::move(args));
-        }
-        for (Type* base : bases) {
-            if (!base || base->kind != TypeKind::Interface) continue;
-            for (InterfaceDecl* iface : m_checker.interfaceClosure(static_cast<InterfaceDecl*>(base->decl))) {
-                if (m_module->findWitnessTable(s, iface)) continue;
-                ir::WitnessTable* table = m_module->newWitnessTable();
-                table->conformer = s;
-                table->iface = iface;
-                Type* ifaceType = iface == base->decl ? base : m_types.declType(TypeKind::Interface, iface);
-                for (Decl* req : iface->members) {
-                    if (!req->is<FuncDecl>() && !req->is<AssociatedTypeDecl>()) continue;
-                    Decl* witness = m_checker.witnessFor(conformer, ifaceType, req);
-                    if (!witness) continue;  // already diagnosed by the checker
-                    ir::Witness w;
-                    if (req->is<FuncDecl>()) {
-                        auto it = m_module->functionOf.find(witness);
-                        if (it == m_module->functionOf.end()) continue;
-                        w.function = it->second;
-                    } else {
-                        w.type = typeOf(witness);
-                        if (w.type && w.type->kind == TypeKind::TypeOf) w.type = w.type->element;
-                    }
-                    table->entries[req] = w;
-                }
-                m_module->witnessTables.push_back(table);
-            }
         }
     }
 }

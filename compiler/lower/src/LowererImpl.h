@@ -24,7 +24,13 @@ public:
     void declareStruct(StructDecl& decl, const std::string& prefix);
     void declareFunction(CallableDecl& decl, Decl* owner, const std::string& prefix);
     void declareGlobal(VarDecl& decl, const std::string& prefix, ir::UniformGroup* group);
+    // ---- LowerWitnesses.cpp ------------------------------------------------------------------------
     void buildWitnessTables();
+    /// One table per interface (with its arguments) in the closure of each base `conformer` declares.
+    void addTables(const Decl* conformer, Type* pattern, const std::vector<Type*>& bases);
+    /// The leading generic arguments of a member function of `owner` called on a value of `ownerType`:
+    /// the struct's arguments, the extension's parameters as matched against the type, or `This`.
+    bool ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out);
     void lowerBody(ir::Function& function);
     std::vector<ir::GenericParam> genericsOf(GenericParamList* list);
 
@@ -67,6 +73,7 @@ public:
     /// Structs and the extensions of each.
     std::vector<StructDecl*> m_structDecls;
     std::map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
+    std::vector<ExtensionDecl*> m_extensionDecls;  // every extension whose methods are lowered
 
     // Per function being lowered.
     ir::Function* m_function = nullptr;

@@ -149,6 +149,16 @@ GenericParamList* ParserImpl::parseWhereClauses(GenericParamList* generics, Sour
             const Token& first = peek();
             Expr* type = parseType();
             Expr* bound;
+            if (accept(TokenKind::EqualEqual)) {
+                // `where T.A == int`: a type equality (one per clause).
+                GenericConstraintDecl* constraint = make<GenericConstraintDecl>(first);
+                constraint->subject = type;
+                constraint->bound = parseType();
+                constraint->isEquality = true;
+                push(finish(constraint));
+                subject = nullptr;
+                continue;
+            }
             if (accept(TokenKind::Colon)) {
                 subject = type;
                 bound = parseType();

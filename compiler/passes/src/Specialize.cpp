@@ -60,7 +60,68 @@ private:
     }
 
     bool conforms(Type* type, const InterfaceDecl* iface) {
-        return type->kind == TypeKind::Struct && m_source.findWitnessTable(type->decl, iface) != nullptr;
+        Substitution subst;
+        return findTable(type, iface, nullptr, subst) != nullptr;
+    }
+
+    /// The witness table by which concrete `subject` conforms to `iface` (with `ifaceArgs` when given), and
+    /// in `subst` what the table's parameters are for it. Several can apply (a struct's own conformance and a
+    /// blanket extension's): as in Slang, the most specific wins: the struct's own, then a non-generic
+    /// extension's, then a generic extension of the struct, then a blanket extension.
+    const ir::WitnessTable* findTable(Type* subject, const InterfaceDecl* iface, const std::vector<GenericArg>* ifaceArgs,
+                                      Substitution& subst) {
+        const ir::WitnessTable* best = nullptr;
+        int bestRank = 4;
+        for (const ir::WitnessTable* table : m_source.witnessTables) {
+            if (table->iface != iface) continue;
+            Substitution s;
+            int rank = 0;
+            if (auto* sd = table->conformer->as<StructDecl>()) {
+                if (subject->kind != TypeKind::Struct || subject->decl != sd) continue;
+                if (sd->generics)
+                    for (size_t i = 0; i < sd->generics->params.size() && i < subject->args.size(); ++i)
+                        s.map.push_back({sd->generics->params[i], subject->args[i]});
+            } else if (auto* ext = table->conformer->as<ExtensionDecl>()) {
+                std::vector<GenericArg> args;
+                if (!m_checker.matchExtension(ext, subject, args)) continue;
+                const bool generic = ext->generics && !ext->generics->params.empty();
+                if (generic) {
+                    for (size_t i = 0; i < ext->generics->params.size() && i < args.size(); ++i)
+                        s.map.push_back({ext->generics->params[i], args[i]});
+                    rank = table->pattern && table->pattern->kind == TypeKind::GenericParam ? 3 : 2;
+                } else {
+                    rank = 1;
+                    if (subject->kind == TypeKind::Struct)
+                        if (auto* sd = static_cast<StructDecl*>(subject->decl); sd->generics)
+                            for (size_t i = 0; i < sd->generics->params.size() && i < subject->args.size(); ++i)
+                                s.map.push_back({sd->generics->params[i], subject->args[i]});
+                }
+            } else {
+                continue;
+            }
+            if (ifaceArgs && !table->ifaceArgs.empty()) {
+                bool same = table->ifaceArgs.size() == ifaceArgs->size();
+                for (size_t i = 0; same && i < ifaceArgs->size(); ++i) {
+                    const GenericArg& want = (*ifaceArgs)[i];
+                    const GenericArg& have = table->ifaceArgs[i];
+                    if (have.type) same = want.type && m_checker.substitute(have.type, s) == want.type;
+                    else same = !want.type && substituteValue(have.value, s) == want.value;
+                }
+                if (!same) continue;
+            }
+            if (rank < bestRank) {
+                best = table;
+                bestRank = rank;
+                subst = s;
+            }
+        }
+        return best;
+    }
+
+    static IntVal substituteValue(const IntVal& v, const Substitution& s) {
+        if (v.kind != IntVal::Kind::Param) return v;
+        const GenericArg* a = s.find(v.param);
+        return a ? a->value : v;
     }
 
     /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
@@ -76,7 +137,11 @@ private:
             return nullptr;
         }
         Substitution subst;
-        for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) subst.map.push_back({f.generics[i].decl, args[i]});
+        for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) {
+            subst.map.push_back({f.generics[i].decl, args[i]});
+            // An interface's default body: its first generic parameter is the conforming type, `This`.
+            if (f.generics[i].decl->is<InterfaceDecl>()) subst.thisType = args[i].type;
+        }
         ir::Function* out = m_out->newFunction();
         m_cache[key] = out;
         out->name = f.name;
@@ -306,19 +371,41 @@ private:
         void resolveWitness(const ir::Expr& in, ir::Expr& out) {
             Type* subject = s.type(in.subject, subst);
             const std::string req = std::string(in.iface->name.text()) + "." + std::string(in.decl->name.text());
-            if (!subject || subject->kind != TypeKind::Struct) {
+            if (!subject || subject->kind == TypeKind::GenericParam || subject->kind == TypeKind::Associated ||
+                subject->kind == TypeKind::This || subject->isError()) {
                 s.fail("the call of '" + req + "' in '" + from.qualifiedName + "' is on '" +
-                       (subject ? typeName(subject) : "?") + "', which is not a concrete struct after specialization");
+                       (subject ? typeName(subject) : "?") + "', which is not a concrete type after specialization");
                 return;
             }
-            const ir::WitnessTable* table = s.m_source.findWitnessTable(subject->decl, in.iface);
+            std::vector<GenericArg> ifaceArgs = substituteArgs(in.ifaceArgs);
+            Substitution tableSubst;
+            const ir::WitnessTable* table = s.findTable(subject, in.iface, &ifaceArgs, tableSubst);
             auto entry = table ? table->entries.find(in.decl) : decltype(table->entries.end()){};
-            if (!table || entry == table->entries.end() || !entry->second.function) {
+            if (!table || entry == table->entries.end() || (!entry->second.function && !entry->second.value)) {
                 s.fail("type '" + typeName(subject) + "' has no witness for '" + req + "'");
                 return;
             }
+            if (const ir::Global* value = entry->second.value) {
+                // `T.value` of a `static const` requirement: the conformer's constant.
+                out.op = ExprOp::GlobalRef;
+                out.global = s.global(const_cast<ir::Global*>(value));
+                out.operands.clear();
+                out.genericArgs.clear();
+                out.decl = nullptr;
+                out.iface = nullptr;
+                out.subject = nullptr;
+                out.ifaceArgs.clear();
+                return;
+            }
             const ir::Function& witness = *entry->second.function;
-            std::vector<GenericArg> args = subject->args;  // the conformer's own generic parameters first
+            // The witness's owner's generic arguments first (the struct's, an extension's, or This).
+            std::vector<GenericArg> args;
+            for (const GenericArg& a : entry->second.args) {
+                GenericArg b = a;
+                if (a.type) b.type = s.type(s.m_checker.substitute(a.type, tableSubst), subst);
+                else b.value = substituteValue(a.value, tableSubst);
+                args.push_back(b);
+            }
             for (const GenericArg& a : substituteArgs(in.genericArgs)) args.push_back(a);
             if (args.size() != witness.generics.size()) {
                 s.fail("the witness '" + witness.qualifiedName + "' of '" + req + "' takes " +
@@ -331,6 +418,7 @@ private:
             out.decl = nullptr;
             out.iface = nullptr;
             out.subject = nullptr;
+            out.ifaceArgs.clear();
         }
     };
 

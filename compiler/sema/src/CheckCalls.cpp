@@ -279,17 +279,24 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
             for (size_t i = 0; i < callee.explicitArgs.size() && i < fn->generics->params.size(); ++i)
                 s.map.push_back({fn->generics->params[i], callee.explicitArgs[i]});
             for (size_t i = 0; i < args.size(); ++i) unify(fi.paramTypes[i], args[i], fn->generics, s);
-            for (Decl* p : fn->generics->params)
-                if (!s.find(p)) inferFailed = true;
-            if (!inferFailed)
-                for (Decl* p : fn->generics->params)
-                    if (auto* tp = p->as<GenericTypeParamDecl>()) {
-                        resolveHeader(tp);
-                        for (Type* bound : info(tp).bases)
-                            if (bound->kind == TypeKind::Interface &&
-                                !conformsTo(s.find(tp)->type, static_cast<InterfaceDecl*>(bound->decl)))
-                                boundFailed = true;
-                    }
+            // A parameter neither given nor inferred takes its default (`U : IUnit = Unit5`).
+            for (Decl* p : fn->generics->params) {
+                if (s.find(p)) continue;
+                GenericArg def;
+                if (auto* tp = p->as<GenericTypeParamDecl>(); tp && tp->defaultType) {
+                    ScopeGuard g(*this, scopeOf(tp));
+                    def.type = substitute(resolveType(tp->defaultType), s);
+                } else if (auto* vp = p->as<GenericValueParamDecl>(); vp && vp->defaultValue) {
+                    ScopeGuard g(*this, scopeOf(vp));
+                    if (!evalInt(vp->defaultValue, def.value, true)) def.type = types.errorType();
+                } else {
+                    inferFailed = true;
+                    continue;
+                }
+                s.map.push_back({p, def});
+            }
+            // Bounds, where clauses (on associated types too) and type equalities.
+            if (!inferFailed && !boundsHold(fn->generics, s)) boundFailed = true;
         }
         if (inferFailed || boundFailed) {
             failures.push_back({fn, inferFailed ? Failure::Infer : Failure::Bound});

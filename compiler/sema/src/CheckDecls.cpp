@@ -133,7 +133,7 @@ void Checker::resolveHeader(Decl* decl) {
             if (GenericParamList* list = m_paramLists[param])
                 for (GenericConstraintDecl* c : list->constraints) {
                     auto* subject = c->subject ? c->subject->as<NameExpr>() : nullptr;
-                    if (!subject || subject->name.text() != param->name.text() || !c->bound) continue;
+                    if (!subject || subject->name.text() != param->name.text() || !c->bound || c->isEquality) continue;
                     ArenaSpan<Expr*> one(&c->bound, 1);
                     keepInterfaces(*this, one, di.bases, "a generic bound", false);
                 }
@@ -149,6 +149,17 @@ void Checker::resolveHeader(Decl* decl) {
         case NodeKind::GenericConstraintDecl: {
             auto* c = static_cast<GenericConstraintDecl*>(decl);
             di.type = c->subject ? resolveType(c->subject) : types.errorType();
+            if (c->isEquality) {
+                // `where T.A == int`: what the subject stands for inside the generic (WhereClauses.cpp).
+                Type* equal = c->bound ? resolveType(c->bound) : types.errorType();
+                if (equal->kind == TypeKind::TypeOf) equal = equal->element;
+                di.equalType = equal;
+                if (!di.type->isError() && di.type->kind != TypeKind::Associated)
+                    error(DiagCode::NotAvailableYet, *c->subject,
+                          "a type-equality constraint on '" + typeName(di.type) +
+                              "': only associated types of generic parameters can be constrained with '=='");
+                break;
+            }
             // A bound on a parameter of the same list was already taken by the parameter (and diagnosed there).
             bool onOwnParam = di.type->kind == TypeKind::GenericParam && m_paramLists[di.type->decl] == m_paramLists[c];
             if (c->bound && !onOwnParam) {

@@ -94,9 +94,34 @@ public:
     // ---- Lookup.cpp ------------------------------------------------------------------------------
     Found lookupName(std::string_view name);
     Found lookupMember(Type* type, std::string_view name);
+    /// Adds the default bodies of requirements named `name` of the interfaces struct `type` conforms to.
+    void addDefaultImplementations(Type* type, std::string_view name, Found& found);
     /// `name` among the members of the namespaces that the `using`s of scope `at` name.
     Found lookupThroughUsings(Scope* at, std::string_view name);
     std::vector<ExtensionDecl*>& extensionsOf(const Decl* target) { return m_extensions[target]; }
+    // ---- Extensions.cpp --------------------------------------------------------------------------
+    /// An extension that applies to a type, with the arguments its generic parameters take there.
+    struct AppliedExtension {
+        ExtensionDecl* ext = nullptr;
+        std::vector<GenericArg> args;
+    };
+    /// The extensions that apply to `type`: of its struct (those whose pattern and bounds it meets), of
+    /// builtin types, and blanket extensions whose bounds it satisfies.
+    std::vector<AppliedExtension> extensionsFor(Type* type);
+    /// True when `ext` applies to `subject`; `matched` gets the arguments of the extension's parameters.
+    bool extensionApplies(ExtensionDecl* ext, Type* subject, std::vector<GenericArg>* matched);
+    bool isBlanketExtension(const ExtensionDecl* ext);
+    /// Maps the extension's generic parameters to the arguments it applies with.
+    void addExtensionArgs(const AppliedExtension& applied, Substitution& subst);
+    /// checkBounds without diagnostics (bounds, where clauses and type equalities).
+    bool boundsHold(GenericParamList* generics, const Substitution& subst);
+    // ---- WhereClauses.cpp ------------------------------------------------------------------------
+    /// The where clauses whose subject is `type` (an associated type of a generic parameter).
+    void constraintsOn(Type* type, std::vector<GenericConstraintDecl*>& out);
+    /// Adds the bounds where clauses give associated type `type` (`where T.Item : IPrice`).
+    void addConstraintBounds(Type* type, std::vector<Type*>& bases);
+    /// The type `where type == X` makes `type` equal to, or null.
+    Type* equalityFor(Type* type);
     /// Interfaces `type` is known to conform to (declared, from extensions, inherited, from bounds).
     void conformances(Type* type, std::vector<InterfaceDecl*>& out);
     bool conformsTo(Type* type, InterfaceDecl* interface);
@@ -215,6 +240,9 @@ private:
     std::deque<Scope> m_scopes;
     std::unordered_map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
     std::vector<ExtensionDecl*> m_allExtensions;
+    std::vector<ExtensionDecl*> m_builtinExtensions;  // `extension int`, `extension<let N : int> vector<float, N>`
+    std::vector<ExtensionDecl*> m_blanketExtensions;  // `extension<T : IFoo> T`
+    std::vector<std::pair<const ExtensionDecl*, const Type*>> m_applying;  // extensionApplies in progress
     std::unordered_map<const Decl*, GenericParamList*> m_paramLists;  // generic parameter -> its list
     std::vector<AggregateDecl*> m_aggregates;
     std::unordered_set<std::string> m_reportedMissing;

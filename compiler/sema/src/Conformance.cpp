@@ -53,6 +53,48 @@ bool Checker::findWitness(Type* concrete, Decl* req, const Substitution& subst, 
             }
             if (same) return true;
         }
+        // A requirement with a body is its own default: the conforming type need not provide it.
+        if (fn->body) {
+            nearMiss = fn;
+            return true;
+        }
+        return false;
+    }
+    if (auto* ctor = req->as<ConstructorDecl>()) {
+        // `__init(int a, int b)` in an interface: a constructor of the type with the same parameter types.
+        resolveHeader(ctor);
+        std::vector<Type*> want;
+        for (Type* p : info(ctor).paramTypes) want.push_back(substitute(p, subst));
+        if (concrete->kind != TypeKind::Struct) return false;
+        std::vector<Decl*> ctors;
+        auto addCtors = [&](ContainerDecl* c) {
+            for (Decl* m : c->members)
+                if (m->is<ConstructorDecl>()) ctors.push_back(m);
+        };
+        addCtors(static_cast<StructDecl*>(concrete->decl));
+        for (const AppliedExtension& a : extensionsFor(concrete)) addCtors(a.ext);
+        Substitution cs = lookupMember(concrete, "").subst;
+        for (Decl* d : ctors) {
+            resolveHeader(d);
+            nearMiss = d;
+            const std::vector<Type*>& have = info(d).paramTypes;
+            if (have.size() != want.size()) continue;
+            bool same = true;
+            for (size_t i = 0; same && i < want.size(); ++i) {
+                Type* h = substitute(have[i], cs);
+                same = h == want[i] || h->isError() || want[i]->isError();
+            }
+            if (same) return true;
+        }
+        return false;
+    }
+    if (auto* var = req->as<VarDecl>(); var && var->modifiers.has(ModifierKind::Static)) {
+        // `static const int value;`: a static member of the same name.
+        for (Decl* d : f.decls)
+            if (d != req && d->is<VarDecl>() && d->modifiers.has(ModifierKind::Static)) {
+                nearMiss = d;
+                return true;
+            }
         return false;
     }
     if (auto* assoc = req->as<AssociatedTypeDecl>()) {
@@ -105,7 +147,11 @@ void Checker::checkConformances(AggregateDecl* agg) {
                 if (findWitness(concrete, req, subst, nearMiss)) continue;
                 std::string key = typeName(concrete) + "|" + std::to_string(reinterpret_cast<uintptr_t>(req));
                 if (!m_reportedMissing.insert(key).second) continue;
-                std::string what = req->is<AssociatedTypeDecl>() ? "associated type" : req->is<PropertyDecl>() ? "property" : "method";
+                std::string what = req->is<AssociatedTypeDecl>() ? "associated type"
+                                   : req->is<PropertyDecl>()     ? "property"
+                                   : req->is<ConstructorDecl>()  ? "initializer"
+                                   : req->is<VarDecl>()          ? "constant"
+                                                                 : "method";
                 Diagnostic& d = error(DiagCode::MissingRequirement, *agg->bases[i],
                                       "type '" + typeName(concrete) + "' does not conform to interface '" +
                                           std::string(iface->name.text()) + "': missing " + what + " '" +

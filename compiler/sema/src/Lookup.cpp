@@ -121,6 +121,7 @@ void Checker::addBoundArgs(Type* type, Substitution& subst) {
     if (type->kind == TypeKind::GenericParam || type->kind == TypeKind::Associated) {
         resolveHeader(type->decl);
         bases = info(type->decl).bases;
+        addConstraintBounds(type, bases);
     } else if (type->kind == TypeKind::Interface) {
         bases.push_back(type);
     }
@@ -133,9 +134,9 @@ void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
         case TypeKind::Struct: {
             resolveHeader(type->decl);
             bases = info(type->decl).bases;
-            for (ExtensionDecl* ext : extensionsOf(type->decl)) {
-                resolveHeader(ext);
-                bases.insert(bases.end(), info(ext).bases.begin(), info(ext).bases.end());
+            for (const AppliedExtension& a : extensionsFor(type)) {
+                resolveHeader(a.ext);
+                bases.insert(bases.end(), info(a.ext).bases.begin(), info(a.ext).bases.end());
             }
             // A struct inheriting from a struct conforms to what its base conforms to (a cycle of struct
             // bases, already an error, stops at a depth limit).
@@ -153,6 +154,26 @@ void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
         case TypeKind::Associated:
             resolveHeader(type->decl);
             bases = info(type->decl).bases;
+            addConstraintBounds(type, bases);
+            if (!m_blanketExtensions.empty()) {
+                // First the bounds (a blanket extension's own bound is checked against them), then what
+                // blanket extensions add.
+                for (Type* b : bases)
+                    if (b->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(b->decl), out);
+                bases.clear();
+                for (const AppliedExtension& a : extensionsFor(type)) {
+                    resolveHeader(a.ext);
+                    bases.insert(bases.end(), info(a.ext).bases.begin(), info(a.ext).bases.end());
+                }
+            }
+            break;
+        case TypeKind::Scalar:
+        case TypeKind::Vector:
+        case TypeKind::Matrix:
+            for (const AppliedExtension& a : extensionsFor(type)) {
+                resolveHeader(a.ext);
+                bases.insert(bases.end(), info(a.ext).bases.begin(), info(a.ext).bases.end());
+            }
             break;
         default: return;
     }
@@ -165,6 +186,7 @@ bool Checker::hasErrorBound(Type* type) {
     if (type->kind == TypeKind::GenericParam || type->kind == TypeKind::Associated) {
         resolveHeader(type->decl);
         bases = info(type->decl).bases;
+        addConstraintBounds(type, bases);
     } else if (type->kind == TypeKind::Struct) {
         resolveHeader(type->decl);
         bases = info(type->decl).bases;
@@ -198,10 +220,13 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
         case TypeKind::Struct: {
             auto* decl = static_cast<StructDecl*>(type->decl);
             addNamed(decl, name, found.decls);
-            for (ExtensionDecl* ext : extensionsOf(decl)) addNamed(ext, name, found.decls);
             if (decl->generics) {
                 std::vector<GenericArg> args = type->args;
                 found.subst = genericSubst(decl->generics, args);
+            }
+            for (const AppliedExtension& a : extensionsFor(type)) {
+                addNamed(a.ext, name, found.decls);
+                addExtensionArgs(a, found.subst);  // `extension<T : IFoo> Holder<T>`: its T is this type's
             }
             found.subst.thisType = type;
             if (found.decls.empty() && m_baseDepth < kMaxBaseDepth) {
@@ -218,6 +243,7 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
                     }
                 --m_baseDepth;
             }
+            if (found.decls.empty() && !name.empty()) addDefaultImplementations(type, name, found);
             return found;
         }
         case TypeKind::Enum:
@@ -244,10 +270,41 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
             }
             found.subst.thisType = type;
             addBoundArgs(type, found.subst);
+            if (type->kind != TypeKind::Interface && !m_blanketExtensions.empty())
+                for (const AppliedExtension& a : extensionsFor(type)) {
+                    addNamed(a.ext, name, found.decls);
+                    addExtensionArgs(a, found.subst);
+                }
             return found;
         }
+        case TypeKind::Scalar:
+        case TypeKind::Vector:
+        case TypeKind::Matrix:
+            // Members that extensions of builtin types add (`extension int`, `extension<let N : int>
+            // vector<float, N>`, blanket extensions).
+            for (const AppliedExtension& a : extensionsFor(type)) {
+                addNamed(a.ext, name, found.decls);
+                addExtensionArgs(a, found.subst);
+            }
+            found.subst.thisType = type;
+            return found;
         default: return found;
     }
+}
+
+void Checker::addDefaultImplementations(Type* type, std::string_view name, Found& found) {
+    // Requirements with a body (`int getVal() { return 0; }`) of the interfaces the struct conforms to are
+    // its members unless it declares its own (Slang's default implementations).
+    std::vector<InterfaceDecl*> ifaces;
+    conformances(type, ifaces);
+    for (InterfaceDecl* i : ifaces)
+        for (Decl* m : i->members)
+            if (auto* fn = m->as<FuncDecl>(); fn && fn->body && m->name.text() == name) found.decls.push_back(m);
+    if (found.decls.empty()) return;
+    resolveHeader(type->decl);
+    for (Type* b : info(type->decl).bases) addInterfaceArgs(b, found.subst);
+    for (const AppliedExtension& a : extensionsFor(type))
+        for (Type* b : info(a.ext).bases) addInterfaceArgs(b, found.subst);
 }
 
 Type* Checker::substitute(Type* type, const Substitution& subst) {
@@ -260,7 +317,12 @@ Type* Checker::normalize(Type* type) {
         case TypeKind::Associated: {
             Type* base = normalize(type->base);
             if (base->isError()) return base;
-            if (base->kind != TypeKind::Struct) return types.associated(base, static_cast<AssociatedTypeDecl*>(type->decl));
+            if (base->kind != TypeKind::Struct) {
+                Type* assoc = types.associated(base, static_cast<AssociatedTypeDecl*>(type->decl));
+                if (base->kind == TypeKind::GenericParam || base->kind == TypeKind::Associated)
+                    if (Type* equal = equalityFor(assoc)) return equal;  // `where T.Value == int`
+                return assoc;
+            }
             // A concrete type: its member type of that name (a typedef, typealias or nested struct).
             Found f = lookupMember(base, type->decl->name.text());
             for (Decl* d : f.decls)

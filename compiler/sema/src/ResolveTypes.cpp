@@ -320,6 +320,15 @@ bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst,
         Type* subject = substitute(info(c).type, subst);
         for (Type* bound : info(c).bases)
             if (!check(subject, bound, c)) return false;
+        if (Type* equal = info(c).equalType) {
+            Type* want = substitute(equal, subst);
+            if (subject->isError() || want->isError() || subject == want) continue;
+            error(DiagCode::TypeEqualityNotSatisfied, at,
+                  "the where clause '" + typeName(info(c).type) + " == " + typeName(equal) + "' is not satisfied: '" +
+                      typeName(subject) + "' is not '" + typeName(want) + "'")
+                .note(c->span, "where clause declared here");
+            return false;
+        }
     }
     return true;
 }

@@ -7,6 +7,8 @@
 //      where one declaration needs another's, then bodies are checked.
 //   4. conformance: every struct and extension is checked against the interfaces it claims.
 // A module's files (`__include`) and its imports are in Modules.cpp.
+#include <algorithm>
+
 #include "CheckerImpl.h"
 
 namespace facet::compiler {
@@ -196,10 +198,19 @@ void Checker::attachExtensions(size_t first) {
                                               ? types.thisType(static_cast<InterfaceDecl*>(target->decl))
                                               : target;
             info(ext).type = info(ext).bodyScope->selfType;
+        } else if (target->kind == TypeKind::Scalar || target->kind == TypeKind::Vector || target->kind == TypeKind::Matrix ||
+                   (target->kind == TypeKind::GenericParam && ext->generics &&
+                    std::find(ext->generics->params.begin(), ext->generics->params.end(), target->decl) != ext->generics->params.end())) {
+            // `extension int : IFoo`, `extension<let N : int> vector<float, N>`, and the blanket
+            // `extension<T : IFoo> T`: found by extensionsFor, which matches the target against each type.
+            (target->kind == TypeKind::GenericParam ? m_blanketExtensions : m_builtinExtensions).push_back(ext);
+            info(ext).bodyScope->selfType = target;
+            info(ext).type = target;
         } else {
             if (!target->isError())
                 error(DiagCode::InvalidExtensionTarget, *ext->targetType,
-                      "cannot extend '" + typeName(target) + "': only structs and interfaces can be extended");
+                      "cannot extend '" + typeName(target) +
+                          "': only structs, interfaces, builtin scalar, vector and matrix types, and a generic parameter of the extension (a blanket extension) can be extended");
             info(ext).bodyScope->selfType = types.errorType();
             info(ext).type = types.errorType();
         }

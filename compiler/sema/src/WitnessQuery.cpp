@@ -23,6 +23,52 @@ ast::Decl* SemanticChecker::witnessFor(ast::Type* conformer, ast::Type* iface, a
     return found;
 }
 
+namespace {
+
+std::vector<ast::GenericArg> argsFrom(const ast::Substitution& subst, const ast::InterfaceDecl* iface) {
+    std::vector<ast::GenericArg> out;
+    if (!iface->generics) return out;
+    for (ast::Decl* p : iface->generics->params) {
+        const ast::GenericArg* a = subst.find(p);
+        if (!a) return {};
+        out.push_back(*a);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<ast::GenericArg> SemanticChecker::interfaceArgs(ast::Type* appliedBase, const ast::InterfaceDecl* iface) {
+    ast::Substitution subst;
+    m_impl->addInterfaceArgs(appliedBase, subst);
+    return argsFrom(subst, iface);
+}
+
+std::vector<ast::GenericArg> SemanticChecker::interfaceArgsOf(ast::Type* subject, const ast::InterfaceDecl* iface) {
+    if (!iface->generics || !subject) return {};
+    ast::Substitution subst;
+    sema::Checker& c = *m_impl;
+    if (subject->kind == ast::TypeKind::Struct) {
+        c.resolveHeader(subject->decl);
+        for (ast::Type* b : c.info(subject->decl).bases) c.addInterfaceArgs(b, subst);
+    } else {
+        c.addBoundArgs(subject, subst);
+    }
+    return argsFrom(subst, iface);
+}
+
+ast::ConstructorDecl* SemanticChecker::defaultConstructorRequirement(ast::Type* type) {
+    if (!type || (type->kind != ast::TypeKind::GenericParam && type->kind != ast::TypeKind::Associated &&
+                  type->kind != ast::TypeKind::This))
+        return nullptr;
+    std::vector<ast::InterfaceDecl*> ifaces;
+    m_impl->conformances(type, ifaces);
+    for (ast::InterfaceDecl* i : ifaces)
+        for (ast::Decl* m : i->members)
+            if (auto* ctor = m->as<ast::ConstructorDecl>(); ctor && ctor->params.empty()) return ctor;
+    return nullptr;
+}
+
 ast::Type* SemanticChecker::normalize(ast::Type* type) { return m_impl->normalize(type); }
 
 ast::Type* SemanticChecker::substitute(ast::Type* type, const ast::Substitution& subst) {

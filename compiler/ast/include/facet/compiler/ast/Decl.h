@@ -231,12 +231,13 @@ public:
     Expr* defaultValue = nullptr;
 };
 
-/// `subject : bound` from a `where` clause (one per bound).
+/// `subject : bound` from a `where` clause (one per bound), or the type equality `subject == bound`.
 class GenericConstraintDecl : public Decl {
 public:
     FACET_AST_CONCRETE(GenericConstraintDecl)
     Expr* subject = nullptr;
     Expr* bound = nullptr;
+    bool isEquality = false;  // `where T.A == int`
 };
 
 /// The module-level declarations that name a module or file: a dotted path (`a.b`) or a string (`"file"`).

@@ -82,6 +82,9 @@ struct Expr {
     const ast::Decl* decl = nullptr;          // GenericValue parameter, WitnessCall requirement
     const ast::InterfaceDecl* iface = nullptr; // WitnessCall
     Type* subject = nullptr;                  // WitnessCall: the type the requirement is looked up on
+    /// WitnessCall of a generic interface's requirement: the interface's arguments (`IConvert<float>`), so a
+    /// type conforming to IConvert<int> and IConvert<float> is asked for the right one.
+    std::vector<GenericArg> ifaceArgs;
     std::string_view name;                    // Field, Intrinsic, ResourceCall (static or AST-owned text)
     std::vector<GenericArg> genericArgs;
     std::vector<Expr*> operands;
@@ -228,15 +231,24 @@ struct StructDef {
 
 /// What a requirement is satisfied with in one conformance.
 struct Witness {
-    Function* function = nullptr;  // method requirements
+    Function* function = nullptr;  // method and constructor requirements (a default body: the interface's)
     Type* type = nullptr;          // associated types (in terms of the conformer's generic parameters)
+    const Global* value = nullptr; // `static const` requirements: the conformer's constant
+    /// The leading generic arguments `function` takes (its owner's parameters: the struct's, an extension's,
+    /// or `This` for an interface's default body), in terms of the table's parameters.
+    std::vector<GenericArg> args;
 };
 
-/// How a struct (generic or not) conforms to an interface: one entry per requirement of the interface
-/// (requirements of inherited interfaces are in those interfaces' tables). Keyed by the requirement decl.
+/// How a type conforms to an interface: one entry per requirement of the interface (requirements of
+/// inherited interfaces are in those interfaces' tables), keyed by the requirement decl. The conformer is a
+/// struct (its declared conformances) or an extension (what it adds); `pattern` is the type it applies to, in
+/// terms of the struct's or the extension's generic parameters (`Box<T>`, `int`, `vector<float, N>`, `T` for a
+/// blanket extension), and `ifaceArgs` the interface's arguments in the same terms.
 struct WitnessTable {
-    const ast::StructDecl* conformer = nullptr;
+    const ast::Decl* conformer = nullptr;
     const ast::InterfaceDecl* iface = nullptr;
+    Type* pattern = nullptr;
+    std::vector<GenericArg> ifaceArgs;
     std::map<const ast::Decl*, Witness> entries;
 };
 
@@ -271,8 +283,9 @@ public:
     /// struct comes after the structs its fields use).
     std::map<const Type*, StructDef*> instanceOf;
 
-    /// The table for (conformer, iface); null when the struct does not conform to it directly.
-    const WitnessTable* findWitnessTable(const ast::Decl* conformer, const ast::InterfaceDecl* iface) const;
+    /// The table for (conformer, iface, ifaceArgs); null when there is none.
+    const WitnessTable* findWitnessTable(const ast::Decl* conformer, const ast::InterfaceDecl* iface,
+                                         const std::vector<GenericArg>& ifaceArgs = {}) const;
     /// The function named `name` (its source name or qualified name); null when none or several.
     Function* findFunction(std::string_view name) const;
 

@@ -31,6 +31,8 @@ public:
     /// Interfaces: the interfaces they inherit (extensions of them included). Structs and extensions: the
     /// interfaces they declare conformance to. Generic parameters and associated types: their bounds.
     std::vector<Type*> bases;
+    /// A `where A == B` constraint: B (the constraint's subject, A, is `type`).
+    Type* equalType = nullptr;
     /// A compile-time integer value (enum cases, `static const int`, generic value parameters: Param).
     IntVal value;
     /// Where the declaration's header is resolved (the checker's scope; null: the current one). Kept here
@@ -105,6 +107,17 @@ public:
     /// The non-static fields of a struct type (its base struct's first), in declaration order; empty for a
     /// type that is not a struct. The types are as concrete as `concreteStruct`'s arguments make them.
     std::vector<FieldInfo> fieldsOf(ast::Type* concreteStruct);
+    /// The arguments of `iface` (a generic interface in the closure of the applied interface `appliedBase`),
+    /// as `appliedBase` gives them: IConvert<float> for iface IConvert; empty for a non-generic interface.
+    std::vector<ast::GenericArg> interfaceArgs(ast::Type* appliedBase, const ast::InterfaceDecl* iface);
+    /// The arguments `subject` (a generic parameter through its bounds, or a struct through its
+    /// conformances) gives generic interface `iface`; empty when none or not generic.
+    std::vector<ast::GenericArg> interfaceArgsOf(ast::Type* subject, const ast::InterfaceDecl* iface);
+    /// The `__init()` requirement of `type`'s bounds (a generic parameter, associated type or This), or null.
+    ast::ConstructorDecl* defaultConstructorRequirement(ast::Type* type);
+    /// True when extension `ext` applies to `subject` (its target pattern matches and its bounds hold);
+    /// `args` gets the arguments of the extension's generic parameters, in order.
+    bool matchExtension(const ast::ExtensionDecl* ext, ast::Type* subject, std::vector<ast::GenericArg>& args);
 
 private:
     std::unique_ptr<sema::Checker> m_impl;

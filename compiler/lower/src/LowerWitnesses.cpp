@@ -1,0 +1,84 @@
+// Witness tables: for each conformance a struct declares, and for each one an extension adds (to a struct, a
+// builtin type, or to every type satisfying a blanket extension's bounds), one table per interface of the
+// conformance's closure and per interface arguments (`IConvert<int>` and `IConvert<float>` are two). Each
+// entry says which function (or associated type, or constant) satisfies a requirement and which leading
+// generic arguments it takes; specialization picks the table whose pattern matches a concrete type.
+#include "LowererImpl.h"
+
+namespace facet::compiler::lower {
+
+bool Lowerer::ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out) {
+    out.clear();
+    if (owner == nullptr) return true;
+    if (owner->is<InterfaceDecl>()) {
+        GenericArg self;
+        self.type = ownerType;
+        out.push_back(self);
+        return ownerType != nullptr;
+    }
+    if (auto* ext = owner->as<ExtensionDecl>(); ext && ext->generics && !ext->generics->params.empty())
+        return ownerType && m_checker.matchExtension(ext, ownerType, out);
+    if (ownerType && ownerType->kind == TypeKind::Struct) out = ownerType->args;
+    return true;
+}
+
+void Lowerer::addTables(const Decl* conformer, Type* pattern, const std::vector<Type*>& bases) {
+    for (Type* base : bases) {
+        if (!base || base->kind != TypeKind::Interface) continue;
+        for (InterfaceDecl* iface : m_checker.interfaceClosure(static_cast<InterfaceDecl*>(base->decl))) {
+            std::vector<GenericArg> ifaceArgs = m_checker.interfaceArgs(base, iface);
+            if (m_module->findWitnessTable(conformer, iface, ifaceArgs)) continue;
+            ir::WitnessTable* table = m_module->newWitnessTable();
+            table->conformer = conformer;
+            table->iface = iface;
+            table->pattern = pattern;
+            table->ifaceArgs = ifaceArgs;
+            Type* ifaceType = m_types.declType(TypeKind::Interface, iface, ifaceArgs);
+            for (Decl* req : iface->members) {
+                const bool isConstant = req->is<VarDecl>() && req->modifiers.has(ModifierKind::Static);
+                if (!req->is<FuncDecl>() && !req->is<ConstructorDecl>() && !req->is<AssociatedTypeDecl>() && !isConstant) continue;
+                Decl* witness = m_checker.witnessFor(pattern, ifaceType, req);
+                if (!witness) continue;  // already diagnosed by the checker
+                ir::Witness w;
+                if (req->is<AssociatedTypeDecl>()) {
+                    w.type = typeOf(witness);
+                    if (w.type && w.type->kind == TypeKind::TypeOf) w.type = w.type->element;
+                } else if (isConstant) {
+                    auto it = m_module->globalOf.find(witness);
+                    if (it == m_module->globalOf.end()) continue;
+                    w.value = it->second;
+                } else {
+                    auto it = m_module->functionOf.find(witness);
+                    if (it == m_module->functionOf.end()) continue;
+                    w.function = it->second;
+                    if (!ownerArgs(w.function->owner, pattern, w.args)) continue;
+                }
+                table->entries[req] = w;
+            }
+            m_module->witnessTables.push_back(table);
+        }
+    }
+}
+
+void Lowerer::buildWitnessTables() {
+    for (StructDecl* s : m_structDecls) {
+        if (!s->checked) continue;
+        // The conformer seen from inside its own generic parameters (`LightArray<L, N>`).
+        Type* conformer = nullptr;
+        if (ir::StructDef* def = m_module->structOf[s]) {
+            std::vector<GenericArg> args;
+            for (const ir::GenericParam& g : def->generics) {
+                GenericArg a;
+                if (g.isValue) a.value = IntVal::ofParam(static_cast<const GenericValueParamDecl*>(g.decl));
+                else a.type = m_types.genericParam(const_cast<GenericTypeParamDecl*>(static_cast<const GenericTypeParamDecl*>(g.decl)));
+                args.push_back(a);
+            }
+            conformer = m_types.declType(TypeKind::Struct, s, std::move(args));
+        }
+        addTables(s, conformer, s->checked->bases);
+    }
+    for (ExtensionDecl* ext : m_extensionDecls)
+        if (ext->checked && ext->checked->type && !ext->checked->type->isError()) addTables(ext, ext->checked->type, ext->checked->bases);
+}
+
+}  // namespace facet::compiler::lower

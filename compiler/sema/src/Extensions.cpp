@@ -1,0 +1,118 @@
+// Which extensions apply to a type. An extension names its target with a type pattern: a struct or interface
+// (`extension Apple`), a builtin type (`extension int`, `extension<let N : int> vector<float, N>`), an
+// application of a generic struct over the extension's own parameters (`extension<T : IFoo> Holder<T>`),
+// or one of those parameters alone: a blanket extension (`extension<T : IFoo> T : IBar`) of every type that
+// satisfies its bounds. An extension with generic parameters applies to a type when the pattern matches it
+// and the matched arguments satisfy the extension's bounds and where clauses, as Slang decides it.
+#include <algorithm>
+
+#include "CheckerImpl.h"
+
+namespace facet::compiler::sema {
+
+namespace {
+
+bool isBuiltinTarget(const Type* t) {
+    return t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector || t->kind == TypeKind::Matrix;
+}
+
+}  // namespace
+
+bool Checker::isBlanketExtension(const ExtensionDecl* ext) {
+    Type* target = info(const_cast<ExtensionDecl*>(ext)).type;
+    return target && target->kind == TypeKind::GenericParam && ext->generics &&
+           std::find(ext->generics->params.begin(), ext->generics->params.end(), target->decl) != ext->generics->params.end();
+}
+
+bool Checker::extensionApplies(ExtensionDecl* ext, Type* subject, std::vector<GenericArg>* matched) {
+    if (matched) matched->clear();
+    Type* target = info(ext).type;
+    if (target == nullptr || target->isError() || subject == nullptr || subject->isError()) return false;
+    GenericParamList* generics = ext->generics;
+    if (generics == nullptr || generics->params.empty()) {
+        // No parameters: the target is the one type it extends (a struct extension is found by its decl).
+        if (target->kind == TypeKind::Struct) return subject->kind == TypeKind::Struct && subject->decl == target->decl;
+        return target == subject;
+    }
+    // A blanket extension asked about a type while deciding that very question (its bound is satisfied through
+    // the extension itself) does not apply: the recursion stops here instead of looping.
+    std::pair<const ExtensionDecl*, const Type*> key{ext, subject};
+    if (std::find(m_applying.begin(), m_applying.end(), key) != m_applying.end()) return false;
+    if (m_applying.size() >= kMaxBaseDepth) return false;
+    m_applying.push_back(key);
+    struct Pop {
+        std::vector<std::pair<const ExtensionDecl*, const Type*>>& v;
+        ~Pop() { v.pop_back(); }
+    } pop{m_applying};
+    Substitution s;
+    unify(target, subject, generics, s);
+    for (Decl* p : generics->params)
+        if (!s.find(p)) return false;
+    if (substitute(target, s) != subject) return false;
+    if (!boundsHold(generics, s)) return false;
+    if (matched)
+        for (Decl* p : generics->params) matched->push_back(*s.find(p));
+    return true;
+}
+
+bool Checker::boundsHold(GenericParamList* generics, const Substitution& subst) {
+    for (Decl* p : generics->params) {
+        auto* tp = p->as<GenericTypeParamDecl>();
+        if (!tp) continue;
+        resolveHeader(tp);
+        const GenericArg* arg = subst.find(tp);
+        if (!arg || !arg->type) return false;
+        for (Type* bound : info(tp).bases)
+            if (bound->kind == TypeKind::Interface && !conformsTo(arg->type, static_cast<InterfaceDecl*>(bound->decl)))
+                return false;
+    }
+    for (GenericConstraintDecl* c : generics->constraints) {
+        resolveHeader(c);
+        Type* subject = substitute(info(c).type, subst);
+        if (subject->isError()) continue;
+        for (Type* bound : info(c).bases)
+            if (bound->kind == TypeKind::Interface && !conformsTo(subject, static_cast<InterfaceDecl*>(bound->decl)))
+                return false;
+        if (Type* equal = info(c).equalType) {
+            Type* want = substitute(equal, subst);
+            if (!want->isError() && want != subject) return false;
+        }
+    }
+    return true;
+}
+
+std::vector<Checker::AppliedExtension> Checker::extensionsFor(Type* type) {
+    std::vector<AppliedExtension> out;
+    if (type == nullptr || type->isError()) return out;
+    auto consider = [&](ExtensionDecl* ext) {
+        AppliedExtension a;
+        a.ext = ext;
+        if (extensionApplies(ext, type, &a.args)) out.push_back(std::move(a));
+    };
+    if (type->kind == TypeKind::Struct)
+        for (ExtensionDecl* ext : extensionsOf(type->decl)) consider(ext);
+    if (isBuiltinTarget(type))
+        for (ExtensionDecl* ext : m_builtinExtensions) consider(ext);
+    // Blanket extensions apply to structs, builtin types and to generic parameters and associated types
+    // through their bounds (never to interfaces themselves: those are extended by `extension IFoo`).
+    if (type->kind == TypeKind::Struct || isBuiltinTarget(type) || type->kind == TypeKind::GenericParam ||
+        type->kind == TypeKind::Associated || type->kind == TypeKind::This)
+        for (ExtensionDecl* ext : m_blanketExtensions) consider(ext);
+    return out;
+}
+
+void Checker::addExtensionArgs(const AppliedExtension& applied, Substitution& subst) {
+    if (!applied.ext->generics) return;
+    for (size_t i = 0; i < applied.args.size() && i < applied.ext->generics->params.size(); ++i)
+        if (!subst.find(applied.ext->generics->params[i])) subst.map.push_back({applied.ext->generics->params[i], applied.args[i]});
+}
+
+}  // namespace facet::compiler::sema
+
+namespace facet::compiler {
+
+bool SemanticChecker::matchExtension(const ast::ExtensionDecl* ext, ast::Type* subject, std::vector<ast::GenericArg>& args) {
+    return m_impl->extensionApplies(const_cast<ast::ExtensionDecl*>(ext), m_impl->normalize(subject), &args);
+}
+
+}  // namespace facet::compiler
