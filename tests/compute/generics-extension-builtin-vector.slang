@@ -12,7 +12,7 @@ extension<let N : int> vector<float, N> {
     int size() { return N; }
 };
 extension float3 {
-    float3 reversed() { return float3(z, y, this.x); }
+    float3 reversed() { return float3(this.z, this.y, this.x); }
 };
 
 [numthreads(1, 1, 1)]

@@ -172,6 +172,16 @@ ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
 
 ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
     Decl* decl = m_checker.resolvedDecl(expr);
+    if (decl && decl->is<VarDecl>() && decl->modifiers.has(ModifierKind::Static) && decl->parent &&
+        decl->parent->is<InterfaceDecl>() && base->type) {
+        // `T.value` of a `static const` requirement: the conformer's constant, found at specialization.
+        ir::Expr* e = newExpr(ExprOp::WitnessCall, expr->type, *expr);
+        e->decl = decl;
+        e->iface = static_cast<InterfaceDecl*>(decl->parent);
+        e->subject = base->type->kind == TypeKind::TypeOf ? base->type->element : base->type;
+        e->ifaceArgs = m_checker.interfaceArgsOf(e->subject, e->iface);
+        return e;
+    }
     if (decl && (decl->is<EnumCaseDecl>() || decl->is<GenericValueParamDecl>() ||
                  (decl->is<VarDecl>() && m_module->globalOf.count(decl))))
         return lowerName(expr, decl);

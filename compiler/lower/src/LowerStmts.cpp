@@ -28,6 +28,15 @@ void Lowerer::lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out) {
     ir::Stmt* s = m_module->newStmt(StmtOp::Var, var->span.begin);
     s->local = local;
     if (var->init) s->expr = lowerInit(var->init, type);
+    else if (ConstructorDecl* ctor = m_checker.defaultConstructorRequirement(type)) {
+        // `T t;` where T's bounds require `__init()`: it runs, on whatever type T becomes.
+        ir::Expr* e = newExpr(ExprOp::WitnessCall, type, *var);
+        e->decl = ctor;
+        e->iface = static_cast<InterfaceDecl*>(ctor->parent);
+        e->subject = type;
+        e->ifaceArgs = m_checker.interfaceArgsOf(type, e->iface);
+        s->expr = e;
+    }
     out.push_back(s);
 }
 

@@ -261,6 +261,7 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
     CallableDecl* ambiguous = nullptr;  // a candidate as good as best
     Substitution bestSubst;
     int bestCost = kNoConversion;
+    std::vector<std::pair<CallableDecl*, Substitution>> viable;  // the cheapest candidates so far
     std::vector<Failure> failures;
     for (Decl* d : callee.functions) {
         auto* fn = static_cast<CallableDecl*>(d);
@@ -309,25 +310,31 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
             failures.push_back({fn, Failure::Conversion});
             continue;
         }
-        // Ties: a non-generic candidate beats a generic one, a definition its own prototype (same parameter
-        // types); any other tie is ambiguous, as in HLSL.
-        bool generic = fn->generics && !fn->generics->params.empty();
         if (cost < bestCost) {
-            best = fn;
             bestCost = cost;
-            bestSubst = s;
-            ambiguous = nullptr;
-        } else if (cost == bestCost && best) {
-            bool bestGeneric = best->generics && !best->generics->params.empty();
-            if (bestGeneric && !generic) {
-                best = fn;
-                bestSubst = s;
-                ambiguous = nullptr;
-            } else if (bestGeneric == generic && info(best).paramTypes != fi.paramTypes) {
-                ambiguous = fn;
-            } else if (!best->body && fn->body) {
-                best = fn;
+            viable.clear();
+        }
+        if (cost == bestCost) viable.push_back({fn, s});
+    }
+    // Among the cheapest, those no other candidate ranks above (Slang's order: a concrete member before a
+    // requirement, a type's own member before an extension's, a non-generic extension's before a generic
+    // one's, fewer generic parameters before more); a definition and its prototype are one candidate.
+    for (size_t i = 0; i < viable.size(); ++i) {
+        bool beaten = false;
+        for (size_t j = 0; j < viable.size() && !beaten; ++j)
+            beaten = j != i && compareCandidates(viable[j].first, viable[i].first) < 0;
+        if (beaten) continue;
+        if (best == nullptr) {
+            best = viable[i].first;
+            bestSubst = viable[i].second;
+        } else if (info(best).paramTypes == info(viable[i].first).paramTypes &&
+                   (best->generics == nullptr) == (viable[i].first->generics == nullptr)) {
+            if (!best->body && viable[i].first->body) {
+                best = viable[i].first;
+                bestSubst = viable[i].second;
             }
+        } else if (ambiguous == nullptr) {
+            ambiguous = viable[i].first;
         }
     }
     if (best && ambiguous) {
@@ -369,6 +376,23 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
     checkOutArguments(expr, best);
     if (best->is<ConstructorDecl>()) return callee.subst.thisType ? callee.subst.thisType : info(best).type;
     return substitute(info(best).type, bestSubst);
+}
+
+int Checker::compareCandidates(CallableDecl* a, CallableDecl* b) {
+    auto isRequirement = [](const CallableDecl* d) { return d->parent && d->parent->is<InterfaceDecl>(); };
+    if (isRequirement(a) != isRequirement(b)) return isRequirement(a) ? 1 : -1;
+    auto* extA = a->parent ? a->parent->as<ExtensionDecl>() : nullptr;
+    auto* extB = b->parent ? b->parent->as<ExtensionDecl>() : nullptr;
+    if ((extA != nullptr) != (extB != nullptr)) return extA ? 1 : -1;
+    if (extA && extB) {
+        bool genericA = extA->generics && !extA->generics->params.empty();
+        bool genericB = extB->generics && !extB->generics->params.empty();
+        if (genericA != genericB) return genericA ? 1 : -1;
+    }
+    size_t countA = a->generics ? a->generics->params.size() : 0;
+    size_t countB = b->generics ? b->generics->params.size() : 0;
+    if (countA != countB) return countA < countB ? -1 : 1;
+    return 0;
 }
 
 void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {

@@ -146,6 +146,9 @@ public:
     Type* tryResolveTypeImpl(Expr* expr);
     Type* typeOfTypeDecl(Decl* decl, const Substitution& subst);
     Type* applyGeneric(Decl* decl, const std::vector<GenericArg>& args, const Node& at);
+    /// A generic struct named without arguments whose parameters all have defaults: applied to them (null
+    /// otherwise, and inside the struct, where the bare name is its own type).
+    Type* applyAllDefaults(Decl* decl, const Node& at);
     bool evalInt(Expr* expr, IntVal& out, bool diagnose);
     GenericArg resolveGenericArg(Expr* expr, bool wantValue);
     Substitution genericSubst(GenericParamList* generics, const std::vector<GenericArg>& args);
@@ -205,6 +208,8 @@ public:
     Type* construct(CallExpr* expr, Type* type, const std::vector<Type*>& args);
     bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
     void checkOutArguments(CallExpr* expr, CallableDecl* callee);
+    /// Slang's ranking of two equally cheap overloads: < 0 when `a` is preferred, > 0 when `b` is, 0 for a tie.
+    int compareCandidates(CallableDecl* a, CallableDecl* b);
 
     // ---- CheckStmts.cpp --------------------------------------------------------------------------
     void checkStmt(Stmt* stmt);

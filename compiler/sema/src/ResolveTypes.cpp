@@ -107,8 +107,12 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
             if (f.builtinType) result = f.builtinType;
             for (Decl* d : f.decls)
                 if (isTypeDecl(d)) {
-                    result = typeOfTypeDecl(d, f.subst);
                     resolved[expr] = d;
+                    if (Type* defaulted = applyAllDefaults(d, *expr)) {
+                        result = defaulted;
+                        break;
+                    }
+                    result = typeOfTypeDecl(d, f.subst);
                     break;
                 }
             break;
@@ -237,6 +241,21 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
         default: return nullptr;
     }
     return result;
+}
+
+Type* Checker::applyAllDefaults(Decl* decl, const Node& at) {
+    // `Measure m;` for `struct Measure<U = Unit5, let N : int = 2>`: every parameter takes its default, as
+    // `Measure<>` would. Inside the struct itself (or an extension of it) the bare name is the struct's own type.
+    auto* agg = decl->as<StructDecl>();
+    if (!agg || !agg->generics || agg->generics->params.empty()) return nullptr;
+    for (Decl* p : agg->generics->params) {
+        auto* tp = p->as<GenericTypeParamDecl>();
+        auto* vp = p->as<GenericValueParamDecl>();
+        if ((tp && !tp->defaultType) || (vp && !vp->defaultValue)) return nullptr;
+    }
+    for (Scope* s = scope; s; s = s->parent)
+        if (s->selfType && s->selfType->decl == decl) return nullptr;
+    return applyGeneric(decl, {}, at);
 }
 
 GenericArg Checker::resolveGenericArg(Expr* expr, bool wantValue) {

@@ -63,9 +63,9 @@ def case_generics_method_partial_explicit():
 
 
 def case_generics_generic_interface_two():
-    conv_int = lambda x: x * 3
-    conv_float = lambda x: x * 0.5
-    return ints([conv_int(5), int(conv_float(9) * 10.0), conv_int(7), int(conv_float(3) * 2.0)])
+    scale_int = lambda x: x * 3
+    scale_float = lambda x: x * 0.5
+    return ints([scale_int(5), int(scale_float(9.0) * 10.0), scale_int(7), int(scale_float(3.0) * 2.0)])
 
 
 def case_generics_interface_conjunction():
