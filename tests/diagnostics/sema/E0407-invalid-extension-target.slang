@@ -1,3 +1,4 @@
-// Only structs and interfaces can be extended.
+// Structs, interfaces, builtin scalars, vectors and matrices, and a blanket extension's own parameter can be
+// extended; an array type cannot.
 interface IScaled { float scale(); };
-extension float : IScaled { float scale() { return 1.0; } };
+extension float[4] : IScaled { float scale() { return 1.0; } };
