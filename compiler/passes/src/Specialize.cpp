@@ -121,7 +121,7 @@ private:
     static IntVal substituteValue(const IntVal& v, const Substitution& s) {
         if (v.kind != IntVal::Kind::Param) return v;
         const GenericArg* a = s.find(v.param);
-        return a ? a->value : v;
+        return a ? v.applied(a->value) : v;
     }
 
     /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
@@ -361,7 +361,7 @@ private:
                 if (a.type) b.type = s.type(a.type, subst);
                 else if (a.value.kind == IntVal::Kind::Param) {
                     const GenericArg* v = subst.find(a.value.param);
-                    if (v) b.value = v->value;
+                    if (v) b.value = a.value.applied(v->value);
                 }
                 out.push_back(b);
             }

@@ -212,7 +212,7 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             return true;
         case TypeKind::Array:
             if (arg->kind != TypeKind::Array) return true;
-            if (param->count.kind == IntVal::Kind::Param && owns(param->count.param) && !subst.find(param->count.param)) {
+            if (param->count.isPlainParam() && owns(param->count.param) && !subst.find(param->count.param)) {
                 GenericArg a;
                 a.value = arg->count;
                 subst.map.push_back({param->count.param, a});
@@ -223,7 +223,7 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             // `vector<float, N>` against float3 infers N = 3 (and R, C from a matrix).
             if (arg->kind != param->kind || arg->hasSymbolicDims()) return true;
             auto bind = [&](const IntVal& dim, uint32_t value) {
-                if (dim.kind != IntVal::Kind::Param || !owns(dim.param) || subst.find(dim.param)) return;
+                if (!dim.isPlainParam() || !owns(dim.param) || subst.find(dim.param)) return;
                 GenericArg a;
                 a.value = IntVal::constant(value);
                 subst.map.push_back({dim.param, a});
@@ -239,7 +239,7 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             for (size_t i = 0; i < param->args.size() && i < arg->args.size(); ++i) {
                 const GenericArg& p = param->args[i];
                 if (p.type) unify(p.type, arg->args[i].type, generics, subst);
-                else if (p.value.kind == IntVal::Kind::Param && owns(p.value.param) && !subst.find(p.value.param)) {
+                else if (p.value.isPlainParam() && owns(p.value.param) && !subst.find(p.value.param)) {
                     GenericArg a;
                     a.value = arg->args[i].value;
                     subst.map.push_back({p.value.param, a});
@@ -327,7 +327,7 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
         if (best == nullptr) {
             best = viable[i].first;
             bestSubst = viable[i].second;
-        } else if (info(best).paramTypes == info(viable[i].first).paramTypes &&
+        } else if (info(best).paramTypes == info(viable[i].first).paramTypes && best->parent == viable[i].first->parent &&
                    (best->generics == nullptr) == (viable[i].first->generics == nullptr)) {
             if (!best->body && viable[i].first->body) {
                 best = viable[i].first;

@@ -204,6 +204,12 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                     result = types.resource(rk, elem);
                     break;
                 }
+                if (elem->kind == TypeKind::GenericParam || elem->kind == TypeKind::Associated) {
+                    error(DiagCode::NotAvailableYet, *app->args[0],
+                          "vectors and matrices whose element type is a generic parameter ('" + std::string(baseName->name.text()) +
+                              "<" + typeName(elem) + ", ...>') are not supported yet: use a scalar element type");
+                    return expr->type = types.errorType();
+                }
                 if (elem->kind != TypeKind::Scalar) {
                     error(DiagCode::TypeMismatch, *app->args[0], "the element of a vector or matrix must be a scalar type, not '" + typeName(elem) + "'");
                     return expr->type = types.errorType();
@@ -320,6 +326,14 @@ bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst,
     auto check = [&](Type* arg, Type* bound, Decl* param) {
         if (bound->kind != TypeKind::Interface || arg == nullptr || arg->isError()) return true;
         if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl))) return true;
+        if (auto* c = param->as<GenericConstraintDecl>()) {
+            // `where S.Item : IPrice`: named by the clause (a constraint has no name of its own).
+            error(DiagCode::BoundNotSatisfied, at,
+                  "type '" + typeName(arg) + "' does not conform to '" + typeName(bound) + "', required by the where clause '" +
+                      typeName(info(c).type) + " : " + typeName(bound) + "'")
+                .note(c->span, "where clause declared here");
+            return false;
+        }
         error(DiagCode::BoundNotSatisfied, at,
               "type '" + typeName(arg) + "' does not conform to '" + typeName(bound) + "', required by generic parameter '" +
                   std::string(param->name.text()) + "'")
@@ -428,7 +442,26 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
                     ok = false;
                 };
                 if (!l.isConst() || !r.isConst()) {
-                    failHere();
+                    // A generic value parameter in an affine expression (`N * 2`, `N + 1`, `2 * N - 1`) stays
+                    // symbolic until specialization; anything else of a parameter is not a constant here.
+                    const IntVal& p = l.isConst() ? r : l;
+                    const IntVal& c = l.isConst() ? l : r;
+                    const bool affine = p.kind == IntVal::Kind::Param && c.isConst() &&
+                                        (b->op == BinaryOp::Add || b->op == BinaryOp::Mul || (b->op == BinaryOp::Sub && r.isConst()));
+                    if (!affine) {
+                        failHere();
+                        continue;
+                    }
+                    IntVal f = p;
+                    const uint64_t k = uint64_t(c.value);
+                    if (b->op == BinaryOp::Add) f.value = int64_t(uint64_t(p.value) + k);
+                    else if (b->op == BinaryOp::Sub) f.value = int64_t(uint64_t(p.value) - k);
+                    else {
+                        f.value = int64_t(uint64_t(p.value) * k);
+                        f.scale = int64_t(uint64_t(p.scale) * k);
+                    }
+                    if (f.scale == 0) f = IntVal::constant(f.value);
+                    l = f;
                     continue;
                 }
                 const int64_t x = l.value, y = r.value;

@@ -19,6 +19,7 @@ size_t mix(size_t h, size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6
 size_t hashIntVal(size_t h, const IntVal& v) {
     h = mix(h, size_t(v.kind));
     h = mix(h, size_t(v.value));
+    h = mix(h, size_t(v.scale));
     return mix(h, reinterpret_cast<size_t>(v.param));
 }
 
@@ -140,7 +141,7 @@ IntVal rowsOf(const Type* t) { return t->symRows.kind == IntVal::Kind::Param ? t
 IntVal colsOf(const Type* t) { return t->symCols.kind == IntVal::Kind::Param ? t->symCols : IntVal::constant(t->cols); }
 IntVal substituteVal(IntVal v, const Substitution& subst) {
     if (v.kind == IntVal::Kind::Param)
-        if (const GenericArg* arg = subst.find(v.param); arg && arg->value.kind != IntVal::Kind::None) return arg->value;
+        if (const GenericArg* arg = subst.find(v.param); arg && arg->value.kind != IntVal::Kind::None) return v.applied(arg->value);
     return v;
 }
 }  // namespace
@@ -233,10 +234,7 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
                 result = matrixOf(type->scalar, substituteVal(rowsOf(type), subst), substituteVal(colsOf(type), subst));
             break;
         case TypeKind::Array: {
-            IntVal count = type->count;
-            if (count.kind == IntVal::Kind::Param)
-                if (const GenericArg* arg = subst.find(count.param)) count = arg->value;
-            result = array(substituteShared(type->element, subst, done), count);
+            result = array(substituteShared(type->element, subst, done), substituteVal(type->count, subst));
             break;
         }
         case TypeKind::Associated:
@@ -251,8 +249,7 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
             for (const GenericArg& a : type->args) {
                 GenericArg out = a;
                 if (a.type) out.type = substituteShared(a.type, subst, done);
-                if (a.value.kind == IntVal::Kind::Param)
-                    if (const GenericArg* arg = subst.find(a.value.param)) out.value = arg->value;
+                out.value = substituteVal(a.value, subst);
                 args.push_back(out);
             }
             result = declType(type->kind, type->decl, std::move(args));
@@ -268,7 +265,13 @@ namespace {
 
 std::string intValName(const IntVal& v) {
     if (v.kind == IntVal::Kind::Const) return std::to_string(v.value);
-    if (v.kind == IntVal::Kind::Param) return std::string(v.param->name.text());
+    if (v.kind == IntVal::Kind::Param) {
+        std::string s(v.param->name.text());
+        if (v.scale != 1) s += "*" + std::to_string(v.scale);
+        if (v.value > 0) s += "+" + std::to_string(v.value);
+        if (v.value < 0) s += std::to_string(v.value);
+        return s;
+    }
     return "";
 }
 

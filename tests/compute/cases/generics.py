@@ -125,12 +125,6 @@ def case_generics_infer_nested():
     return ints([3 * 10 + 2, first_sum([1, 2], 4), first_sum([1, 1, 5], 2)])
 
 
-def case_generics_infer_vector_element():
-    s = [4, 2, 3, 1]
-    f = [8, 7]
-    return ints([3 * 10 + 5, s[0] * 1000 + s[1] * 100 + s[2] * 10 + s[3], 3, f[0] * 10 + f[1]])
-
-
 def case_generics_value_const_expr():
     fill = lambda n: sum(range(n + 1))
     nested = lambda n: (n + 1) * 2

@@ -48,17 +48,30 @@ enum class ResourceKind : uint8_t {
 };
 
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
-/// generic value parameter (`let N : int`) whose value is only known at specialization.
+/// generic value parameter (`let N : int`) whose value is only known at specialization, or an affine function
+/// of one (`N * 2`, `N + 1`, `2 * N - 1`): scale * N + value.
 struct IntVal {
     enum class Kind : uint8_t { None, Const, Param };
     Kind kind = Kind::None;
-    int64_t value = 0;
+    int64_t value = 0;  // Const: the value; Param: the offset added to scale * param
     const GenericValueParamDecl* param = nullptr;
+    int64_t scale = 1;  // Param only
 
-    static IntVal constant(int64_t v) { return {Kind::Const, v, nullptr}; }
-    static IntVal ofParam(const GenericValueParamDecl* p) { return {Kind::Param, 0, p}; }
+    static IntVal constant(int64_t v) { return {Kind::Const, v, nullptr, 1}; }
+    static IntVal ofParam(const GenericValueParamDecl* p) { return {Kind::Param, 0, p, 1}; }
     bool isConst() const { return kind == Kind::Const; }
-    bool operator==(const IntVal& o) const { return kind == o.kind && value == o.value && param == o.param; }
+    /// The parameter itself (`N`), not a function of it.
+    bool isPlainParam() const { return kind == Kind::Param && scale == 1 && value == 0; }
+    /// This value once its parameter is known to be `arg` (a constant, or another parameter's affine value).
+    IntVal applied(const IntVal& arg) const {
+        if (kind != Kind::Param || arg.kind == Kind::None) return *this;
+        if (arg.kind == Kind::Const) return constant(int64_t(uint64_t(scale) * uint64_t(arg.value) + uint64_t(value)));
+        return {Kind::Param, int64_t(uint64_t(scale) * uint64_t(arg.value) + uint64_t(value)), arg.param,
+                int64_t(uint64_t(scale) * uint64_t(arg.scale))};
+    }
+    bool operator==(const IntVal& o) const {
+        return kind == o.kind && value == o.value && param == o.param && scale == o.scale;
+    }
 };
 
 /// One argument of a generic application: a type, or a value.
