@@ -327,7 +327,11 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
         if (best == nullptr) {
             best = viable[i].first;
             bestSubst = viable[i].second;
-        } else if (info(best).paramTypes == info(viable[i].first).paramTypes && best->parent == viable[i].first->parent &&
+        } else if (best == viable[i].first) {
+            continue;  // found twice (a file included twice, a name seen through two paths)
+        } else if (info(best).paramTypes == info(viable[i].first).paramTypes &&
+                   (best->parent == viable[i].first->parent ||
+                    !(best->parent && best->parent->is<ExtensionDecl>()) && !(viable[i].first->parent && viable[i].first->parent->is<ExtensionDecl>())) &&
                    (best->generics == nullptr) == (viable[i].first->generics == nullptr)) {
             if (!best->body && viable[i].first->body) {
                 best = viable[i].first;
