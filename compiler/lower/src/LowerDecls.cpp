@@ -131,7 +131,15 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
         // An extension with parameters of its own (`extension<T : IFoo> Holder<T>`, a blanket `extension<T>
         // T`, `extension<let N : int> vector<float, N>`) was checked in terms of them: they are the
         // function's leading generics. Without any, a struct's extension takes the struct's.
-        if (ext->generics && !ext->generics->params.empty()) f->generics = genericsOf(ext->generics);
+        if (ownerType && (ownerType->kind == TypeKind::This || ownerType->kind == TypeKind::Interface)) {
+            // `extension IFoo { int helper() { ... } }`: like a default body, generic over the conforming type.
+            auto* iface = static_cast<InterfaceDecl*>(ownerType->decl);
+            ir::GenericParam self;
+            self.decl = iface;
+            self.bounds.push_back(iface);
+            f->generics.push_back(self);
+            ownerType = m_types.thisType(iface);
+        } else if (ext->generics && !ext->generics->params.empty()) f->generics = genericsOf(ext->generics);
         else if (StructDecl* target = structOf(ownerType)) f->generics = genericsOf(target->generics);
     } else if (auto* iface = owner ? owner->as<InterfaceDecl>() : nullptr) {
         // A default body in an interface is generic over the conforming type: `This` is its first parameter.
@@ -232,8 +240,14 @@ void Lowerer::collect(ContainerDecl& container, std::string prefix) {
             Type* target = ext->targetType ? ext->targetType->type : nullptr;
             if (target && target->kind == TypeKind::TypeOf) target = target->element;
             StructDecl* targetStruct = structOf(target);
-            if (!target || target->isError() || target->kind == TypeKind::Interface || target->kind == TypeKind::This)
-                continue;  // interface extensions add conformances, their methods are not lowered
+            if (!target || target->isError()) continue;
+            if (target->kind == TypeKind::Interface || target->kind == TypeKind::This) {
+                // An interface's extension: its methods are generic over the conforming type (its conformances
+                // are the interface's, found through interfaceClosure).
+                for (Decl* d : ext->members)
+                    if (auto* fn = d->as<FuncDecl>(); fn && fn->body) declareFunction(*fn, ext, prefix + nameOf(target->decl) + "_");
+                continue;
+            }
             m_extensionDecls.push_back(ext);
             if (targetStruct) m_extensions[targetStruct].push_back(ext);
             // Builtin and blanket targets are named for what they extend (`int_`, `vector_`, `T_`).

@@ -10,13 +10,16 @@ namespace facet::compiler::lower {
 bool Lowerer::ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out) {
     out.clear();
     if (owner == nullptr) return true;
-    if (owner->is<InterfaceDecl>()) {
+    auto* ext = owner->as<ExtensionDecl>();
+    const bool ofInterface = ext && ext->checked && ext->checked->type &&
+                             (ext->checked->type->kind == TypeKind::This || ext->checked->type->kind == TypeKind::Interface);
+    if (owner->is<InterfaceDecl>() || ofInterface) {
         GenericArg self;
         self.type = ownerType;
         out.push_back(self);
         return ownerType != nullptr;
     }
-    if (auto* ext = owner->as<ExtensionDecl>(); ext && ext->generics && !ext->generics->params.empty())
+    if (ext && ext->generics && !ext->generics->params.empty())
         return ownerType && m_checker.matchExtension(ext, ownerType, out);
     if (ownerType && ownerType->kind == TypeKind::Struct) out = ownerType->args;
     return true;

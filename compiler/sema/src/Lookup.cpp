@@ -297,9 +297,12 @@ void Checker::addDefaultImplementations(Type* type, std::string_view name, Found
     // its members unless it declares its own (Slang's default implementations).
     std::vector<InterfaceDecl*> ifaces;
     conformances(type, ifaces);
-    for (InterfaceDecl* i : ifaces)
+    for (InterfaceDecl* i : ifaces) {
         for (Decl* m : i->members)
             if (auto* fn = m->as<FuncDecl>(); fn && fn->body && m->name.text() == name) found.decls.push_back(m);
+        // and the methods extensions of the interface add (`extension IFoo { int helper() { ... } }`)
+        for (ExtensionDecl* ext : extensionsOf(i)) addNamed(ext, name, found.decls);
+    }
     if (found.decls.empty()) return;
     resolveHeader(type->decl);
     for (Type* b : info(type->decl).bases) addInterfaceArgs(b, found.subst);

@@ -183,3 +183,8 @@ def case_generics_extension_shadowing():
     # Direct's own foo (0) and name() (1) win over the extensions'; Indirect only has the blanket foo (1); the
     # non-generic `extension Indirect` tag (20) wins over the blanket tag (10), which Direct gets.
     return ints([0 * 10 + 1, 0 * 10 + 1, 1 * 100 + (30 + 3), 10 * 100 + 20, 1 + 1])
+
+
+def case_generics_extension_interface_methods():
+    doubled = lambda foo: foo * 2
+    return ints([doubled(6), doubled(4) + 1, (doubled(6) + 100) * 1000 + (doubled(4) + 100)])
