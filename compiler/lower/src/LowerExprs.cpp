@@ -147,6 +147,16 @@ ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
     if (auto it = m_module->globalOf.find(decl); it != m_module->globalOf.end()) {
         ir::Expr* e = newExpr(ExprOp::GlobalRef, it->second->type, *expr);
         e->global = it->second;
+        // A static member of a generic struct is one per application (`PlusOne<Two>.value`): named inside the
+        // struct, it is the struct's own parameters' (lowerMember puts the applied arguments instead).
+        if (auto* owner = decl->parent ? decl->parent->as<StructDecl>() : nullptr; owner && owner->generics)
+            for (Decl* p : owner->generics->params) {
+                GenericArg a;
+                if (auto* tp = p->as<GenericTypeParamDecl>()) a.type = m_types.genericParam(tp);
+                else a.value = IntVal::ofParam(p->as<GenericValueParamDecl>());
+                e->genericArgs.push_back(a);
+            }
+        if (!e->genericArgs.empty() && expr->type && !expr->type->isError()) e->type = expr->type;  // as seen here
         return e;
     }
     if (decl->is<EnumCaseDecl>() && decl->checked) return constInt(decl->checked->value.value, expr->type, expr->span.begin);
@@ -183,8 +193,14 @@ ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
         return e;
     }
     if (decl && (decl->is<EnumCaseDecl>() || decl->is<GenericValueParamDecl>() ||
-                 (decl->is<VarDecl>() && m_module->globalOf.count(decl))))
-        return lowerName(expr, decl);
+                 (decl->is<VarDecl>() && m_module->globalOf.count(decl)))) {
+        ir::Expr* e = lowerName(expr, decl);
+        Type* owner = base->type && base->type->kind == TypeKind::TypeOf ? base->type->element : base->type;
+        if (e && e->op == ExprOp::GlobalRef && !e->genericArgs.empty() && owner && owner->kind == TypeKind::Struct &&
+            owner->decl == decl->parent)
+            e->genericArgs = owner->args;
+        return e;
+    }
     if (base->type && (base->type->kind == TypeKind::TypeOf || base->type->kind == TypeKind::Namespace))
         return decl ? lowerName(expr, decl) : unsupported(*expr, "this static member", expr->type);
     ir::Expr* b = lowerExpr(base);

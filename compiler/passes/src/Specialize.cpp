@@ -202,12 +202,22 @@ private:
         m_out->structs.push_back(inst);
     }
 
-    ir::Global* global(ir::Global* g) {
-        if (auto it = m_globals.find(g); it != m_globals.end()) return it->second;
+    /// The specialized copy of global `g`; a static member of a generic struct gets one per list of the
+    /// struct's arguments (`args`), its initializer and type specialized with them.
+    ir::Global* global(ir::Global* g, const std::vector<GenericArg>& args = {}) {
+        std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>> key{g, {}};
+        for (const GenericArg& a : args) key.second.push_back({a.type, a.type ? 0 : a.value.value});
+        if (auto it = m_globals.find(key); it != m_globals.end()) return it->second;
+        Substitution subst;
+        if (!args.empty())
+            if (auto* owner = g->decl && g->decl->parent ? g->decl->parent->as<StructDecl>() : nullptr; owner && owner->generics)
+                for (size_t i = 0; i < owner->generics->params.size() && i < args.size(); ++i)
+                    subst.map.push_back({owner->generics->params[i], args[i]});
         ir::Global* copy = m_out->newGlobal();
         *copy = *g;
-        copy->type = type(g->type, {});
-        m_globals[g] = copy;
+        copy->type = type(g->type, subst);
+        if (!args.empty()) copy->name += "_" + std::to_string(++m_instancedGlobals);
+        m_globals[key] = copy;
         if (g->group) {
             // A cbuffer travels whole: its layout is the layout of all its members.
             ir::UniformGroup*& group = m_groups[g->group];
@@ -226,11 +236,11 @@ private:
         }
         if (g->init) {
             ir::Function none;
-            Cloner cloner{*this, none, none, {}, 0, {}};
+            Cloner cloner{*this, none, none, subst, 0, {}};
             copy->init = cloner.expr(g->init);
         }
         m_out->globals.push_back(copy);
-        m_out->globalOf[g->decl] = copy;
+        if (args.empty()) m_out->globalOf[g->decl] = copy;
         return copy;
     }
 
@@ -274,7 +284,10 @@ private:
             for (size_t i = 0; i < in->operands.size(); ++i) out->operands[i] = expr(in->operands[i]);
             switch (in->op) {
                 case ExprOp::LocalRef: out->local = locals.at(in->local); break;
-                case ExprOp::GlobalRef: out->global = s.global(in->global); break;
+                case ExprOp::GlobalRef:
+                    out->global = s.global(in->global, substituteArgs(in->genericArgs));
+                    out->genericArgs.clear();
+                    break;
                 case ExprOp::GenericValue: {
                     const GenericArg* a = subst.find(in->decl);
                     if (!a || !a->value.isConst()) {
@@ -429,7 +442,8 @@ private:
     SourceSpan m_at;
     std::unique_ptr<ir::Module> m_out;
     std::map<Key, ir::Function*> m_cache;
-    std::map<const ir::Global*, ir::Global*> m_globals;
+    std::map<std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>>, ir::Global*> m_globals;
+    uint32_t m_instancedGlobals = 0;
     std::map<const ir::UniformGroup*, ir::UniformGroup*> m_groups;
     bool m_failed = false;
 };

@@ -188,3 +188,13 @@ def case_generics_extension_shadowing():
 def case_generics_extension_interface_methods():
     doubled = lambda foo: foo * 2
     return ints([doubled(6), doubled(4) + 1, (doubled(6) + 100) * 1000 + (doubled(4) + 100)])
+
+
+def case_generics_static_const_generic_struct():
+    plus_one = lambda v: v + 1
+    return ints([plus_one(2) * 10 + plus_one(7), 2 * 3 * 100 + 5 * 3, plus_one(7) * 2])
+
+
+def case_generics_interface_generic_method_partial():
+    apply = lambda base, w, u: base + w * 10 + u
+    return ints([apply(100, 2, 9) * 1000 + apply(100, 9, 2), apply(100, 9, 2)])
