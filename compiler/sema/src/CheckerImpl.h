@@ -245,6 +245,8 @@ private:
     std::deque<Scope> m_scopes;
     std::unordered_map<const Decl*, std::vector<ExtensionDecl*>> m_extensions;
     std::vector<ExtensionDecl*> m_allExtensions;
+    /// Some interface has a default body or an extension with methods: struct lookups consult interfaces.
+    bool m_hasDefaultBodies = false;
     std::vector<ExtensionDecl*> m_builtinExtensions;  // `extension int`, `extension<let N : int> vector<float, N>`
     std::vector<ExtensionDecl*> m_blanketExtensions;  // `extension<T : IFoo> T`
     std::vector<std::pair<const ExtensionDecl*, const Type*>> m_applying;  // extensionApplies in progress

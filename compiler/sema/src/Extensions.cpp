@@ -89,8 +89,11 @@ std::vector<Checker::AppliedExtension> Checker::extensionsFor(Type* type) {
         a.ext = ext;
         if (extensionApplies(ext, type, &a.args)) out.push_back(std::move(a));
     };
-    if (type->kind == TypeKind::Struct)
-        for (ExtensionDecl* ext : extensionsOf(type->decl)) consider(ext);
+    if (type->kind == TypeKind::Struct) {
+        auto it = m_extensions.find(type->decl);
+        if (it != m_extensions.end())
+            for (ExtensionDecl* ext : it->second) consider(ext);
+    }
     if (isBuiltinTarget(type))
         for (ExtensionDecl* ext : m_builtinExtensions) consider(ext);
     // Blanket extensions apply to structs, builtin types and to generic parameters and associated types

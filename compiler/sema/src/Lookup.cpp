@@ -243,7 +243,7 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
                     }
                 --m_baseDepth;
             }
-            if (found.decls.empty() && !name.empty()) addDefaultImplementations(type, name, found);
+            if (found.decls.empty() && !name.empty() && m_hasDefaultBodies) addDefaultImplementations(type, name, found);
             return found;
         }
         case TypeKind::Enum:

@@ -139,6 +139,9 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
             if (agg->generics) collectGenerics(agg->generics, pushScope());
             Scope* body = pushScope(selfTypeOf(agg));
             if (auto* ext = agg->as<ExtensionDecl>()) m_allExtensions.push_back(ext);
+            for (Decl* d : agg->members)
+                if (auto* fn = d->as<FuncDecl>(); fn && fn->body && (agg->is<InterfaceDecl>() || agg->is<ExtensionDecl>()))
+                    m_hasDefaultBodies = true;  // a default body, or an extension's method (perhaps of an interface)
             if (agg->is<StructDecl>() || agg->is<ExtensionDecl>()) m_aggregates.push_back(agg);
             collect(agg, body);
             if (auto* e = agg->as<EnumDecl>(); e && !e->isClass)
