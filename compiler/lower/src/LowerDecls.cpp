@@ -147,6 +147,8 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
         self.decl = iface;
         self.bounds.push_back(iface);
         f->generics.push_back(self);
+        // and over a generic interface's own parameters (`interface IGet<T> { T twice() { ... } }`).
+        for (ir::GenericParam& g : genericsOf(iface->generics)) f->generics.push_back(std::move(g));
         ownerType = m_types.thisType(iface);
     } else if (auto* s = owner ? owner->as<StructDecl>() : nullptr) {
         f->generics = genericsOf(s->generics);

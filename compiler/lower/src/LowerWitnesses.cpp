@@ -7,7 +7,7 @@
 
 namespace facet::compiler::lower {
 
-bool Lowerer::ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out) {
+bool Lowerer::ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out, const std::vector<GenericArg>* ifaceArgs) {
     out.clear();
     if (owner == nullptr) return true;
     auto* ext = owner->as<ExtensionDecl>();
@@ -17,6 +17,11 @@ bool Lowerer::ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericA
         GenericArg self;
         self.type = ownerType;
         out.push_back(self);
+        if (auto* iface = owner->as<InterfaceDecl>(); iface && iface->generics && !iface->generics->params.empty()) {
+            // A generic interface's default body also takes the interface's arguments of this conformance.
+            if (!ifaceArgs || ifaceArgs->size() != iface->generics->params.size()) return false;
+            out.insert(out.end(), ifaceArgs->begin(), ifaceArgs->end());
+        }
         return ownerType != nullptr;
     }
     if (ext && ext->generics && !ext->generics->params.empty())
@@ -54,7 +59,7 @@ void Lowerer::addTables(const Decl* conformer, Type* pattern, const std::vector<
                     auto it = m_module->functionOf.find(witness);
                     if (it == m_module->functionOf.end()) continue;
                     w.function = it->second;
-                    if (!ownerArgs(w.function->owner, pattern, w.args)) continue;
+                    if (!ownerArgs(w.function->owner, pattern, w.args, &ifaceArgs)) continue;
                 }
                 table->entries[req] = w;
             }

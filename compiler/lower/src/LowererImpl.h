@@ -30,7 +30,8 @@ public:
     void addTables(const Decl* conformer, Type* pattern, const std::vector<Type*>& bases);
     /// The leading generic arguments of a member function of `owner` called on a value of `ownerType`:
     /// the struct's arguments, the extension's parameters as matched against the type, or `This`.
-    bool ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out);
+    bool ownerArgs(const Decl* owner, Type* ownerType, std::vector<GenericArg>& out,
+                   const std::vector<GenericArg>* ifaceArgs = nullptr);
     void lowerBody(ir::Function& function);
     std::vector<ir::GenericParam> genericsOf(GenericParamList* list);
 

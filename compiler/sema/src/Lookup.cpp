@@ -125,6 +125,14 @@ void Checker::addBoundArgs(Type* type, Substitution& subst) {
     } else if (type->kind == TypeKind::Interface) {
         bases.push_back(type);
     }
+    if (type->kind == TypeKind::Associated && type->base) {
+        // `C.Enumerator : IEnumerator<T>` with C : IEnumerable<int>: the bound's T is what C's bound says.
+        Substitution outer;
+        addBoundArgs(type->base, outer);
+        outer.thisType = type->base;
+        for (Type* b : bases) addInterfaceArgs(types.substitute(b, outer), subst);
+        return;
+    }
     for (Type* b : bases) addInterfaceArgs(b, subst);
 }
 

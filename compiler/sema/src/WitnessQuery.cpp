@@ -48,6 +48,17 @@ std::vector<ast::GenericArg> SemanticChecker::interfaceArgsOf(ast::Type* subject
     if (!iface->generics || !subject) return {};
     ast::Substitution subst;
     sema::Checker& c = *m_impl;
+    if (subject->kind == ast::TypeKind::This && subject->decl == iface) {
+        // Inside the interface (a default body): its own parameters.
+        std::vector<ast::GenericArg> own;
+        for (ast::Decl* p : iface->generics->params) {
+            ast::GenericArg a;
+            if (auto* tp = p->as<ast::GenericTypeParamDecl>()) a.type = c.types.genericParam(tp);
+            else a.value = ast::IntVal::ofParam(p->as<ast::GenericValueParamDecl>());
+            own.push_back(a);
+        }
+        return own;
+    }
     if (subject->kind == ast::TypeKind::Struct) {
         c.resolveHeader(subject->decl);
         for (ast::Type* b : c.info(subject->decl).bases) c.addInterfaceArgs(b, subst);

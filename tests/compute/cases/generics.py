@@ -198,3 +198,7 @@ def case_generics_static_const_generic_struct():
 def case_generics_interface_generic_method_partial():
     apply = lambda base, w, u: base + w * 10 + u
     return ints([apply(100, 2, 9) * 1000 + apply(100, 9, 2), apply(100, 9, 2)])
+
+
+def case_generics_generic_interface_enumerable():
+    return ints([sum(i * i for i in range(4)), 3 + 5, 21 + 21])
