@@ -3,6 +3,7 @@
 // Also a generic interface's default body (`T twice() { return get(); }`), and an extension whose
 // conformance a generic struct's own method satisfies.
 //TEST_INPUT:ubuffer(data=[0 0 0], stride=4):out,name=outputBuffer
+RWStructuredBuffer<int> outputBuffer;
 interface IEnumerator<T> { This moveNext(); bool isEnd(); T getValue(); };
 interface IEnumerable<T> { associatedtype Enumerator : IEnumerator<T>; Enumerator getEnumerator(); };
 struct CountEnum : IEnumerator<int> {
