@@ -221,15 +221,17 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
         case TypeKind::Vector:
         case TypeKind::Matrix: {
             // `vector<float, N>` against float3 infers N = 3 (and R, C from a matrix).
-            if (arg->kind != param->kind || arg->hasSymbolicDims()) return true;
-            auto bind = [&](const IntVal& dim, uint32_t value) {
+            // A symbolic argument (`vector<int, M>` inside another generic) binds N = M.
+            if (arg->kind != param->kind) return true;
+            auto bind = [&](const IntVal& dim, const IntVal& value) {
                 if (!dim.isPlainParam() || !owns(dim.param) || subst.find(dim.param)) return;
                 GenericArg a;
-                a.value = IntVal::constant(value);
+                a.value = value;
                 subst.map.push_back({dim.param, a});
             };
-            bind(param->symCols, arg->cols);
-            bind(param->symRows, arg->rows);
+            bind(param->symCols, arg->symCols.kind == IntVal::Kind::Param ? arg->symCols : IntVal::constant(arg->cols));
+            if (param->kind == TypeKind::Matrix)
+                bind(param->symRows, arg->symRows.kind == IntVal::Kind::Param ? arg->symRows : IntVal::constant(arg->rows));
             return true;
         }
         case TypeKind::Resource:

@@ -202,3 +202,7 @@ def case_generics_interface_generic_method_partial():
 
 def case_generics_generic_interface_enumerable():
     return ints([sum(i * i for i in range(4)), 3 + 5, 21 + 21])
+
+
+def case_generics_extension_builtin_more():
+    return ints([int(2.0 * 10), 5 + 2, 1 + 100, (1 + 2 + 3) + (5 + 6)])
