@@ -112,6 +112,11 @@ Decl* ParserImpl::parseGenericParam() {
         return finish(param);
     }
     if (first.isIdentifier("typename") && peekAt(1).is(TokenKind::Identifier)) advance();
+    if (first.isIdentifier("each") && peekAt(1).is(TokenKind::Identifier)) {
+        // `each T`: a type pack; reported, then parsed as an ordinary parameter so the rest still parses.
+        reportMisuse(DiagCode::NotAvailableYet, first.span(), "variadic generic parameters ('each T') are not supported yet");
+        advance();
+    }
     if (!atName()) {
         errorExpected(DiagCode::ExpectedName, "a generic parameter");
         return nullptr;
@@ -145,6 +150,12 @@ GenericParamList* ParserImpl::parseWhereClauses(GenericParamList* generics, Sour
     while (atWord("where")) {
         advance();
         Expr* subject = nullptr;
+        if (atWord("optional") && peekAt(1).is(TokenKind::Identifier)) {
+            // `where optional T : IFoo` (with `T is IFoo` tests in the body): parsed as a plain constraint,
+            // reported, so it never compiles to code that assumes the conformance.
+            reportMisuse(DiagCode::NotAvailableYet, peek().span(), "optional conformances ('where optional') are not supported yet");
+            advance();
+        }
         do {
             const Token& first = peek();
             Expr* type = parseType();
