@@ -30,8 +30,11 @@ bool Checker::extensionApplies(ExtensionDecl* ext, Type* subject, std::vector<Ge
     if (target == nullptr || target->isError() || subject == nullptr || subject->isError()) return false;
     GenericParamList* generics = ext->generics;
     if (generics == nullptr || generics->params.empty()) {
-        // No parameters: the target is the one type it extends (a struct extension is found by its decl).
-        if (target->kind == TypeKind::Struct) return subject->kind == TypeKind::Struct && subject->decl == target->decl;
+        // No parameters: the target is the one type it extends; `extension S` of a generic S (its own
+        // parameters) extends every application, `extension Box<int>` only that one.
+        if (target->kind == TypeKind::Struct && subject->kind == TypeKind::Struct && subject->decl == target->decl &&
+            target == selfTypeOf(static_cast<AggregateDecl*>(target->decl)))
+            return true;
         return target == subject;
     }
     // A blanket extension asked about a type while deciding that very question (its bound is satisfied through

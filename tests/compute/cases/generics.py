@@ -206,3 +206,7 @@ def case_generics_generic_interface_enumerable():
 
 def case_generics_extension_builtin_more():
     return ints([int(2.0 * 10), 5 + 2, 1 + 100, (1 + 2 + 3) + (5 + 6)])
+
+
+def case_generics_extension_one_application():
+    return ints([8, 3, 4 + 8])
