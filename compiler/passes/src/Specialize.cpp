@@ -71,6 +71,7 @@ private:
     const ir::WitnessTable* findTable(Type* subject, const InterfaceDecl* iface, const std::vector<GenericArg>* ifaceArgs,
                                       Substitution& subst) {
         const ir::WitnessTable* best = nullptr;
+        const ir::WitnessTable* ambiguous = nullptr;
         int bestRank = 4;
         for (const ir::WitnessTable* table : m_source.witnessTables) {
             if (table->iface != iface) continue;
@@ -113,7 +114,17 @@ private:
                 best = table;
                 bestRank = rank;
                 subst = s;
+                ambiguous = nullptr;
+            } else if (rank == bestRank && table->conformer != best->conformer) {
+                ambiguous = table;
             }
+        }
+        if (best && ambiguous) {
+            // Two extensions as specific as each other give the conformance (the checker reports it, E0411,
+            // where it is used): no choice would be Slang's.
+            fail("type '" + typeName(subject) + "' conforms to '" + std::string(iface->name.text()) +
+                 "' through two extensions, neither more specific than the other");
+            return nullptr;
         }
         return best;
     }

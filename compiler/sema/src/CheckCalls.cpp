@@ -374,6 +374,8 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
         return types.errorType();
     }
     resolved[expr] = best;
+    // A bound met through two equally specific extensions is ambiguous (E0411).
+    if (best->generics && !m_blanketExtensions.empty() && !checkBounds(best->generics, bestSubst, *expr)) return types.errorType();
     if (best->generics && !best->generics->params.empty()) {
         std::vector<GenericArg>& recorded = callGenericArgs[expr];
         for (Decl* p : best->generics->params)

@@ -111,6 +111,8 @@ public:
     /// True when `ext` applies to `subject`; `matched` gets the arguments of the extension's parameters.
     bool extensionApplies(ExtensionDecl* ext, Type* subject, std::vector<GenericArg>* matched);
     bool isBlanketExtension(const ExtensionDecl* ext);
+    /// E0411 when `type` gets `iface` from two extensions of the same specificity (and not from itself).
+    bool checkConformanceUnique(Type* type, InterfaceDecl* iface, const Node& at);
     /// Maps the extension's generic parameters to the arguments it applies with.
     void addExtensionArgs(const AppliedExtension& applied, Substitution& subst);
     /// checkBounds without diagnostics (bounds, where clauses and type equalities).

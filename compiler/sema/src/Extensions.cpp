@@ -107,6 +107,43 @@ std::vector<Checker::AppliedExtension> Checker::extensionsFor(Type* type) {
     return out;
 }
 
+bool Checker::checkConformanceUnique(Type* type, InterfaceDecl* iface, const Node& at) {
+    // The struct's own conformances come first; otherwise, among the extensions that give the interface, one
+    // must be more specific than the others (non-generic, then generic of the struct, then blanket).
+    if (type == nullptr || (type->kind != TypeKind::Struct && type->kind != TypeKind::Scalar && type->kind != TypeKind::Vector &&
+                            type->kind != TypeKind::Matrix))
+        return true;
+    std::vector<InterfaceDecl*> closure;
+    if (type->kind == TypeKind::Struct) {
+        resolveHeader(type->decl);
+        for (Type* b : info(type->decl).bases)
+            if (b->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(b->decl), closure);
+        if (std::find(closure.begin(), closure.end(), iface) != closure.end()) return true;
+    }
+    int bestRank = 4;
+    std::vector<ExtensionDecl*> best;
+    for (const AppliedExtension& a : extensionsFor(type)) {
+        closure.clear();
+        resolveHeader(a.ext);
+        for (Type* b : info(a.ext).bases)
+            if (b->kind == TypeKind::Interface) interfaceClosure(static_cast<InterfaceDecl*>(b->decl), closure);
+        if (std::find(closure.begin(), closure.end(), iface) == closure.end()) continue;
+        int rank = !a.ext->generics || a.ext->generics->params.empty() ? 1 : isBlanketExtension(a.ext) ? 3 : 2;
+        if (rank < bestRank) {
+            bestRank = rank;
+            best.clear();
+        }
+        if (rank == bestRank) best.push_back(a.ext);
+    }
+    if (best.size() < 2) return true;
+    error(DiagCode::AmbiguousConformance, at,
+          "type '" + typeName(type) + "' conforms to '" + std::string(iface->name.text()) +
+              "' through two extensions, neither more specific than the other")
+        .note(best[0]->span, "one conformance is here")
+        .note(best[1]->span, "another is here");
+    return false;
+}
+
 void Checker::addExtensionArgs(const AppliedExtension& applied, Substitution& subst) {
     if (!applied.ext->generics) return;
     for (size_t i = 0; i < applied.args.size() && i < applied.ext->generics->params.size(); ++i)

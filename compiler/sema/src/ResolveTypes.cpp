@@ -325,7 +325,8 @@ Type* Checker::applyGeneric(Decl* decl, const std::vector<GenericArg>& given, co
 bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst, const Node& at) {
     auto check = [&](Type* arg, Type* bound, Decl* param) {
         if (bound->kind != TypeKind::Interface || arg == nullptr || arg->isError()) return true;
-        if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl))) return true;
+        if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl)))
+            return checkConformanceUnique(arg, static_cast<InterfaceDecl*>(bound->decl), at);
         if (auto* c = param->as<GenericConstraintDecl>()) {
             // `where S.Item : IPrice`: named by the clause (a constraint has no name of its own).
             error(DiagCode::BoundNotSatisfied, at,
