@@ -59,6 +59,17 @@ void Lowerer::addTables(const Decl* conformer, Type* pattern, const std::vector<
                     auto it = m_module->functionOf.find(witness);
                     if (it == m_module->functionOf.end()) continue;
                     w.function = it->second;
+                    // A method a base struct declares (or its extension): called on the conformer's base part.
+                    const Decl* owner = w.function->owner;
+                    if (auto* ext = owner ? owner->as<ExtensionDecl>() : nullptr) {
+                        Type* t = ext->targetType ? ext->targetType->type : nullptr;
+                        if (t && t->kind == TypeKind::TypeOf) t = t->element;
+                        owner = structOf(t);
+                    }
+                    if (auto* s = conformer->as<StructDecl>(); s && owner && owner->is<StructDecl>() && owner != s && !w.function->isStatic) {
+                        w.function = inheritedWitness(w.function, *const_cast<StructDecl*>(s), pattern);
+                        if (!w.function) continue;
+                    }
                     if (!ownerArgs(w.function->owner, pattern, w.args, &ifaceArgs)) continue;
                 }
                 table->entries[req] = w;
@@ -83,7 +94,22 @@ void Lowerer::buildWitnessTables() {
             }
             conformer = m_types.declType(TypeKind::Struct, s, std::move(args));
         }
-        addTables(s, conformer, s->checked->bases);
+        // Its own conformances and those it inherits from its base struct (at any depth), with what extensions
+        // of the bases add; its own extensions' conformances are tables of their own.
+        std::vector<Type*> bases = s->checked->bases;
+        const StructDecl* level = s;
+        for (int depth = 0; level && level->checked && depth < 32; ++depth) {
+            const StructDecl* next = nullptr;
+            for (Type* b : level->checked->bases)
+                if (b->kind == TypeKind::Struct && b->decl != level) next = static_cast<const StructDecl*>(b->decl);
+            if (next && next->checked) {
+                bases.insert(bases.end(), next->checked->bases.begin(), next->checked->bases.end());
+                for (ExtensionDecl* ext : m_extensions[next])
+                    if (ext->checked) bases.insert(bases.end(), ext->checked->bases.begin(), ext->checked->bases.end());
+            }
+            level = next;
+        }
+        addTables(s, conformer, bases);
     }
     for (ExtensionDecl* ext : m_extensionDecls)
         if (ext->checked && ext->checked->type && !ext->checked->type->isError()) addTables(ext, ext->checked->type, ext->checked->bases);
