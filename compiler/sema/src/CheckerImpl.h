@@ -265,6 +265,7 @@ private:
     std::vector<ExtensionDecl*> m_allExtensions;
     /// Some interface has a default body or an extension with methods: struct lookups consult interfaces.
     bool m_hasDefaultBodies = false;
+    std::unordered_map<const Type*, std::vector<Decl*>> m_defaultMembers;  // addDefaultImplementations' cache
     std::vector<ExtensionDecl*> m_builtinExtensions;  // `extension int`, `extension<let N : int> vector<float, N>`
     std::vector<ExtensionDecl*> m_blanketExtensions;  // `extension<T : IFoo> T`
     std::vector<std::pair<const ExtensionDecl*, const Type*>> m_applying;  // extensionApplies in progress

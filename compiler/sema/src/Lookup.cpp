@@ -303,14 +303,26 @@ Found Checker::lookupMember(Type* type, std::string_view name) {
 void Checker::addDefaultImplementations(Type* type, std::string_view name, Found& found) {
     // Requirements with a body (`int getVal() { return 0; }`) of the interfaces the struct conforms to are
     // its members unless it declares its own (Slang's default implementations).
-    std::vector<InterfaceDecl*> ifaces;
-    conformances(type, ifaces);
-    for (InterfaceDecl* i : ifaces) {
-        for (Decl* m : i->members)
-            if (auto* fn = m->as<FuncDecl>(); fn && fn->body && m->name.text() == name) found.decls.push_back(m);
-        // and the methods extensions of the interface add (`extension IFoo { int helper() { ... } }`)
-        for (ExtensionDecl* ext : extensionsOf(i)) addNamed(ext, name, found.decls);
+    // What the type's interfaces offer is the same for every name: gathered once per type (lookups inside a
+    // struct's methods ask for every identifier), except while a blanket extension's applicability is being
+    // decided, when the conformances seen are incomplete.
+    auto cached = m_defaultMembers.find(type);
+    std::vector<Decl*> computed;
+    if (cached == m_defaultMembers.end()) {
+        std::vector<InterfaceDecl*> ifaces;
+        conformances(type, ifaces);
+        for (InterfaceDecl* i : ifaces) {
+            for (Decl* m : i->members)
+                if (auto* fn = m->as<FuncDecl>(); fn && fn->body) computed.push_back(m);
+            // and the methods extensions of the interface add (`extension IFoo { int helper() { ... } }`)
+            for (ExtensionDecl* ext : extensionsOf(i))
+                for (Decl* m : ext->members) computed.push_back(m);
+        }
+        if (m_applying.empty()) cached = m_defaultMembers.emplace(type, std::move(computed)).first;
     }
+    const std::vector<Decl*>& members = cached != m_defaultMembers.end() ? cached->second : computed;
+    for (Decl* m : members)
+        if (m->name.text() == name) found.decls.push_back(m);
     if (found.decls.empty()) return;
     resolveHeader(type->decl);
     for (Type* b : info(type->decl).bases) addInterfaceArgs(b, found.subst);

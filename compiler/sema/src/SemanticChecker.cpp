@@ -190,6 +190,7 @@ void Checker::checkModule(ModuleDecl& module) {
 }
 
 void Checker::attachExtensions(size_t first) {
+    m_defaultMembers.clear();  // new extensions may add conformances to types seen before
     for (size_t e = first; e < m_allExtensions.size(); ++e) {
         ExtensionDecl* ext = m_allExtensions[e];
         ScopeGuard guard(*this, info(ext).bodyScope->parent);
