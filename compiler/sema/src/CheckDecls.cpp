@@ -88,11 +88,12 @@ void Checker::resolveHeader(Decl* decl) {
         case NodeKind::EnumDecl: {
             auto* e = static_cast<EnumDecl*>(decl);
             di.type = selfTypeOf(e);
-            // `enum class E : uint`: the underlying type must be an integer type.
+            // `enum class E : uint`: the underlying type must be an integer type or bool (Slang's rule).
             for (Expr* base : e->bases) {
                 Type* u = resolveType(base);
-                if (!u->isError() && !(u->kind == TypeKind::Scalar && isIntegerScalar(u->scalar)))
-                    error(DiagCode::TypeMismatch, *base, "the underlying type of an enum must be an integer type, not '" + typeName(u) + "'");
+                if (u->kind == TypeKind::Scalar && !isFloatScalar(u->scalar)) e->underlying = u;
+                else if (!u->isError())
+                    error(DiagCode::TypeMismatch, *base, "the underlying type of an enum must be an integer type or bool, not '" + typeName(u) + "'");
             }
             // Cases count up from the previous one (or from 0); each may set its own value.
             int64_t next = 0;
@@ -322,12 +323,15 @@ void Checker::checkCallableBody(CallableDecl* fn) {
     for (uint32_t i = 0; i < fn->params.size(); ++i) {
         ParamDecl* p = fn->params[i];
         declare(scope, p);
+        checkAttributes(p->attributes);  // `[[vk::location(1)]] float3 position`
         if (p->init) checkExprAs(p->init, di.paramTypes[i], "default argument");
     }
     if (fn->body) {
         CallableDecl* savedFn = currentFunction;
         Type* savedRet = currentReturnType;
         uint32_t savedLoop = loopDepth, savedSwitch = switchDepth;
+        std::vector<std::string_view> savedLabels = std::move(breakLabels);
+        breakLabels.clear();
         currentFunction = fn;
         currentReturnType = fn->is<ConstructorDecl>() ? types.voidType() : di.type;
         loopDepth = switchDepth = 0;
@@ -337,6 +341,7 @@ void Checker::checkCallableBody(CallableDecl* fn) {
         currentReturnType = savedRet;
         loopDepth = savedLoop;
         switchDepth = savedSwitch;
+        breakLabels = std::move(savedLabels);
     }
     popScope();
 }

@@ -95,9 +95,10 @@ std::string GlslWriter::operand(const ir::Expr* e) {
 
 std::string GlslWriter::constant(const ir::Expr* e) {
     const ir::Type* t = e->type;
-    if (t->kind == TypeKind::Enum) return std::to_string(e->intValue);
     if (e->op == ExprOp::ConstInt) {
-        switch (t->scalar) {
+        // An enum's constants are spelled as its underlying type's.
+        const ScalarKind kind = t->kind == TypeKind::Enum ? ast::enumScalar(t) : t->scalar;
+        switch (kind) {
             case ScalarKind::Bool:
                 return e->intValue ? "true" : "false";
             case ScalarKind::UInt:
@@ -110,7 +111,7 @@ std::string GlslWriter::constant(const ir::Expr* e) {
             case ScalarKind::Half:
                 return std::to_string(e->intValue) + ".0";
             default:
-                return scalarTypeName(t->scalar, e->loc), "0";
+                return scalarTypeName(kind, e->loc), "0";
         }
     }
     const double v = e->floatValue;
@@ -158,12 +159,10 @@ std::string GlslWriter::splat(const std::string& scalar, const ir::Type* to, Sou
 }
 
 std::string GlslWriter::zeroOf(const ir::Type* type, SourceLoc at) {
-    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum)
-        return type->kind == TypeKind::Enum       ? "0"
-               : type->scalar == ScalarKind::Bool ? "false"
-               : type->scalar == ScalarKind::UInt ? "0u"
-               : ast::isFloatScalar(type->scalar) ? "0.0"
-                                                  : "0";
+    if (type->kind == TypeKind::Scalar || type->kind == TypeKind::Enum) {
+        const ScalarKind kind = type->kind == TypeKind::Enum ? ast::enumScalar(type) : type->scalar;
+        return kind == ScalarKind::Bool ? "false" : kind == ScalarKind::UInt ? "0u" : ast::isFloatScalar(kind) ? "0.0" : "0";
+    }
     return splat(zeroOf(type->element ? type->element : type, at), type, at);
 }
 
@@ -173,8 +172,7 @@ std::string GlslWriter::convert(const std::string& value, const ir::Type* from, 
         if (ast::typeName(from) == ast::typeName(to)) return value;
         return unsupported(at, "converting " + ast::typeName(from) + " to " + ast::typeName(to));
     }
-    if (to->kind == TypeKind::Enum || from->kind == TypeKind::Enum)
-        return to->kind == TypeKind::Enum ? "int(" + value + ")" : typeName(to, at) + "(" + value + ")";
+    if (to->kind == TypeKind::Enum || from->kind == TypeKind::Enum) return typeName(to, at) + "(" + value + ")";
     if (isMatrix(to) && (!ast::isFloatScalar(from->scalar) || !ast::isFloatScalar(to->scalar)))
         return unsupported(at, "matrix conversions between " + ast::typeName(from) + " and " + ast::typeName(to));
     return typeName(to, at) + "(" + value + ")";
@@ -201,12 +199,15 @@ std::string GlslWriter::expr(const ir::Expr* e) {
         case ExprOp::Deref:
             return internalError(e->loc, "a ParameterBlock dereference after resource legalization");
         case ExprOp::Field: {
+            if (isTransposedArrayField(e))  // its elements are read one by one (Index below)
+                return unsupported(e->loc, "a whole array of column_major matrices as a value");
             const std::string access = op(0) + "." + fieldName(e->operands[0]->type, e->index, e->loc);
             return isTransposedField(e) ? "transpose(" + access + ")" : access;
         }
         case ExprOp::Index: {
             const ir::Type* base = e->operands[0]->type;
             if (base->kind == TypeKind::Resource) return resourceIndex(e, nullptr);
+            if (isTransposedArrayField(e->operands[0])) return "transpose(" + transposedStorage(e) + ")";
             return op(0) + "[" + expr(e->operands[1]) + "]";
         }
         case ExprOp::Swizzle: {
@@ -316,7 +317,15 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             auto it = m_functionNames.find(e->callee);
             if (it == m_functionNames.end()) return internalError(e->loc, "a call of a function outside the module");
             std::string out = it->second + "(";
-            for (size_t i = 0; i < e->operands.size(); ++i) out += (i ? ", " : "") + expr(e->operands[i]);
+            for (size_t i = 0; i < e->operands.size(); ++i) {
+                // An out / inout argument is an l-value: a column_major matrix (stored transposed, read through
+                // transpose()) has none.
+                const bool written = i < e->callee->params.size() &&
+                                     e->callee->params[i].direction != ir::ParamDirection::In;
+                if (written && writesTransposedField(e->operands[i]))
+                    return unsupported(e->operands[i]->loc, "passing (part of) a column_major matrix to an out or inout parameter");
+                out += (i ? ", " : "") + expr(e->operands[i]);
+            }
             return out + ")";
         }
         case ExprOp::Intrinsic:
@@ -325,16 +334,19 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return resourceCall(e);
         case ExprOp::Assign: {
             const ir::Expr* lhs = e->operands[0];
-            for (const ir::Expr* at = lhs;
-                 at->op == ExprOp::Field || at->op == ExprOp::Index || at->op == ExprOp::Swizzle; at = at->operands[0])
-                if (isTransposedField(at)) return unsupported(e->loc, "writing to a column_major field");
+            if (writesTransposedField(lhs)) return transposedFieldStore(e);
             if (lhs->op == ExprOp::Index && lhs->operands[0]->type->kind == TypeKind::Resource &&
                 lhs->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
                 lhs->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D) {
-                if (e->assignOp != ast::AssignOp::Assign)
-                    return unsupported(e->loc, "compound assignment to a storage image element");
+                if (e->assignOp != ast::AssignOp::Assign) return imageCompoundStore(e);
                 return resourceIndex(lhs, e->operands[1]);
             }
+            for (const ir::Expr* at = lhs;
+                 at->op == ExprOp::Field || at->op == ExprOp::Swizzle || at->op == ExprOp::Index; at = at->operands[0])
+                if (at != lhs && at->op == ExprOp::Index && at->operands[0]->type->kind == TypeKind::Resource &&
+                    at->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
+                    at->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D)
+                    return unsupported(e->loc, "writing part of a storage image element (a component or swizzle)");
             const ir::Type* t = lhs->type;
             if (isArrayMatrix(t) && e->assignOp != ast::AssignOp::Assign) {
                 static const std::pair<ast::AssignOp, ast::BinaryOp> kOps[] = {
@@ -361,6 +373,7 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return expr(lhs) + " " + std::string(ast::assignOpSpelling(e->assignOp)) + " " + expr(e->operands[1]);
         }
         case ExprOp::IncDec:
+            if (writesTransposedField(e->operands[0])) return transposedFieldStore(e);
             switch (e->unaryOp) {
                 case ast::UnaryOp::PreIncrement:
                     return "++" + op(0);

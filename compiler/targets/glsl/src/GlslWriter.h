@@ -98,6 +98,15 @@ public:
     std::string arrayMatrixBinary(ast::BinaryOp op, const std::string& a, const std::string& b, const ir::Type* type,
                                   SourceLoc at);
     std::string arrayMatrixMul(const ir::Expr* e);
+    /// A write (assignment or ++/--) into a column_major field: the whole matrix or one element.
+    bool writesTransposedField(const ir::Expr* lhs) const;
+    /// A field holding an array of column_major matrices (each element stored transposed).
+    bool isTransposedArrayField(const ir::Expr* e) const;
+    /// The GLSL storage of a matrix kept transposed (a column_major field, or an element of an array of them);
+    /// empty for any other expression.
+    std::string transposedStorage(const ir::Expr* m);
+    std::string imageCompoundStore(const ir::Expr* e);
+    std::string transposedFieldStore(const ir::Expr* e);
     /// A column_major matrix field, stored transposed (GlslDecls.cpp) and read through transpose().
     bool isTransposedField(const ir::Expr* e) const;
 
@@ -109,7 +118,7 @@ public:
     // ---- GlslResourceCalls.cpp ----------------------------------------------------------------------
     std::string resourceCall(const ir::Expr* e);
     /// `buffer[i]` / `image[p]` / `texture[p]` as an r-value; `assign` set: an image store of `*assign`.
-    std::string resourceIndex(const ir::Expr* e, const ir::Expr* assign);
+    std::string resourceIndex(const ir::Expr* e, const ir::Expr* assign, const std::string* storedText = nullptr);
 
     const ir::Module& m_module;
     const layout::ProgramBindingLayout& m_bindings;

@@ -46,14 +46,17 @@ struct WarningPolicy {
 };
 
 /// How a matrix without a row_major/column_major modifier is laid out in memory (slangc's
-/// -matrix-layout-row-major / -matrix-layout-column-major; column-major is Slang's default).
+/// -matrix-layout-row-major / -matrix-layout-column-major; column-major is Slang's default, row-major Facet's).
 enum class MatrixLayout : uint8_t { ColumnMajor, RowMajor };
 
 struct SessionDesc {
     std::vector<std::string> searchPaths;                       // for `import` and #include, after the file's folder
     std::vector<std::pair<std::string, std::string>> defines;   // -D NAME=VALUE for every file loaded
     WarningPolicy warnings;
-    MatrixLayout defaultMatrixLayout = MatrixLayout::ColumnMajor;
+    /// Facet's storage is row-major (docs/layout.md: each row of a floatRxC is one vector in memory, HLSL's
+    /// row_major); ColumnMajor (Slang's own default, -matrix-layout-column-major) stores every matrix written
+    /// without `row_major` column by column, in the layouts and the code alike.
+    MatrixLayout defaultMatrixLayout = MatrixLayout::RowMajor;
 };
 
 /// A checked module of the session (a file and what it imports).
