@@ -232,7 +232,7 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                 }
                 if (elem->kind == TypeKind::GenericParam || elem->kind == TypeKind::Associated) {
                     error(DiagCode::NotAvailableYet, *app->args[0],
-                          "vectors and matrices whose element type is a generic parameter ('" + std::string(baseName->name.text()) +
+                          "vectors and matrices whose element type is a generic parameter ('" + std::string(baseText) +
                               "<" + typeName(elem) + ", ...>') are not supported yet: use a scalar element type");
                     return expr->type = types.errorType();
                 }
