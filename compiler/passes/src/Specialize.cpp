@@ -61,7 +61,79 @@ private:
 
     bool conforms(Type* type, const InterfaceDecl* iface) {
         if (m_checker.isBuiltinConformance(type, iface)) return true;
-        return type->kind == TypeKind::Struct && m_source.findWitnessTable(type->decl, iface) != nullptr;
+        Substitution subst;
+        return findTable(type, iface, nullptr, subst) != nullptr;
+    }
+
+    /// The witness table by which concrete `subject` conforms to `iface` (with `ifaceArgs` when given), and
+    /// in `subst` what the table's parameters are for it. Several can apply (a struct's own conformance and a
+    /// blanket extension's): as in Slang, the most specific wins: the struct's own, then a non-generic
+    /// extension's, then a generic extension of the struct, then a blanket extension.
+    const ir::WitnessTable* findTable(Type* subject, const InterfaceDecl* iface, const std::vector<GenericArg>* ifaceArgs,
+                                      Substitution& subst) {
+        const ir::WitnessTable* best = nullptr;
+        const ir::WitnessTable* ambiguous = nullptr;
+        int bestRank = 4;
+        for (const ir::WitnessTable* table : m_source.witnessTables) {
+            if (table->iface != iface) continue;
+            Substitution s;
+            int rank = 0;
+            if (auto* sd = table->conformer->as<StructDecl>()) {
+                if (subject->kind != TypeKind::Struct || subject->decl != sd) continue;
+                if (sd->generics)
+                    for (size_t i = 0; i < sd->generics->params.size() && i < subject->args.size(); ++i)
+                        s.map.push_back({sd->generics->params[i], subject->args[i]});
+            } else if (auto* ext = table->conformer->as<ExtensionDecl>()) {
+                std::vector<GenericArg> args;
+                if (!m_checker.matchExtension(ext, subject, args)) continue;
+                const bool generic = ext->generics && !ext->generics->params.empty();
+                if (generic) {
+                    for (size_t i = 0; i < ext->generics->params.size() && i < args.size(); ++i)
+                        s.map.push_back({ext->generics->params[i], args[i]});
+                    rank = table->pattern && table->pattern->kind == TypeKind::GenericParam ? 3 : 2;
+                } else {
+                    rank = 1;
+                    if (subject->kind == TypeKind::Struct)
+                        if (auto* sd = static_cast<StructDecl*>(subject->decl); sd->generics)
+                            for (size_t i = 0; i < sd->generics->params.size() && i < subject->args.size(); ++i)
+                                s.map.push_back({sd->generics->params[i], subject->args[i]});
+                }
+            } else {
+                continue;
+            }
+            if (ifaceArgs && !table->ifaceArgs.empty()) {
+                bool same = table->ifaceArgs.size() == ifaceArgs->size();
+                for (size_t i = 0; same && i < ifaceArgs->size(); ++i) {
+                    const GenericArg& want = (*ifaceArgs)[i];
+                    const GenericArg& have = table->ifaceArgs[i];
+                    if (have.type) same = want.type && m_checker.substitute(have.type, s) == want.type;
+                    else same = !want.type && substituteValue(have.value, s) == want.value;
+                }
+                if (!same) continue;
+            }
+            if (rank < bestRank) {
+                best = table;
+                bestRank = rank;
+                subst = s;
+                ambiguous = nullptr;
+            } else if (rank == bestRank && table->conformer != best->conformer) {
+                ambiguous = table;
+            }
+        }
+        if (best && ambiguous) {
+            // Two extensions as specific as each other give the conformance (the checker reports it, E0411,
+            // where it is used): no choice would be Slang's.
+            fail("type '" + typeName(subject) + "' conforms to '" + std::string(iface->name.text()) +
+                 "' through two extensions, neither more specific than the other");
+            return nullptr;
+        }
+        return best;
+    }
+
+    static IntVal substituteValue(const IntVal& v, const Substitution& s) {
+        if (v.kind != IntVal::Kind::Param) return v;
+        const GenericArg* a = s.find(v.param);
+        return a ? v.applied(a->value) : v;
     }
 
     /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
@@ -77,7 +149,11 @@ private:
             return nullptr;
         }
         Substitution subst;
-        for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) subst.map.push_back({f.generics[i].decl, args[i]});
+        for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) {
+            subst.map.push_back({f.generics[i].decl, args[i]});
+            // An interface's default body: its first generic parameter is the conforming type, `This`.
+            if (f.generics[i].decl->is<InterfaceDecl>()) subst.thisType = args[i].type;
+        }
         ir::Function* out = m_out->newFunction();
         m_cache[key] = out;
         out->name = f.name;
@@ -138,12 +214,22 @@ private:
         m_out->structs.push_back(inst);
     }
 
-    ir::Global* global(ir::Global* g) {
-        if (auto it = m_globals.find(g); it != m_globals.end()) return it->second;
+    /// The specialized copy of global `g`; a static member of a generic struct gets one per list of the
+    /// struct's arguments (`args`), its initializer and type specialized with them.
+    ir::Global* global(ir::Global* g, const std::vector<GenericArg>& args = {}) {
+        std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>> key{g, {}};
+        for (const GenericArg& a : args) key.second.push_back({a.type, a.type ? 0 : a.value.value});
+        if (auto it = m_globals.find(key); it != m_globals.end()) return it->second;
+        Substitution subst;
+        if (!args.empty())
+            if (auto* owner = g->decl && g->decl->parent ? g->decl->parent->as<StructDecl>() : nullptr; owner && owner->generics)
+                for (size_t i = 0; i < owner->generics->params.size() && i < args.size(); ++i)
+                    subst.map.push_back({owner->generics->params[i], args[i]});
         ir::Global* copy = m_out->newGlobal();
         *copy = *g;
-        copy->type = type(g->type, {});
-        m_globals[g] = copy;
+        copy->type = type(g->type, subst);
+        if (!args.empty()) copy->name += "_" + std::to_string(++m_instancedGlobals);
+        m_globals[key] = copy;
         if (g->group) {
             // A cbuffer travels whole: its layout is the layout of all its members.
             ir::UniformGroup*& group = m_groups[g->group];
@@ -162,11 +248,11 @@ private:
         }
         if (g->init) {
             ir::Function none;
-            Cloner cloner{*this, none, none, {}, 0, {}};
+            Cloner cloner{*this, none, none, subst, 0, {}};
             copy->init = cloner.expr(g->init);
         }
         m_out->globals.push_back(copy);
-        m_out->globalOf[g->decl] = copy;
+        if (args.empty()) m_out->globalOf[g->decl] = copy;
         return copy;
     }
 
@@ -210,7 +296,10 @@ private:
             for (size_t i = 0; i < in->operands.size(); ++i) out->operands[i] = expr(in->operands[i]);
             switch (in->op) {
                 case ExprOp::LocalRef: out->local = locals.at(in->local); break;
-                case ExprOp::GlobalRef: out->global = s.global(in->global); break;
+                case ExprOp::GlobalRef:
+                    out->global = s.global(in->global, substituteArgs(in->genericArgs));
+                    out->genericArgs.clear();
+                    break;
                 case ExprOp::GenericValue: {
                     const GenericArg* a = subst.find(in->decl);
                     if (!a || !a->value.isConst()) {
@@ -314,7 +403,7 @@ private:
                 if (a.type) b.type = s.type(a.type, subst);
                 else if (a.value.kind == IntVal::Kind::Param) {
                     const GenericArg* v = subst.find(a.value.param);
-                    if (v) b.value = v->value;
+                    if (v) b.value = a.value.applied(v->value);
                 }
                 out.push_back(b);
             }
@@ -324,19 +413,41 @@ private:
         void resolveWitness(const ir::Expr& in, ir::Expr& out) {
             Type* subject = s.type(in.subject, subst);
             const std::string req = std::string(in.iface->name.text()) + "." + std::string(in.decl->name.text());
-            if (!subject || subject->kind != TypeKind::Struct) {
+            if (!subject || subject->kind == TypeKind::GenericParam || subject->kind == TypeKind::Associated ||
+                subject->kind == TypeKind::This || subject->isError()) {
                 s.fail("the call of '" + req + "' in '" + from.qualifiedName + "' is on '" +
-                       (subject ? typeName(subject) : "?") + "', which is not a concrete struct after specialization");
+                       (subject ? typeName(subject) : "?") + "', which is not a concrete type after specialization");
                 return;
             }
-            const ir::WitnessTable* table = s.m_source.findWitnessTable(subject->decl, in.iface);
+            std::vector<GenericArg> ifaceArgs = substituteArgs(in.ifaceArgs);
+            Substitution tableSubst;
+            const ir::WitnessTable* table = s.findTable(subject, in.iface, &ifaceArgs, tableSubst);
             auto entry = table ? table->entries.find(in.decl) : decltype(table->entries.end()){};
-            if (!table || entry == table->entries.end() || !entry->second.function) {
+            if (!table || entry == table->entries.end() || (!entry->second.function && !entry->second.value)) {
                 s.fail("type '" + typeName(subject) + "' has no witness for '" + req + "'");
                 return;
             }
+            if (const ir::Global* value = entry->second.value) {
+                // `T.value` of a `static const` requirement: the conformer's constant.
+                out.op = ExprOp::GlobalRef;
+                out.global = s.global(const_cast<ir::Global*>(value));
+                out.operands.clear();
+                out.genericArgs.clear();
+                out.decl = nullptr;
+                out.iface = nullptr;
+                out.subject = nullptr;
+                out.ifaceArgs.clear();
+                return;
+            }
             const ir::Function& witness = *entry->second.function;
-            std::vector<GenericArg> args = subject->args;  // the conformer's own generic parameters first
+            // The witness's owner's generic arguments first (the struct's, an extension's, or This).
+            std::vector<GenericArg> args;
+            for (const GenericArg& a : entry->second.args) {
+                GenericArg b = a;
+                if (a.type) b.type = s.type(s.m_checker.substitute(a.type, tableSubst), subst);
+                else b.value = substituteValue(a.value, tableSubst);
+                args.push_back(b);
+            }
             for (const GenericArg& a : substituteArgs(in.genericArgs)) args.push_back(a);
             if (args.size() != witness.generics.size()) {
                 s.fail("the witness '" + witness.qualifiedName + "' of '" + req + "' takes " +
@@ -349,6 +460,7 @@ private:
             out.decl = nullptr;
             out.iface = nullptr;
             out.subject = nullptr;
+            out.ifaceArgs.clear();
         }
     };
 
@@ -359,7 +471,8 @@ private:
     SourceSpan m_at;
     std::unique_ptr<ir::Module> m_out;
     std::map<Key, ir::Function*> m_cache;
-    std::map<const ir::Global*, ir::Global*> m_globals;
+    std::map<std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>>, ir::Global*> m_globals;
+    uint32_t m_instancedGlobals = 0;
     std::map<const ir::UniformGroup*, ir::UniformGroup*> m_groups;
     bool m_failed = false;
 };

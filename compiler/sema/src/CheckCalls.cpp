@@ -234,7 +234,7 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             return true;
         case TypeKind::Array:
             if (arg->kind != TypeKind::Array) return true;
-            if (param->count.kind == IntVal::Kind::Param && owns(param->count.param) && !subst.find(param->count.param)) {
+            if (param->count.isPlainParam() && owns(param->count.param) && !subst.find(param->count.param)) {
                 GenericArg a;
                 a.value = arg->count;
                 subst.map.push_back({param->count.param, a});
@@ -243,15 +243,17 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
         case TypeKind::Vector:
         case TypeKind::Matrix: {
             // `vector<float, N>` against float3 infers N = 3 (and R, C from a matrix).
-            if (arg->kind != param->kind || arg->hasSymbolicDims()) return true;
-            auto bind = [&](const IntVal& dim, uint32_t value) {
-                if (dim.kind != IntVal::Kind::Param || !owns(dim.param) || subst.find(dim.param)) return;
+            // A symbolic argument (`vector<int, M>` inside another generic) binds N = M.
+            if (arg->kind != param->kind) return true;
+            auto bind = [&](const IntVal& dim, const IntVal& value) {
+                if (!dim.isPlainParam() || !owns(dim.param) || subst.find(dim.param)) return;
                 GenericArg a;
-                a.value = IntVal::constant(value);
+                a.value = value;
                 subst.map.push_back({dim.param, a});
             };
-            bind(param->symCols, arg->cols);
-            bind(param->symRows, arg->rows);
+            bind(param->symCols, arg->symCols.kind == IntVal::Kind::Param ? arg->symCols : IntVal::constant(arg->cols));
+            if (param->kind == TypeKind::Matrix)
+                bind(param->symRows, arg->symRows.kind == IntVal::Kind::Param ? arg->symRows : IntVal::constant(arg->rows));
             return true;
         }
         case TypeKind::Resource:
@@ -261,7 +263,7 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
             for (size_t i = 0; i < param->args.size() && i < arg->args.size(); ++i) {
                 const GenericArg& p = param->args[i];
                 if (p.type) unify(p.type, arg->args[i].type, generics, subst);
-                else if (p.value.kind == IntVal::Kind::Param && owns(p.value.param) && !subst.find(p.value.param)) {
+                else if (p.value.isPlainParam() && owns(p.value.param) && !subst.find(p.value.param)) {
                     GenericArg a;
                     a.value = arg->args[i].value;
                     subst.map.push_back({p.value.param, a});
@@ -285,6 +287,7 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
     CallableDecl* ambiguous = nullptr;  // a candidate as good as best
     Substitution bestSubst;
     int bestCost = kNoConversion;
+    std::vector<std::pair<CallableDecl*, Substitution>> viable;  // the cheapest candidates so far
     std::vector<Failure> failures;
     for (Decl* d : callee.functions) {
         auto* fn = static_cast<CallableDecl*>(d);
@@ -303,17 +306,24 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
             for (size_t i = 0; i < callee.explicitArgs.size() && i < fn->generics->params.size(); ++i)
                 s.map.push_back({fn->generics->params[i], callee.explicitArgs[i]});
             for (size_t i = 0; i < args.size(); ++i) unify(fi.paramTypes[i], args[i], fn->generics, s);
-            for (Decl* p : fn->generics->params)
-                if (!s.find(p)) inferFailed = true;
-            if (!inferFailed)
-                for (Decl* p : fn->generics->params)
-                    if (auto* tp = p->as<GenericTypeParamDecl>()) {
-                        resolveHeader(tp);
-                        for (Type* bound : info(tp).bases)
-                            if (bound->kind == TypeKind::Interface &&
-                                !conformsTo(s.find(tp)->type, static_cast<InterfaceDecl*>(bound->decl)))
-                                boundFailed = true;
-                    }
+            // A parameter neither given nor inferred takes its default (`U : IUnit = Unit5`).
+            for (Decl* p : fn->generics->params) {
+                if (s.find(p)) continue;
+                GenericArg def;
+                if (auto* tp = p->as<GenericTypeParamDecl>(); tp && tp->defaultType) {
+                    ScopeGuard g(*this, scopeOf(tp));
+                    def.type = substitute(resolveType(tp->defaultType), s);
+                } else if (auto* vp = p->as<GenericValueParamDecl>(); vp && vp->defaultValue) {
+                    ScopeGuard g(*this, scopeOf(vp));
+                    if (!evalInt(vp->defaultValue, def.value, true)) def.type = types.errorType();
+                } else {
+                    inferFailed = true;
+                    continue;
+                }
+                s.map.push_back({p, def});
+            }
+            // Bounds, where clauses (on associated types too) and type equalities.
+            if (!inferFailed && !boundsHold(fn->generics, s)) boundFailed = true;
         }
         if (inferFailed || boundFailed) {
             failures.push_back({fn, inferFailed ? Failure::Infer : Failure::Bound});
@@ -326,25 +336,35 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
             failures.push_back({fn, Failure::Conversion});
             continue;
         }
-        // Ties: a non-generic candidate beats a generic one, a definition its own prototype (same parameter
-        // types); any other tie is ambiguous, as in HLSL.
-        bool generic = fn->generics && !fn->generics->params.empty();
         if (cost < bestCost) {
-            best = fn;
             bestCost = cost;
-            bestSubst = s;
-            ambiguous = nullptr;
-        } else if (cost == bestCost && best) {
-            bool bestGeneric = best->generics && !best->generics->params.empty();
-            if (bestGeneric && !generic) {
-                best = fn;
-                bestSubst = s;
-                ambiguous = nullptr;
-            } else if (bestGeneric == generic && info(best).paramTypes != fi.paramTypes) {
-                ambiguous = fn;
-            } else if (!best->body && fn->body) {
-                best = fn;
+            viable.clear();
+        }
+        if (cost == bestCost) viable.push_back({fn, s});
+    }
+    // Among the cheapest, those no other candidate ranks above (Slang's order: a concrete member before a
+    // requirement, a type's own member before an extension's, a non-generic extension's before a generic
+    // one's, fewer generic parameters before more); a definition and its prototype are one candidate.
+    for (size_t i = 0; i < viable.size(); ++i) {
+        bool beaten = false;
+        for (size_t j = 0; j < viable.size() && !beaten; ++j)
+            beaten = j != i && compareCandidates(viable[j].first, viable[i].first) < 0;
+        if (beaten) continue;
+        if (best == nullptr) {
+            best = viable[i].first;
+            bestSubst = viable[i].second;
+        } else if (best == viable[i].first) {
+            continue;  // found twice (a file included twice, a name seen through two paths)
+        } else if (info(best).paramTypes == info(viable[i].first).paramTypes &&
+                   (best->parent == viable[i].first->parent ||
+                    !(best->parent && best->parent->is<ExtensionDecl>()) && !(viable[i].first->parent && viable[i].first->parent->is<ExtensionDecl>())) &&
+                   (best->generics == nullptr) == (viable[i].first->generics == nullptr)) {
+            if (!best->body && viable[i].first->body) {
+                best = viable[i].first;
+                bestSubst = viable[i].second;
             }
+        } else if (ambiguous == nullptr) {
+            ambiguous = viable[i].first;
         }
     }
     if (best && ambiguous) {
@@ -378,6 +398,8 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
         return types.errorType();
     }
     resolved[expr] = best;
+    // A bound met through two equally specific extensions is ambiguous (E0411).
+    if (best->generics && !m_blanketExtensions.empty() && !checkBounds(best->generics, bestSubst, *expr)) return types.errorType();
     if (best->generics && !best->generics->params.empty()) {
         std::vector<GenericArg>& recorded = callGenericArgs[expr];
         for (Decl* p : best->generics->params)
@@ -386,6 +408,23 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
     checkOutArguments(expr, best);
     if (best->is<ConstructorDecl>()) return callee.subst.thisType ? callee.subst.thisType : info(best).type;
     return substitute(info(best).type, bestSubst);
+}
+
+int Checker::compareCandidates(CallableDecl* a, CallableDecl* b) {
+    auto isRequirement = [](const CallableDecl* d) { return d->parent && d->parent->is<InterfaceDecl>(); };
+    if (isRequirement(a) != isRequirement(b)) return isRequirement(a) ? 1 : -1;
+    auto* extA = a->parent ? a->parent->as<ExtensionDecl>() : nullptr;
+    auto* extB = b->parent ? b->parent->as<ExtensionDecl>() : nullptr;
+    if ((extA != nullptr) != (extB != nullptr)) return extA ? 1 : -1;
+    if (extA && extB) {
+        bool genericA = extA->generics && !extA->generics->params.empty();
+        bool genericB = extB->generics && !extB->generics->params.empty();
+        if (genericA != genericB) return genericA ? 1 : -1;
+    }
+    size_t countA = a->generics ? a->generics->params.size() : 0;
+    size_t countB = b->generics ? b->generics->params.size() : 0;
+    if (countA != countB) return countA < countB ? -1 : 1;
+    return 0;
 }
 
 void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {

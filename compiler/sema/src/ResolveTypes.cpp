@@ -126,8 +126,12 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
             if (f.builtinType) result = f.builtinType;
             for (Decl* d : f.decls)
                 if (isTypeDecl(d)) {
-                    result = typeOfTypeDecl(d, f.subst);
                     resolved[expr] = d;
+                    if (Type* defaulted = applyAllDefaults(d, *expr)) {
+                        result = defaulted;
+                        break;
+                    }
+                    result = typeOfTypeDecl(d, f.subst);
                     break;
                 }
             break;
@@ -229,6 +233,12 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                     result = types.resource(rk, elem);
                     break;
                 }
+                if (elem->kind == TypeKind::GenericParam || elem->kind == TypeKind::Associated) {
+                    error(DiagCode::NotAvailableYet, *app->args[0],
+                          "vectors and matrices whose element type is a generic parameter ('" + std::string(baseText) +
+                              "<" + typeName(elem) + ", ...>') are not supported yet: use a scalar element type");
+                    return expr->type = types.errorType();
+                }
                 if (elem->kind != TypeKind::Scalar) {
                     error(DiagCode::TypeMismatch, *app->args[0], "the element of a vector or matrix must be a scalar type, not '" + typeName(elem) + "'");
                     return expr->type = types.errorType();
@@ -266,6 +276,21 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
         default: return nullptr;
     }
     return result;
+}
+
+Type* Checker::applyAllDefaults(Decl* decl, const Node& at) {
+    // `Measure m;` for `struct Measure<U = Unit5, let N : int = 2>`: every parameter takes its default, as
+    // `Measure<>` would. Inside the struct itself (or an extension of it) the bare name is the struct's own type.
+    auto* agg = decl->as<StructDecl>();
+    if (!agg || !agg->generics || agg->generics->params.empty()) return nullptr;
+    for (Decl* p : agg->generics->params) {
+        auto* tp = p->as<GenericTypeParamDecl>();
+        auto* vp = p->as<GenericValueParamDecl>();
+        if ((tp && !tp->defaultType) || (vp && !vp->defaultValue)) return nullptr;
+    }
+    for (Scope* s = scope; s; s = s->parent)
+        if (s->selfType && s->selfType->decl == decl) return nullptr;
+    return applyGeneric(decl, {}, at);
 }
 
 GenericArg Checker::resolveGenericArg(Expr* expr, bool wantValue) {
@@ -329,7 +354,16 @@ Type* Checker::applyGeneric(Decl* decl, const std::vector<GenericArg>& given, co
 bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst, const Node& at) {
     auto check = [&](Type* arg, Type* bound, Decl* param) {
         if (bound->kind != TypeKind::Interface || arg == nullptr || arg->isError()) return true;
-        if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl))) return true;
+        if (conformsTo(arg, static_cast<InterfaceDecl*>(bound->decl)))
+            return checkConformanceUnique(arg, static_cast<InterfaceDecl*>(bound->decl), at);
+        if (auto* c = param->as<GenericConstraintDecl>()) {
+            // `where S.Item : IPrice`: named by the clause (a constraint has no name of its own).
+            error(DiagCode::BoundNotSatisfied, at,
+                  "type '" + typeName(arg) + "' does not conform to '" + typeName(bound) + "', required by the where clause '" +
+                      typeName(info(c).type) + " : " + typeName(bound) + "'")
+                .note(c->span, "where clause declared here");
+            return false;
+        }
         error(DiagCode::BoundNotSatisfied, at,
               "type '" + typeName(arg) + "' does not conform to '" + typeName(bound) + "', required by generic parameter '" +
                   std::string(param->name.text()) + "'")
@@ -349,6 +383,15 @@ bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst,
         Type* subject = substitute(info(c).type, subst);
         for (Type* bound : info(c).bases)
             if (!check(subject, bound, c)) return false;
+        if (Type* equal = info(c).equalType) {
+            Type* want = substitute(equal, subst);
+            if (subject->isError() || want->isError() || subject == want) continue;
+            error(DiagCode::TypeEqualityNotSatisfied, at,
+                  "the where clause '" + typeName(info(c).type) + " == " + typeName(equal) + "' is not satisfied: '" +
+                      typeName(subject) + "' is not '" + typeName(want) + "'")
+                .note(c->span, "where clause declared here");
+            return false;
+        }
     }
     return true;
 }
@@ -429,7 +472,26 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
                     ok = false;
                 };
                 if (!l.isConst() || !r.isConst()) {
-                    failHere();
+                    // A generic value parameter in an affine expression (`N * 2`, `N + 1`, `2 * N - 1`) stays
+                    // symbolic until specialization; anything else of a parameter is not a constant here.
+                    const IntVal& p = l.isConst() ? r : l;
+                    const IntVal& c = l.isConst() ? l : r;
+                    const bool affine = p.kind == IntVal::Kind::Param && c.isConst() &&
+                                        (b->op == BinaryOp::Add || b->op == BinaryOp::Mul || (b->op == BinaryOp::Sub && r.isConst()));
+                    if (!affine) {
+                        failHere();
+                        continue;
+                    }
+                    IntVal f = p;
+                    const uint64_t k = uint64_t(c.value);
+                    if (b->op == BinaryOp::Add) f.value = int64_t(uint64_t(p.value) + k);
+                    else if (b->op == BinaryOp::Sub) f.value = int64_t(uint64_t(p.value) - k);
+                    else {
+                        f.value = int64_t(uint64_t(p.value) * k);
+                        f.scale = int64_t(uint64_t(p.scale) * k);
+                    }
+                    if (f.scale == 0) f = IntVal::constant(f.value);
+                    l = f;
                     continue;
                 }
                 const int64_t x = l.value, y = r.value;

@@ -7,6 +7,8 @@
 //      where one declaration needs another's, then bodies are checked.
 //   4. conformance: every struct and extension is checked against the interfaces it claims.
 // A module's files (`__include`) and its imports are in Modules.cpp.
+#include <algorithm>
+
 #include "CheckerImpl.h"
 
 namespace facet::compiler {
@@ -141,6 +143,9 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
             if (agg->generics) collectGenerics(agg->generics, pushScope());
             Scope* body = pushScope(selfTypeOf(agg));
             if (auto* ext = agg->as<ExtensionDecl>()) m_allExtensions.push_back(ext);
+            for (Decl* d : agg->members)
+                if (auto* fn = d->as<FuncDecl>(); fn && fn->body && (agg->is<InterfaceDecl>() || agg->is<ExtensionDecl>()))
+                    m_hasDefaultBodies = true;  // a default body, or an extension's method (perhaps of an interface)
             if (agg->is<StructDecl>() || agg->is<ExtensionDecl>()) m_aggregates.push_back(agg);
             collect(agg, body);
             if (auto* e = agg->as<EnumDecl>(); e && !e->isClass)
@@ -189,6 +194,7 @@ void Checker::checkModule(ModuleDecl& module) {
 }
 
 void Checker::attachExtensions(size_t first) {
+    m_defaultMembers.clear();  // new extensions may add conformances to types seen before
     for (size_t e = first; e < m_allExtensions.size(); ++e) {
         ExtensionDecl* ext = m_allExtensions[e];
         ScopeGuard guard(*this, info(ext).bodyScope->parent);
@@ -200,10 +206,19 @@ void Checker::attachExtensions(size_t first) {
                                               ? types.thisType(static_cast<InterfaceDecl*>(target->decl))
                                               : target;
             info(ext).type = info(ext).bodyScope->selfType;
+        } else if (target->kind == TypeKind::Scalar || target->kind == TypeKind::Vector || target->kind == TypeKind::Matrix ||
+                   (target->kind == TypeKind::GenericParam && ext->generics &&
+                    std::find(ext->generics->params.begin(), ext->generics->params.end(), target->decl) != ext->generics->params.end())) {
+            // `extension int : IFoo`, `extension<let N : int> vector<float, N>`, and the blanket
+            // `extension<T : IFoo> T`: found by extensionsFor, which matches the target against each type.
+            (target->kind == TypeKind::GenericParam ? m_blanketExtensions : m_builtinExtensions).push_back(ext);
+            info(ext).bodyScope->selfType = target;
+            info(ext).type = target;
         } else {
             if (!target->isError())
                 error(DiagCode::InvalidExtensionTarget, *ext->targetType,
-                      "cannot extend '" + typeName(target) + "': only structs and interfaces can be extended");
+                      "cannot extend '" + typeName(target) +
+                          "': only structs, interfaces, builtin scalar, vector and matrix types, and a generic parameter of the extension (a blanket extension) can be extended");
             info(ext).bodyScope->selfType = types.errorType();
             info(ext).type = types.errorType();
         }
