@@ -187,13 +187,13 @@ void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
         case TypeKind::Scalar:
         case TypeKind::Vector:
         case TypeKind::Matrix:
+            // The core module's conformances of builtin scalars and vectors, then what extensions add.
+            if (type->kind != TypeKind::Matrix) addBuiltinConformances(type, out);
             for (const AppliedExtension& a : extensionsFor(type)) {
                 resolveHeader(a.ext);
                 bases.insert(bases.end(), info(a.ext).bases.begin(), info(a.ext).bases.end());
             }
             break;
-        case TypeKind::Scalar:
-        case TypeKind::Vector: addBuiltinConformances(type, out); return;
         default: return;
     }
     for (Type* b : bases)
