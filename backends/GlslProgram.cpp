@@ -29,15 +29,6 @@ std::string prepareGlsl(Backend backend, const std::string& source) {
            kPrelude + rest;
 }
 
-static glsl::Stage toGlslStage(ShaderStage stage) {
-    switch (stage) {
-        case ShaderStage::Vertex: return glsl::Stage::Vertex;
-        case ShaderStage::Fragment: return glsl::Stage::Fragment;
-        case ShaderStage::Compute: return glsl::Stage::Compute;
-    }
-    return glsl::Stage::Vertex;
-}
-
 Result<Ref<ShaderProgram>> createGlslProgram(Device& device, const std::vector<GlslStage>& stages,
                                              std::vector<Ref<BlockLayout>> blocks, const std::string& label) {
     ProgramDesc desc;
@@ -50,7 +41,7 @@ Result<Ref<ShaderProgram>> createGlslProgram(Device& device, const std::vector<G
         if (device.backend() == Backend::Vulkan) {
             glsl::CompileOptions options;
             options.debugName = label + "." + std::string(shaderStageName(source.stage));
-            Result<std::vector<uint32_t>> spirv = glsl::compileGlslToSpirv(toGlslStage(source.stage), text, options);
+            Result<std::vector<uint32_t>> spirv = glsl::compileGlslToSpirv(source.stage, text, options);
             if (!spirv.ok()) return spirv.error();
             // Every SPIR-V module handed to a driver passes spirv-val first.
             FACET_TRY(glsl::validateSpirv(spirv.value()));

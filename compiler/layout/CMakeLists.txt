@@ -7,6 +7,7 @@ add_library(facet_compiler_layout STATIC
   src/BlockBindingLayout.cpp
   src/CombinedPairs.cpp
   src/ShaderParameters.cpp
-  src/ProgramBindingLayout.cpp)
+  src/ProgramBindingLayout.cpp
+  src/VertexInputs.cpp)
 target_include_directories(facet_compiler_layout PUBLIC include)
 target_link_libraries(facet_compiler_layout PUBLIC facet_compiler_sema)

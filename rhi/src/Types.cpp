@@ -51,15 +51,6 @@ std::string_view formatName(Format format) {
     return "unknown";
 }
 
-std::string_view shaderStageName(ShaderStage stage) {
-    switch (stage) {
-        case ShaderStage::Vertex: return "vertex";
-        case ShaderStage::Fragment: return "fragment";
-        case ShaderStage::Compute: return "compute";
-    }
-    return "unknown";
-}
-
 uint32_t vertexFormatSize(VertexFormat format) {
     switch (format) {
         case VertexFormat::Float: return 4;
@@ -72,6 +63,20 @@ uint32_t vertexFormatSize(VertexFormat format) {
         case VertexFormat::Uint4: return 16;
     }
     return 0;
+}
+
+std::string_view vertexFormatName(VertexFormat format) {
+    switch (format) {
+        case VertexFormat::Float: return "Float";
+        case VertexFormat::Float2: return "Float2";
+        case VertexFormat::Float3: return "Float3";
+        case VertexFormat::Float4: return "Float4";
+        case VertexFormat::UByte4Norm: return "UByte4Norm";
+        case VertexFormat::Uint: return "Uint";
+        case VertexFormat::Uint2: return "Uint2";
+        case VertexFormat::Uint4: return "Uint4";
+    }
+    return "unknown";
 }
 
 }  // namespace facet::rhi

@@ -19,19 +19,6 @@ const fc::Kernel* kernelOf(const fc::CompiledProgram& program, fc::Stage stage) 
     return nullptr;
 }
 
-namespace {
-
-glsl::Stage glslStage(fc::Stage stage) {
-    switch (stage) {
-        case fc::Stage::Vertex: return glsl::Stage::Vertex;
-        case fc::Stage::Fragment: return glsl::Stage::Fragment;
-        case fc::Stage::Compute: return glsl::Stage::Compute;
-    }
-    return glsl::Stage::Compute;
-}
-
-}  // namespace
-
 Result<const fc::CompiledProgram*> compileAndCheck(fc::Session& session, const fc::Module& module,
                                                    const std::string& vertex, const std::string& fragment,
                                                    const std::vector<std::string>& typeArgs, fc::Target target) {
@@ -60,7 +47,7 @@ Result<const fc::CompiledProgram*> compileAndCheck(fc::Session& session, const f
         }
     } else if (target == fc::Target::GlslOpenGL) {
         std::vector<std::pair<glsl::Stage, std::string>> stages;
-        for (const fc::Kernel& k : program.value()->kernels) stages.push_back({glslStage(k.stage), k.code});
+        for (const fc::Kernel& k : program.value()->kernels) stages.push_back({k.stage, k.code});
         Status linked = glsl::checkOpenGlProgram(stages, variant);
         if (!linked.ok()) return makeError(variant + ": GL link: " + linked.message());
     }

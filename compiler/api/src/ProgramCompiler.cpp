@@ -7,6 +7,7 @@
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"
+#include "facet/compiler/layout/VertexInputs.h"
 #include "facet/compiler/passes/Specialize.h"
 #include "facet/compiler/targets/GlslEmitter.h"
 #include "facet/compiler/targets/TextureSamplerUses.h"
@@ -22,28 +23,10 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 std::string requestKey(const ProgramRequest& request) {
     std::string key = targetName(request.target);
     for (const EntryPointRef& e : request.entryPoints)
-        key += "|" + std::to_string(reinterpret_cast<uintptr_t>(e.decl)) + ":" + stageName(e.stage);
+        key += "|" + std::to_string(reinterpret_cast<uintptr_t>(e.decl)) + ":" + shaderStageName(e.stage);
     for (const SpecializationArg& a : request.args)
         key += a.isValue ? "|v" + std::to_string(a.value) : "|t" + std::to_string(reinterpret_cast<uintptr_t>(a.type.type));
     return key;
-}
-
-ir::Stage irStage(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return ir::Stage::Vertex;
-        case Stage::Fragment: return ir::Stage::Fragment;
-        case Stage::Compute: return ir::Stage::Compute;
-    }
-    return ir::Stage::None;
-}
-
-glsl::Stage glslangStage(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return glsl::Stage::Vertex;
-        case Stage::Fragment: return glsl::Stage::Fragment;
-        case Stage::Compute: return glsl::Stage::Compute;
-    }
-    return glsl::Stage::Compute;
 }
 
 std::vector<ast::GenericArg> genericArgsOf(const std::vector<SpecializationArg>& args, size_t count) {
@@ -139,7 +122,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
         // The stage is the request's: a function without [shader] may be an entry of any stage. Set on the
         // kernel's own copy, so the session's generic IR stays as lowered.
-        specializedEntry->stage = irStage(entry.stage);
+        specializedEntry->stage = entry.stage;
         kernel.specializeSeconds = secondsSince(phase);
         phase = Clock::now();
         auto code = targets::emitGlsl(*specialized.value(), *specializedEntry, program->bindings, flavor,
@@ -148,13 +131,14 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         kernel.emitSeconds = secondsSince(phase);
         kernel.entryName = entry.name;
         kernel.stage = entry.stage;
+        if (entry.stage == Stage::Vertex) kernel.vertexInputs = layout::vertexInputs(*entry.decl, checker, argsOf[e]);
         kernel.code = std::move(code.value());
         for (int i = 0; i < 3; ++i) kernel.numThreads[i] = entryFunction.numThreads[i];
         if (request.target == Target::Spirv) {
             glsl::CompileOptions options;
             options.debugName = entry.name;
             phase = Clock::now();
-            auto spirv = glsl::compileGlslToSpirv(glslangStage(entry.stage), kernel.code, options);
+            auto spirv = glsl::compileGlslToSpirv(entry.stage, kernel.code, options);
             if (!spirv.ok())
                 return makeError("internal error: glslang rejected the GLSL emitted for '" + entry.name +
                                  "':\n" + spirv.message());

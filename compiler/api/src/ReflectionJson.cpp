@@ -167,7 +167,7 @@ std::string reflectionJson(const CompiledProgram& program, const std::string& so
     for (const Kernel& k : program.kernels) {
         json.beginObject();
         json.field("name", k.entryName);
-        json.field("stage", stageName(k.stage));
+        json.field("stage", shaderStageName(k.stage));
         if (k.stage == Stage::Compute)
             json.numbers("threadGroupSize", {k.numThreads[0], k.numThreads[1], k.numThreads[2]});
         json.endObject();

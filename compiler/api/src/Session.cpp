@@ -24,15 +24,6 @@ const char* targetName(Target target) {
     return "?";
 }
 
-const char* stageName(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return "vertex";
-        case Stage::Fragment: return "fragment";
-        case Stage::Compute: return "compute";
-    }
-    return "?";
-}
-
 std::string TypeRef::name() const { return type ? ast::typeName(type) : "<none>"; }
 
 namespace {
@@ -53,12 +44,9 @@ bool shaderStageOf(const ast::Decl& decl, Stage& stage) {
     if (!shader || shader->args.size() != 1) return false;
     auto* s = shader->args[0]->as<ast::StringLiteralExpr>();
     if (!s || s->pieces.size() != 1) return false;
-    std::string_view text = s->pieces[0];
-    if (text == "\"vertex\"") stage = Stage::Vertex;
-    else if (text == "\"fragment\"" || text == "\"pixel\"") stage = Stage::Fragment;
-    else if (text == "\"compute\"") stage = Stage::Compute;
-    else return false;
-    return true;
+    std::string_view text = s->pieces[0];  // the literal's source text, quotes included
+    if (text.size() < 2 || text.front() != '"' || text.back() != '"') return false;
+    return parseShaderStage(text.substr(1, text.size() - 2), stage);
 }
 
 /// `"` and `\` cannot appear in an import string; paths with them are not importable by a type query.

@@ -14,24 +14,6 @@ namespace facet::compiler::driver {
 
 namespace {
 
-ir::Stage stageOf(const std::string& name) {
-    if (name == "vertex") return ir::Stage::Vertex;
-    if (name == "fragment") return ir::Stage::Fragment;
-    if (name == "compute") return ir::Stage::Compute;
-    return ir::Stage::None;
-}
-
-glsl::Stage glslangStage(ir::Stage stage) {
-    switch (stage) {
-        case ir::Stage::Vertex:
-            return glsl::Stage::Vertex;
-        case ir::Stage::Fragment:
-            return glsl::Stage::Fragment;
-        default:
-            return glsl::Stage::Compute;
-    }
-}
-
 /// -o for entry `index` of `count`: the path itself for one entry, else the entry's name before the extension.
 std::string outputPath(const std::string& out, const std::string& entry, size_t count) {
     if (count == 1) return out;
@@ -70,7 +52,8 @@ std::string emitTarget(const Options& options, const std::vector<ast::ModuleDecl
             diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{}, "no entry point named '" + request.name + "'");
             return {};
         }
-        if (!request.stage.empty() && entry->stage == ir::Stage::None) entry->stage = stageOf(request.stage);
+        ShaderStage stage = ShaderStage::Compute;
+        if (!entry->stage && parseShaderStage(request.stage, stage)) entry->stage = stage;
         std::vector<layout::ShaderParameter> params =
             layout::entryPointParameters(*static_cast<const ast::FuncDecl*>(entry->decl), checker,
                                          entry->generics.empty() ? std::vector<ast::GenericArg>{} : args);
@@ -106,7 +89,7 @@ std::string emitTarget(const Options& options, const std::vector<ast::ModuleDecl
         if (target == Target::Spirv || target == Target::SpirvAsm) {
             glsl::CompileOptions compile;
             compile.debugName = entry.name;
-            auto spirv = glsl::compileGlslToSpirv(glslangStage(specialized->stage), text, compile);
+            auto spirv = glsl::compileGlslToSpirv(*specialized->stage, text, compile);
             Status valid = spirv.ok() ? glsl::validateSpirv(spirv.value()) : Status(spirv.error());
             if (!valid.ok()) {
                 diagnostics.report(

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "GlslangStage.h"
 #include "facet/glslang/GlslToSpirv.h"
 
 namespace facet::glsl {
@@ -15,23 +16,11 @@ struct ProcessInit {
     ~ProcessInit() { glslang::FinalizeProcess(); }
 };
 
-EShLanguage languageOf(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex:
-            return EShLangVertex;
-        case Stage::Fragment:
-            return EShLangFragment;
-        case Stage::Compute:
-            return EShLangCompute;
-    }
-    return EShLangVertex;
-}
-
 }  // namespace
 
 Status checkOpenGlGlsl(Stage stage, std::string_view source, const CompileOptions& options) {
     static ProcessInit init;
-    const EShLanguage language = languageOf(stage);
+    const EShLanguage language = glslangLanguage(stage);
     glslang::TShader shader(language);
     const char* text = source.data();
     const int length = int(source.size());
@@ -54,7 +43,7 @@ Status checkOpenGlProgram(const std::vector<std::pair<Stage, std::string>>& stag
     std::vector<std::unique_ptr<glslang::TShader>> shaders;
     glslang::TProgram program;
     for (const auto& [stage, source] : stages) {
-        const EShLanguage language = languageOf(stage);
+        const EShLanguage language = glslangLanguage(stage);
         auto shader = std::make_unique<glslang::TShader>(language);
         const char* text = source.c_str();
         shader->setStrings(&text, 1);

@@ -6,6 +6,8 @@
 
 #include <memory>
 
+#include "GlslangStage.h"
+
 namespace facet::glsl {
 
 namespace {
@@ -16,21 +18,12 @@ struct ProcessInit {
     ~ProcessInit() { glslang::FinalizeProcess(); }
 };
 
-EShLanguage toLanguage(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return EShLangVertex;
-        case Stage::Fragment: return EShLangFragment;
-        case Stage::Compute: return EShLangCompute;
-    }
-    return EShLangVertex;
-}
-
 }  // namespace
 
 Result<std::vector<uint32_t>> compileGlslToSpirv(Stage stage, std::string_view source,
                                                  const CompileOptions& options) {
     static ProcessInit init;
-    EShLanguage language = toLanguage(stage);
+    EShLanguage language = glslangLanguage(stage);
     glslang::TShader shader(language);
     const char* text = source.data();
     const int length = int(source.size());

@@ -50,16 +50,6 @@ const char* stmtOpName(StmtOp op) {
     return "?";
 }
 
-const char* stageName(Stage stage) {
-    switch (stage) {
-        case Stage::None: return "none";
-        case Stage::Vertex: return "vertex";
-        case Stage::Fragment: return "fragment";
-        case Stage::Compute: return "compute";
-    }
-    return "?";
-}
-
 const char* globalKindName(GlobalKind kind) {
     switch (kind) {
         case GlobalKind::Uniform: return "uniform";

@@ -163,9 +163,9 @@ std::string printExpr(const Expr& expr, const Function* function) { return Print
 
 std::string printFunction(const Function& f) {
     std::string out;
-    if (f.stage != Stage::None) {
-        out += std::string("[") + stageName(f.stage);
-        if (f.stage == Stage::Compute)
+    if (f.stage) {
+        out += std::string("[") + shaderStageName(*f.stage);
+        if (*f.stage == Stage::Compute)
             out += " " + std::to_string(f.numThreads[0]) + "x" + std::to_string(f.numThreads[1]) + "x" +
                    std::to_string(f.numThreads[2]);
         out += "]\n";

@@ -173,13 +173,12 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
     f->resultSemantic = semanticOf(decl.semantics);
     if (const Attribute* shader = findAttribute(decl, "shader")) {
         std::string stage = stringArgument(*shader);
-        if (stage == "vertex") f->stage = ir::Stage::Vertex;
-        else if (stage == "fragment" || stage == "pixel") f->stage = ir::Stage::Fragment;
-        else if (stage == "compute") f->stage = ir::Stage::Compute;
+        ShaderStage parsed = ShaderStage::Compute;
+        if (parseShaderStage(stage, parsed)) f->stage = parsed;
         else unsupported(*shader, "the shader stage '" + stage + "'", nullptr);
     }
     if (const Attribute* threads = findAttribute(decl, "numthreads")) {
-        if (f->stage == ir::Stage::None) f->stage = ir::Stage::Compute;
+        if (!f->stage) f->stage = ir::Stage::Compute;
         for (size_t i = 0; i < threads->args.size() && i < 3; ++i) {
             int64_t v = 1;
             if (constantValue(threads->args[i], v) && v > 0) f->numThreads[i] = uint32_t(v);

@@ -43,12 +43,13 @@ public:
           m_diagnostics(diagnostics) {}
 
     bool run() {
-        m_stage = m_options.stage != ir::Stage::None ? m_options.stage : m_entry.stage;
-        if (m_stage == ir::Stage::None) {
+        const std::optional<ir::Stage> stage = m_options.stage ? m_options.stage : m_entry.stage;
+        if (!stage) {
             report(m_entry.decl ? m_entry.decl->span.begin : SourceLoc{},
                    "entry point '" + m_entry.name + "' has no stage: add [shader(\"...\")] or pass -stage");
             return false;
         }
+        m_stage = *stage;
         ir::Function* main = m_module.newFunction();
         main->name = main->qualifiedName = "main";
         main->result = m_types.voidType();
@@ -207,7 +208,7 @@ private:
             builtin = builtinFor(base, input);
             if (!builtin) {
                 report(where(), "the semantic '" + semantic + "' is not supported as a " +
-                                    std::string(ir::stageName(m_stage)) + (input ? " input" : " output") +
+                                    std::string(shaderStageName(m_stage)) + (input ? " input" : " output") +
                                     " by the GLSL targets yet");
                 return nullptr;
             }
@@ -306,7 +307,7 @@ private:
     EntryPointOptions m_options;
     EntryInterface& m_out;
     DiagnosticSink& m_diagnostics;
-    ir::Stage m_stage = ir::Stage::None;
+    ir::Stage m_stage = ir::Stage::Compute;  // the resolved stage (set first thing in run)
     ir::Function* m_main = nullptr;
     ir::Stmt* m_body = nullptr;
     uint32_t m_nextInput = 0, m_nextOutput = 0;

@@ -85,7 +85,7 @@ std::string GlslWriter::bindingDecls() {
     if (!loose.empty())
         out += "\nlayout(std140, " +
                where(*globals, globals->layout.uniformVkBinding, GlBindingClass::UniformBuffer, 0) + ") uniform " +
-               m_names.unique(std::string("Globals_") + ir::stageName(m_stage)) + " {\n" + loose + "} " +
+               m_names.unique(std::string("Globals_") + shaderStageName(m_stage)) + " {\n" + loose + "} " +
                m_looseInstance + ";\n";
 
     // cbuffers: uniform-buffer slots of the loose block, members at their own offsets.

@@ -50,7 +50,7 @@ Result<std::string> emitGlsl(const ir::Module& specialized, const ir::Function& 
     passes::removeDeadCode(*module, *interface.main);
     if (!validate("RemoveDeadCode")) return fail("internal error");
 
-    GlslWriter writer(*module, bindings, resources, interface, flavor, kernel.stage, diagnostics);
+    GlslWriter writer(*module, bindings, resources, interface, flavor, *interface.main->stage, diagnostics);
     std::string text = writer.run();
     if (writer.failed()) return fail("unsupported constructs");
     return text;

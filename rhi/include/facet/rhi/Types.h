@@ -5,6 +5,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "facet/common/ShaderStage.h"
+
 namespace facet::rhi {
 
 /// RHI objects are reference counted; a command list keeps what it uses alive until the GPU is done with it.
@@ -78,8 +80,8 @@ enum class Filter : uint8_t { Nearest, Linear };
 enum class AddressMode : uint8_t { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
 enum class CompareOp : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
-enum class ShaderStage : uint8_t { Vertex, Fragment, Compute };
-std::string_view shaderStageName(ShaderStage stage);
+/// The project's one stage enumeration, shared with the compiler (facet/common/ShaderStage.h, shaderStageName).
+using ShaderStage = facet::ShaderStage;
 
 enum class ShaderStageFlags : uint32_t {
     None = 0,
@@ -103,6 +105,8 @@ enum class IndexFormat : uint8_t { Uint16, Uint32 };
 
 enum class VertexFormat : uint8_t { Float, Float2, Float3, Float4, UByte4Norm, Uint, Uint2, Uint4 };
 uint32_t vertexFormatSize(VertexFormat format);
+/// "Float3", "UByte4Norm": the enumerator's name, for messages.
+std::string_view vertexFormatName(VertexFormat format);
 
 enum class LoadOp : uint8_t { Load, Clear, DontCare };
 enum class StoreOp : uint8_t { Store, DontCare };

@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "facet/common/Result.h"
+#include "facet/common/ShaderStage.h"
 #include "facet/compiler/layout/ProgramBindingLayout.h"
+#include "facet/compiler/layout/VertexInputs.h"
 
 namespace facet::compiler {
 
@@ -33,8 +35,8 @@ enum class Target : uint8_t {
 };
 const char* targetName(Target target);
 
-enum class Stage : uint8_t { Vertex, Fragment, Compute };
-const char* stageName(Stage stage);
+/// The project's one stage enumeration (facet/common/ShaderStage.h; its name: shaderStageName).
+using Stage = ShaderStage;
 
 struct SessionDesc {
     std::vector<std::string> searchPaths;                       // for `import` and #include, after the file's folder
@@ -87,6 +89,7 @@ struct Kernel {
     std::string code;               // GLSL text (for Target::Spirv: the GLSL for Vulkan it was compiled from)
     std::vector<uint32_t> spirv;    // Target::Spirv only
     std::array<uint32_t, 3> numThreads = {1, 1, 1};  // compute only
+    std::vector<layout::VertexInput> vertexInputs;   // vertex only: the inputs' locations and types
     // Where the time went (seconds), for benchmarks: specializing the IR, the target passes and GLSL emission,
     // and glslang's GLSL -> SPIR-V (Target::Spirv only).
     double specializeSeconds = 0;

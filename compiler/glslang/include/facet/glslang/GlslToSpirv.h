@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "facet/common/Result.h"
+#include "facet/common/ShaderStage.h"
 
 namespace facet::glsl {
 
-enum class Stage { Vertex, Fragment, Compute };
+/// The project's one stage enumeration (facet/common/ShaderStage.h).
+using Stage = ShaderStage;
 
 struct CompileOptions {
     bool optimize = false;             // glslang's size optimizer (runs on GLSL input only with size mode)

@@ -16,9 +16,11 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "facet/common/ShaderStage.h"
 #include "facet/compiler/SourceManager.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/sema/Type.h"
@@ -157,8 +159,8 @@ struct GenericParam {
     std::vector<const ast::InterfaceDecl*> bounds;
 };
 
-enum class Stage : uint8_t { None, Vertex, Fragment, Compute };
-const char* stageName(Stage stage);
+/// The project's one stage enumeration (facet/common/ShaderStage.h).
+using Stage = ShaderStage;
 
 struct Function {
     std::string name;      // the source name (`eval`); member functions: the struct's too, in `qualifiedName`
@@ -173,7 +175,7 @@ struct Function {
     std::vector<Local*> locals;
     bool isStatic = true;      // false for instance member functions (params[0] is `this`)
     bool isMutating = false;
-    Stage stage = Stage::None; // entry points ([shader("...")] or [numthreads])
+    std::optional<Stage> stage;  // entry points ([shader("...")] or [numthreads]); empty otherwise
     uint32_t numThreads[3] = {1, 1, 1};
 };
 

@@ -36,7 +36,7 @@ struct EntryInterface {
 };
 
 struct EntryPointOptions {
-    ir::Stage stage = ir::Stage::None;  // None: the entry point's own attribute
+    std::optional<ir::Stage> stage;  // empty: the entry point's own attribute
     bool vulkan = true;                 // gl_VertexIndex / gl_InstanceIndex (Vulkan) or gl_VertexID / gl_InstanceID
 };
 
