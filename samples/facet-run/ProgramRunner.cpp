@@ -2,7 +2,7 @@
 
 #include "WordPrinter.h"
 
-#include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 
 namespace facet::run {
 
@@ -12,7 +12,6 @@ namespace layout = compiler::layout;
 
 /// The filled, committed blocks of the program plus the buffers they point at (kept for the read-back).
 struct DeviceInputs {
-    std::vector<rhi::Ref<rhi::BlockLayout>> layouts;
     std::vector<rhi::Ref<rhi::ParameterBlock>> blocks;
     std::vector<std::vector<std::vector<rhi::Ref<rhi::Buffer>>>> buffers;  // [block][slot][element]
 };
@@ -28,20 +27,20 @@ Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents
     return device.createBuffer(desc, contents.words.data());
 }
 
-Result<DeviceInputs> createInputs(rhi::Device& device, const compiler::CompiledProgram& program,
+/// The blocks of `program` filled with what the directives gave them.
+Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::ReflectedProgram& program,
                                   const InputBinder& inputs) {
-    Result<std::vector<rhi::BlockLayoutDesc>> descs = rhi::reflect::toBlockLayoutDescs(program.bindings);
-    if (!descs.ok()) return descs.error();
+    if (inputs.blocks().size() != program.blockLayouts.size())
+        return makeError("the inputs fill " + std::to_string(inputs.blocks().size()) + " blocks, the program has " +
+                         std::to_string(program.blockLayouts.size()));
     DeviceInputs created;
-    for (size_t b = 0; b < descs.value().size(); ++b) {
+    for (size_t b = 0; b < program.blockLayouts.size(); ++b) {
         const BlockContents& contents = inputs.blocks()[b];
         const std::string& blockName = contents.block->parameterName;
         auto fail = [&](const std::string& step, const Error& error) {
             return makeError("block '" + blockName + "': " + step + ": " + error.message);
         };
-        Result<rhi::Ref<rhi::BlockLayout>> layout = device.createBlockLayout(descs.value()[b]);
-        if (!layout.ok()) return fail("createBlockLayout", layout.error());
-        Result<rhi::Ref<rhi::ParameterBlock>> block = device.createParameterBlock(layout.value());
+        Result<rhi::Ref<rhi::ParameterBlock>> block = device.createParameterBlock(program.blockLayouts[b]);
         if (!block.ok()) return fail("createParameterBlock", block.error());
         if (!contents.uniformData.empty()) {
             Status written =
@@ -67,44 +66,23 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const compiler::CompiledP
         }
         Status committed = block.value()->commit();
         if (!committed.ok()) return fail("commit", committed.error());
-        created.layouts.push_back(layout.value());
         created.blocks.push_back(block.value());
         created.buffers.push_back(std::move(slotBuffers));
     }
     return created;
 }
 
-Result<rhi::Ref<rhi::Pipeline>> createPipeline(rhi::Device& device, const compiler::CompiledProgram& program,
-                                               const DeviceInputs& inputs, const std::string& label) {
-    if (program.kernels.size() != 1 || program.kernels[0].stage != compiler::Stage::Compute)
-        return makeError("the compiled program is not one compute kernel");
-    const compiler::Kernel& kernel = program.kernels[0];
-    rhi::ShaderStageDesc stage;
-    stage.stage = rhi::ShaderStage::Compute;
-    if (device.backend() == rhi::Backend::Vulkan)
-        stage.spirv = kernel.spirv;
-    else
-        stage.glsl = kernel.code;
-    stage.entryPoint = "main";  // GLSL's entry point, whatever the source called it
-    rhi::ProgramDesc desc;
-    desc.stages.push_back(std::move(stage));
-    desc.blocks = inputs.layouts;
-    desc.label = label;
-    Result<rhi::Ref<rhi::ShaderProgram>> shader = device.createProgram(desc);
-    if (!shader.ok()) return makeError("createProgram: " + shader.error().message);
-    Result<rhi::Ref<rhi::Pipeline>> pipeline = device.createComputePipeline({shader.value(), label});
-    if (!pipeline.ok()) return makeError("createComputePipeline: " + pipeline.error().message);
-    return pipeline.value();
-}
-
 }  // namespace
 
 Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler::CompiledProgram& program,
                                              const InputBinder& inputs, const std::string& label) {
-    Result<DeviceInputs> created = createInputs(device, program, inputs);
+    Result<rhi::reflect::ReflectedProgram> reflected = rhi::reflect::createProgram(device, program, label);
+    if (!reflected.ok()) return reflected.error();
+    if (!reflected.value().compute) return makeError("the compiled program is not a compute kernel");
+    Result<DeviceInputs> created = createInputs(device, reflected.value(), inputs);
     if (!created.ok()) return created.error();
-    Result<rhi::Ref<rhi::Pipeline>> pipeline = createPipeline(device, program, created.value(), label);
-    if (!pipeline.ok()) return pipeline.error();
+    Result<rhi::Ref<rhi::Pipeline>> pipeline = device.createComputePipeline({reflected.value().program, label});
+    if (!pipeline.ok()) return makeError("createComputePipeline: " + pipeline.error().message);
 
     std::unique_ptr<rhi::CommandEncoder> encoder = device.createCommandEncoder();
     encoder->setPipeline(pipeline.value());

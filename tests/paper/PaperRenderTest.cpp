@@ -13,7 +13,7 @@
 #include "BlockFiller.h"
 #include "GpuHarness.h"
 #include "facet/compiler/Session.h"
-#include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 
 namespace facet::test {
 namespace {
@@ -80,23 +80,7 @@ Result<Image> renderVariant(Device& device, Backend backend, const Variant& vari
     if (!compiled.ok()) return compiled.error();
     const fc::CompiledProgram& program = *compiled.value();
 
-    auto descs = reflect::toBlockLayoutDescs(program.bindings);
-    if (!descs.ok()) return descs.error();
-    ProgramDesc programDesc;
-    programDesc.label = variant.name;
-    for (const BlockLayoutDesc& d : descs.value()) {
-        auto layout = device.createBlockLayout(d);
-        if (!layout.ok()) return layout.error();
-        programDesc.blocks.push_back(layout.value());
-    }
-    for (const fc::Kernel& kernel : program.kernels) {
-        ShaderStageDesc stage;
-        stage.stage = kernel.stage == fc::Stage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
-        stage.spirv = kernel.spirv;
-        if (backend != Backend::Vulkan) stage.glsl = kernel.code;
-        programDesc.stages.push_back(std::move(stage));
-    }
-    auto shaderProgram = device.createProgram(programDesc);
+    auto shaderProgram = reflect::createProgram(device, program, variant.name);
     if (!shaderProgram.ok()) return shaderProgram.error();
 
     auto texture = checkerTexture(device);
@@ -109,14 +93,14 @@ Result<Image> renderVariant(Device& device, Backend backend, const Variant& vari
     FillValues values{texture.value(), sampler.value(), 2};
     std::vector<Ref<ParameterBlock>> blocks;
     for (size_t i = 0; i < program.bindings.blocks.size(); ++i) {
-        auto block = device.createParameterBlock(programDesc.blocks[i]);
+        auto block = device.createParameterBlock(shaderProgram.value().blockLayouts[i]);
         if (!block.ok()) return block.error();
         FACET_TRY(fillBlock(*block.value(), program.bindings.blocks[i].layout, values));
         blocks.push_back(block.value());
     }
 
     GraphicsPipelineDesc pipelineDesc;
-    pipelineDesc.program = shaderProgram.value();
+    pipelineDesc.program = shaderProgram.value().program;
     pipelineDesc.label = variant.name;
     auto pipeline = device.createGraphicsPipeline(pipelineDesc);
     if (!pipeline.ok()) return pipeline.error();

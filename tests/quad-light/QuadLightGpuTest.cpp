@@ -14,7 +14,7 @@
 #include "GpuHarness.h"
 #include "QuadLibrary.h"
 #include "QuadReference.h"
-#include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 
 namespace facet::test {
 namespace {
@@ -22,7 +22,6 @@ namespace {
 using namespace rhi;
 namespace fc = compiler;
 
-constexpr uint32_t kGroupSize = 64;
 constexpr uint32_t kCaseFloat4s = 8;
 
 /// Relative tolerances (of the reference, plus 1e-4 absolute), stated in docs/quad-light.md.
@@ -66,26 +65,14 @@ Result<std::vector<float>> runCases(Device& device, Backend backend, const std::
     const fc::CompiledProgram& program = *compiled.value();
     if (program.bindings.blocks.size() != 1) return makeError("quad_eval should have one (loose) block");
 
-    auto descs = reflect::toBlockLayoutDescs(program.bindings);
-    if (!descs.ok()) return descs.error();
-    auto layout = device.createBlockLayout(descs.value()[0]);
-    if (!layout.ok()) return layout.error();
-    ShaderStageDesc stage;
-    stage.stage = ShaderStage::Compute;
-    if (backend == Backend::Vulkan) stage.spirv = program.kernels[0].spirv;
-    else stage.glsl = program.kernels[0].code;
-    stage.entryPoint = "main";
-    ProgramDesc programDesc;
-    programDesc.stages.push_back(stage);
-    programDesc.blocks = {layout.value()};
-    programDesc.label = "quad_eval";
-    auto shader = device.createProgram(programDesc);
+    auto shader = reflect::createProgram(device, program, "quad_eval");
     if (!shader.ok()) return shader.error();
-    auto pipeline = device.createComputePipeline({shader.value(), "quad_eval"});
+    auto pipeline = device.createComputePipeline({shader.value().program, "quad_eval"});
     if (!pipeline.ok()) return pipeline.error();
 
-    uint32_t groups = uint32_t((cases.size() + kGroupSize - 1) / kGroupSize);
-    uint32_t padded = groups * kGroupSize;
+    const uint32_t groupSize = shader.value().threadGroupSize[0];  // quad_eval's [numthreads(64, 1, 1)]
+    uint32_t groups = uint32_t((cases.size() + groupSize - 1) / groupSize);
+    uint32_t padded = groups * groupSize;
     std::vector<float> input = packCases(cases, padded);
     auto in = device.createBuffer({input.size() * 4, BufferUsage::Storage, MemoryLocation::DeviceLocal, "cases"},
                                   input.data());
@@ -94,7 +81,7 @@ Result<std::vector<float>> runCases(Device& device, Backend backend, const std::
     auto out = device.createBuffer(
         {outBytes, BufferUsage::Storage | BufferUsage::CopySource, MemoryLocation::DeviceLocal, "results"});
     if (!out.ok()) return out.error();
-    auto block = device.createParameterBlock(layout.value());
+    auto block = device.createParameterBlock(shader.value().blockLayouts[0]);
     if (!block.ok()) return block.error();
     const std::vector<fc::layout::SlotLayout>& slots = program.bindings.blocks[0].layout.slots;
     for (uint32_t s = 0; s < slots.size(); ++s) {
@@ -126,31 +113,19 @@ Status createForwardProgram(Device& device, Backend backend) {
     auto compiled = compileForward(session, true, kQuadLights,
                                    backend == Backend::Vulkan ? fc::Target::Spirv : fc::Target::GlslOpenGL);
     if (!compiled.ok()) return compiled.error();
-    auto descs = reflect::toBlockLayoutDescs(compiled.value()->bindings);
-    if (!descs.ok()) return descs.error();
-    ProgramDesc programDesc;
-    programDesc.label = "forward with a quad light";
-    for (const BlockLayoutDesc& d : descs.value()) {
-        auto layout = device.createBlockLayout(d);
-        if (!layout.ok()) return layout.error();
-        programDesc.blocks.push_back(layout.value());
-    }
-    for (const fc::Kernel& kernel : compiled.value()->kernels) {
-        ShaderStageDesc stage;
-        stage.stage = kernel.stage == fc::Stage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
-        if (backend == Backend::Vulkan) stage.spirv = kernel.spirv;
-        else stage.glsl = kernel.code;
-        programDesc.stages.push_back(stage);
-    }
-    auto program = device.createProgram(programDesc);
+    auto program = reflect::createProgram(device, *compiled.value(), "forward with a quad light");
     if (!program.ok()) return program.error();
     GraphicsPipelineDesc pipelineDesc;
-    pipelineDesc.program = program.value();
+    pipelineDesc.program = program.value().program;
     pipelineDesc.label = "forward with a quad light";
     // forward.slang's VertexInput: one interleaved buffer, stride 48 (docs/shaderlib.md).
     pipelineDesc.vertexBuffers = {{48, false}};
-    pipelineDesc.attributes = {{0, 0, VertexFormat::Float3, 0}, {1, 0, VertexFormat::Float3, 12},
-                               {2, 0, VertexFormat::Float2, 24}, {3, 0, VertexFormat::Float4, 32}};
+    auto attributes = reflect::vertexAttributes(program.value(), {{"POSITION", 0, VertexFormat::Float3, 0},
+                                                                  {"NORMAL", 0, VertexFormat::Float3, 12},
+                                                                  {"TEXCOORD0", 0, VertexFormat::Float2, 24},
+                                                                  {"TANGENT", 0, VertexFormat::Float4, 32}});
+    if (!attributes.ok()) return attributes.error();
+    pipelineDesc.attributes = attributes.value();
     auto pipeline = device.createGraphicsPipeline(pipelineDesc);
     if (!pipeline.ok()) return pipeline.error();
     return Status();

@@ -7,7 +7,7 @@
 #include "GpuTest.h"
 #include "facet/compiler/Session.h"
 #include "facet/rhi/reflect/BlockCursor.h"
-#include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 
 namespace facet::test {
 namespace {
@@ -113,23 +113,9 @@ TEST_P(BlockCursorGpu, KernelReadsWhatTheCursorWrote) {
     ASSERT_TRUE(compiled.ok()) << compiled.message();
     const fc::CompiledProgram& program = *compiled.value();
 
-    auto descs = reflect::toBlockLayoutDescs(program.bindings);
-    ASSERT_TRUE(descs.ok()) << descs.message();
-    ProgramDesc programDesc;
-    programDesc.label = "cursor readBack";
-    for (const BlockLayoutDesc& d : descs.value()) {
-        auto layout = device().createBlockLayout(d);
-        FACET_ASSERT_OK(layout);
-        programDesc.blocks.push_back(layout.value());
-    }
-    ShaderStageDesc stage;
-    stage.stage = ShaderStage::Compute;
-    stage.spirv = program.kernels[0].spirv;
-    if (backend != Backend::Vulkan) stage.glsl = program.kernels[0].code;
-    programDesc.stages.push_back(stage);
-    auto shaderProgram = device().createProgram(programDesc);
+    auto shaderProgram = reflect::createProgram(device(), program, "cursor readBack");
     FACET_ASSERT_OK(shaderProgram);
-    auto pipeline = device().createComputePipeline({shaderProgram.value(), "cursor readBack"});
+    auto pipeline = device().createComputePipeline({shaderProgram.value().program, "cursor readBack"});
     FACET_ASSERT_OK(pipeline);
 
     auto result = device().createBuffer({kResultCount * 4, BufferUsage::Storage | BufferUsage::CopySource,
@@ -155,7 +141,7 @@ TEST_P(BlockCursorGpu, KernelReadsWhatTheCursorWrote) {
     std::vector<Ref<ParameterBlock>> blocks;
     for (size_t b = 0; b < program.bindings.blocks.size(); ++b) {
         const fc::layout::ProgramBlock& reflected = program.bindings.blocks[b];
-        auto block = device().createParameterBlock(programDesc.blocks[b]);
+        auto block = device().createParameterBlock(shaderProgram.value().blockLayouts[b]);
         FACET_ASSERT_OK(block);
         BlockCursor root(*block.value(), reflected.layout);
         if (reflected.loose) {

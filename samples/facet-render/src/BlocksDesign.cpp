@@ -105,12 +105,15 @@ public:
                 const TypedBlock& material = m_materials[record.material];
                 const DrawStateSet states =
                     drawStatesOf(m_context, [&](uint32_t other) { return m_draws[other].key == record.key; });
-                return shaders.compile(m_entries,
-                                       {fc::SpecializationArg::ofType(material.type),
-                                        fc::SpecializationArg::ofType(m_lightBlock.type)},
-                                       "forward<" + m_typeIds.nameOf(material.id) + ", " +
-                                           m_typeIds.nameOf(m_lightBlock.id) + ">",
-                                       states);
+                auto compiled = shaders.compile(m_entries,
+                                                {fc::SpecializationArg::ofType(material.type),
+                                                 fc::SpecializationArg::ofType(m_lightBlock.type)},
+                                                "forward<" + m_typeIds.nameOf(material.id) + ", " +
+                                                    m_typeIds.nameOf(m_lightBlock.id) + ">",
+                                                states);
+                if (!compiled.ok()) return compiled.error();
+                FACET_TRY(takeBlockIndices(compiled.value()));
+                return compiled;
             });
             if (!variant.ok()) return variant.error();
         }
@@ -137,18 +140,18 @@ public:
             const Ref<Pipeline>& pipeline = variant->pipeline(m_context.drawStates[index]);
             if (!pipeline) return makeError("no pipeline for the draw state of draw " + std::to_string(index));
             if (bindPipeline(encoder, pipeline, bound)) {
-                encoder.setBlock(0, camera);
-                encoder.setBlock(3, m_lightBlock.block);
+                encoder.setBlock(m_blockIndex.camera, camera);
+                encoder.setBlock(m_blockIndex.lights, m_lightBlock.block);
                 boundMaterial = ~0u;
                 ++m_counters.pipelineBinds;
                 m_counters.blockBinds += 2;
             }
             if (draw.material != boundMaterial) {
-                encoder.setBlock(2, m_materials[draw.material].block);
+                encoder.setBlock(m_blockIndex.material, m_materials[draw.material].block);
                 boundMaterial = draw.material;
                 ++m_counters.blockBinds;
             }
-            encoder.setBlock(1, draw.transform);
+            encoder.setBlock(m_blockIndex.transform, draw.transform);
             ++m_counters.blockBinds;
             drawPrimitive(encoder, m_context.gpu, draw.primitive, boundPrimitive);
             ++m_counters.draws;
@@ -163,6 +166,30 @@ private:
         uint32_t primitive = 0;
         reflect::VariantKey key;
     };
+
+    /// Where forward.slang's blocks sit, from the program's reflection: the same in every variant (the blocks
+    /// are the same parameters in the same order), which this checks for each variant as it is compiled.
+    struct BlockIndices {
+        uint32_t camera = 0, transform = 0, material = 0, lights = 0;
+        bool operator==(const BlockIndices&) const = default;
+    };
+
+    Status takeBlockIndices(const CompiledPipeline& variant) {
+        BlockIndices indices;
+        const std::pair<const char*, uint32_t*> parameters[] = {{"gCamera", &indices.camera},
+                                                                {"gDraw", &indices.transform},
+                                                                {"material", &indices.material},
+                                                                {"lights", &indices.lights}};
+        for (const auto& [name, index] : parameters) {
+            auto found = variant.blockIndex(name);
+            if (!found.ok()) return found.error();
+            *index = found.value();
+        }
+        if (m_variants.size() > 0 && !(indices == m_blockIndex))
+            return makeError("a variant of the forward pass places its blocks differently from the others");
+        m_blockIndex = indices;
+        return {};
+    }
 
     const CompiledPipeline* lookup(const reflect::VariantKey& key) {
         ++m_counters.variantLookups;
@@ -209,6 +236,7 @@ private:
     std::vector<fc::EntryPointRef> m_entries;
     reflect::TypeIdRegistry m_typeIds;
     reflect::VariantCache<CompiledPipeline> m_variants;
+    BlockIndices m_blockIndex;  // set with the first variant
     TypedBlock m_camera;                            // the Camera type's layout (and the first camera's block)
     std::vector<Ref<ParameterBlock>> m_cameraBlocks;  // one per camera of the context
     std::vector<FrameView> m_cameraViews;             // what each camera block holds

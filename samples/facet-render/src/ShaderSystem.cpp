@@ -4,6 +4,7 @@
 
 #include "facet/render/Scene.h"
 #include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 #include "facet/shaderlib/ShaderLibrary.h"
 
 namespace facet::render {
@@ -45,36 +46,25 @@ Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointR
 
     CompiledPipeline out;
     out.program = &program;
-    ProgramDesc programDesc;
-    programDesc.label = label;
-    for (const fc::layout::ProgramBlock& block : program.bindings.blocks) {
-        auto layout = blockLayout(block.layout);
-        if (!layout.ok()) return makeError(label + ": block '" + block.parameterName + "': " + layout.message());
-        programDesc.blocks.push_back(layout.value());
-    }
-    out.blockLayouts = programDesc.blocks;
-    for (const fc::Kernel& kernel : program.kernels) {
-        ShaderStageDesc stage;
-        stage.stage = kernel.stage == fc::Stage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
-        if (m_target == fc::Target::Spirv)
-            stage.spirv = kernel.spirv;
-        else
-            stage.glsl = kernel.code;
-        programDesc.stages.push_back(std::move(stage));
-    }
-    auto shaderProgram = m_device.createProgram(programDesc);
-    if (!shaderProgram.ok()) return makeError(label + ": " + shaderProgram.message());
+    auto reflected = reflect::createProgram(m_device, program, label);
+    if (!reflected.ok()) return reflected.error();
+    out.blockLayouts = reflected.value().blockLayouts;
 
     GraphicsPipelineDesc pipeline;
-    pipeline.program = shaderProgram.value();
+    pipeline.program = reflected.value().program;
     pipeline.label = label;
+    // The scene's one interleaved vertex buffer; each field feeds the vertex input of its semantic
+    // (shaderlib/scene/frame.slang's VertexInput), at the location the compiler gave that input.
     pipeline.vertexBuffers = {VertexBufferLayoutDesc{uint32_t(sizeof(Vertex)), false}};
-    pipeline.attributes = {
-        {0, 0, VertexFormat::Float3, uint32_t(offsetof(Vertex, position))},
-        {1, 0, VertexFormat::Float3, uint32_t(offsetof(Vertex, normal))},
-        {2, 0, VertexFormat::Float2, uint32_t(offsetof(Vertex, uv))},
-        {3, 0, VertexFormat::Float4, uint32_t(offsetof(Vertex, tangent))},
-    };
+    auto attributes = reflect::vertexAttributes(
+        reflected.value(), {
+                               {"POSITION", 0, VertexFormat::Float3, uint32_t(offsetof(Vertex, position))},
+                               {"NORMAL", 0, VertexFormat::Float3, uint32_t(offsetof(Vertex, normal))},
+                               {"TEXCOORD0", 0, VertexFormat::Float2, uint32_t(offsetof(Vertex, uv))},
+                               {"TANGENT", 0, VertexFormat::Float4, uint32_t(offsetof(Vertex, tangent))},
+                           });
+    if (!attributes.ok()) return makeError(label + ": " + attributes.message());
+    pipeline.attributes = std::move(attributes.value());
     pipeline.depth = {true, true, CompareOp::Less};
     pipeline.depthFormat = kDepthFormat;
     pipeline.colorFormats = {kColorFormat};
@@ -103,6 +93,13 @@ Result<CompiledPipeline> ShaderSystem::compile(const std::vector<fc::EntryPointR
     m_compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++m_pipelinesCompiled;
     return out;
+}
+
+Result<uint32_t> CompiledPipeline::blockIndex(std::string_view parameterName) const {
+    if (program)
+        for (size_t i = 0; i < program->bindings.blocks.size(); ++i)
+            if (program->bindings.blocks[i].parameterName == parameterName) return uint32_t(i);
+    return makeError("the program has no parameter block '" + std::string(parameterName) + "'");
 }
 
 }  // namespace facet::render

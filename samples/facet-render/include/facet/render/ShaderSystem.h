@@ -1,7 +1,7 @@
 #pragma once
 // The renderer's link to the compiler: one compiler Session over the shader library for the device's target,
-// and the step from a compiled program (kernels + reflected bindings) to an RHI pipeline with the renderer's
-// fixed vertex layout and attachments. Every design compiles through it, so compile times compare.
+// and the step from a compiled program (kernels + reflected bindings) to an RHI pipeline through the bridge
+// (reflect::createProgram), its vertex attributes placed where reflection says the vertex entry reads them. Every design compiles through it, so compile times compare.
 #include <array>
 #include <memory>
 #include <string>
@@ -37,6 +37,9 @@ struct CompiledPipeline {
     std::vector<rhi::Ref<rhi::BlockLayout>> blockLayouts;
     const compiler::CompiledProgram* program = nullptr;  // owned by the session
     const rhi::Ref<rhi::Pipeline>& pipeline(DrawState state) const { return pipelines[state.index()]; }
+    /// The block index (what CommandEncoder::setBlock takes) of the block of shader parameter `parameterName`
+    /// ("gCamera", "material"), from the program's reflection; an error when the program has no such block.
+    Result<uint32_t> blockIndex(std::string_view parameterName) const;
 };
 
 class ShaderSystem {
