@@ -1,7 +1,8 @@
-// facet-fit-ltc: fits the LTC matrices of the GGX lobe and keeps them in shaderlib/lights/quad_light.slang.
-//   facet-fit-ltc --write FILE    fits and replaces FILE's generated section
+// facet-fit-ltc: fits the LTC matrices of the GGX lobe into the generated module
+// shaderlib/lights/quad_light_ltc_table.slang, which quad_light.slang imports.
+//   facet-fit-ltc --write FILE    fits and writes FILE, the whole module (created or replaced)
 //   facet-fit-ltc --check FILE    fits and fails (exit 1) unless FILE's table is what the fit makes
-//   facet-fit-ltc --print         fits and prints the section
+//   facet-fit-ltc --print         fits and prints the module
 // Options: --size N (grid points per axis, default 16), --report (per-cell fit error on stderr).
 #include <algorithm>
 #include <chrono>
@@ -79,26 +80,25 @@ int main(int argc, char** argv) {
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (wantReport) report(table);
     std::fprintf(stderr, "fitted %dx%d cells in %.1f s\n", options.size, options.size, seconds);
-    std::string section = ltc::formatTable(table);
+    const std::string module = ltc::formatModule(table);
 
     if (mode == "--print") {
-        std::cout << section;
+        std::cout << module;
+        return 0;
+    }
+    if (mode == "--write") {
+        Status written = writeFile(path, module);
+        if (!written.ok()) {
+            std::cerr << "facet-fit-ltc: " << written.message() << "\n";
+            return 1;
+        }
+        std::cerr << "wrote the LTC table module " << path << "\n";
         return 0;
     }
     Result<std::string> text = readFile(path);
     if (!text.ok()) {
         std::cerr << "facet-fit-ltc: " << text.message() << "\n";
         return 1;
-    }
-    if (mode == "--write") {
-        Result<std::string> spliced = ltc::spliceTable(text.value(), section);
-        Status written = spliced.ok() ? writeFile(path, spliced.value()) : Status(spliced.error());
-        if (!written.ok()) {
-            std::cerr << "facet-fit-ltc: " << written.message() << "\n";
-            return 1;
-        }
-        std::cerr << "wrote the LTC table into " << path << "\n";
-        return 0;
     }
     // --check: the file's numbers against a fresh fit, to the precision they are printed with (7 digits),
     // loosened a little so a different compiler's last-bit rounding cannot fail it.

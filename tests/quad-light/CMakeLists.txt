@@ -13,6 +13,6 @@ target_link_libraries(facet_quad_light_tests PRIVATE facet_ltc facet_compiler_ap
 target_compile_definitions(facet_quad_light_tests PRIVATE FACET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 facet_add_gtest(facet_quad_light_tests)
 
-# The LTC table inside quad_light.slang is what facet-fit-ltc makes (regenerate: facet-fit-ltc --write FILE).
+# The LTC table module quad_light.slang imports is what facet-fit-ltc makes (regenerate: facet-fit-ltc --write FILE).
 add_test(NAME QuadLight.LtcTableIsCurrent
-         COMMAND facet-fit-ltc --check ${CMAKE_SOURCE_DIR}/shaderlib/lights/quad_light.slang)
+         COMMAND facet-fit-ltc --check ${CMAKE_SOURCE_DIR}/shaderlib/lights/quad_light_ltc_table.slang)

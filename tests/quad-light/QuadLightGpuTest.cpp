@@ -146,7 +146,7 @@ void expectClose(double actual, double expected, double relative, const std::str
 
 TEST(QuadLightGpu, MatchesReferencesOnEveryBackend) {
     std::vector<QuadCase> cases = quadTestCases();
-    Result<ltc::ShaderTable> table = ltc::parseTable(quadLightSource());
+    Result<ltc::ShaderTable> table = ltc::parseTable(ltcTableSource());
     ASSERT_TRUE(table.ok()) << table.message();
     const auto& references = monteCarloReferences(cases);
     for (Backend backend : requestedBackends()) {

@@ -1,6 +1,7 @@
 // "Adding the file changes no other file": quad lights come into the library through
-// shaderlib/lights/quad_light.slang alone. No other library file names them (but the comparison designs and
-// the C++ glue, which only spell type names); the generic forward pass, which does not import quad_light,
+// shaderlib/lights/quad_light.slang alone, with the LTC table it imports (quad_light_ltc_table.slang, written by
+// facet-fit-ltc). No other library file names them (but the comparison designs and the C++ glue, which only
+// spell type names); the generic forward pass, which does not import quad_light,
 // specializes with a QuadLight environment to valid SPIR-V and to GLSL that glslang links for OpenGL; and a
 // variant without quad lights compiles to the same bytes whether quad_light is loaded or not.
 #include <gtest/gtest.h>
@@ -25,12 +26,13 @@ std::string readText(const fs::path& path) {
     return text.str();
 }
 
-/// Library files allowed to name quad lights: the light itself, the two comparison designs (having to be
-/// edited for every new light is their weakness), the C++ glue (it composes type-name strings) and the
-/// tools that generate the light's table.
+/// Library files allowed to name quad lights: the light itself and its generated LTC table, the two comparison
+/// designs (having to be edited for every new light is their weakness), the C++ glue (it composes type-name
+/// strings) and the tools that generate the light's table.
 bool exempt(const fs::path& relative) {
     std::string p = relative.generic_string();
-    return p == "lights/quad_light.slang" || p == "designs/uber.slang" || p == "designs/preprocessor.slang" ||
+    return p == "lights/quad_light.slang" || p == "lights/quad_light_ltc_table.slang" ||
+           p == "designs/uber.slang" || p == "designs/preprocessor.slang" ||
            p.rfind("glue/", 0) == 0 || p.rfind("tools/", 0) == 0;
 }
 
@@ -58,12 +60,12 @@ TEST(QuadLightByExtension, TheLightFileExtendsEveryBxdfItself) {
                                "extension Lambertian : IAcceptQuadLight", "extension GgxSpecular : IAcceptQuadLight",
                                "extension MetallicRoughness : IAcceptQuadLight", "struct QuadLight : ILightEnv"})
         EXPECT_NE(text.find(needle), std::string::npos) << "quad_light.slang lacks '" << needle << "'";
-    // It imports the two modules it builds on and nothing else.
+    // It imports the two modules it builds on and its generated table, nothing else.
     std::istringstream lines(text);
     std::string line, imports;
     while (std::getline(lines, line))
         if (line.rfind("import ", 0) == 0 || line.rfind("__exported import ", 0) == 0) imports += line + "\n";
-    EXPECT_EQ(imports, "import bxdf;\nimport lights;\n");
+    EXPECT_EQ(imports, "import bxdf;\nimport lights;\nimport quad_light_ltc_table;\n");
 }
 
 TEST(QuadLightByExtension, ForwardPassDoesNotSeeQuadLights) {

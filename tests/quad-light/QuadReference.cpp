@@ -183,8 +183,8 @@ std::array<double, 3> ltcReplica(const QuadCase& c, const ltc::ShaderTable& tabl
     return out;
 }
 
-std::string quadLightSource() {
-    std::ifstream in(std::string(FACET_SOURCE_DIR) + "/shaderlib/lights/quad_light.slang", std::ios::binary);
+std::string ltcTableSource() {
+    std::ifstream in(std::string(FACET_SOURCE_DIR) + "/shaderlib/lights/quad_light_ltc_table.slang", std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
     return text.str();

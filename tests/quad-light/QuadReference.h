@@ -42,11 +42,11 @@ double squareFormFactor(double halfSide, double height);
 /// heuristic, `samples` of each on a stratified grid. Per color channel.
 std::array<double, 3> monteCarlo(const QuadCase& c, unsigned samples);
 
-/// The shader's computation of the case, in double, from the table parsed out of quad_light.slang.
+/// The shader's computation of the case, in double, from the table parsed out of quad_light_ltc_table.slang.
 std::array<double, 3> ltcReplica(const QuadCase& c, const ltc::ShaderTable& table);
 
-/// quad_light.slang's text (from the source tree).
-std::string quadLightSource();
+/// The text of the generated LTC table module quad_light.slang imports (from the source tree).
+std::string ltcTableSource();
 
 }  // namespace facet::test
 

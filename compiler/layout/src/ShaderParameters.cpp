@@ -1,4 +1,5 @@
 // Which declarations are shader parameters: what the program layout is computed from.
+#include "EntrySubstitution.h"
 #include "facet/compiler/layout/ProgramBindingLayout.h"
 
 namespace facet::compiler::layout {
@@ -45,10 +46,7 @@ std::vector<ShaderParameter> globalParameters(const ModuleDecl& module) {
 
 std::vector<ShaderParameter> entryPointParameters(const FuncDecl& entry, SemanticChecker& checker,
                                                   const std::vector<GenericArg>& genericArgs) {
-    Substitution subst;
-    if (entry.generics)
-        for (uint32_t i = 0; i < entry.generics->params.size() && i < genericArgs.size(); ++i)
-            subst.map.push_back({entry.generics->params[i], genericArgs[i]});
+    const Substitution subst = entrySubstitution(entry, genericArgs);
     std::vector<ShaderParameter> out;
     for (ParamDecl* param : entry.params) {
         Type* type = checkedType(param);

@@ -4,6 +4,8 @@
 
 #include <cctype>
 
+#include "EntrySubstitution.h"
+
 namespace facet::compiler::layout {
 
 using namespace ast;
@@ -81,10 +83,7 @@ private:
 
 std::vector<VertexInput> vertexInputs(const FuncDecl& entry, SemanticChecker& checker,
                                       const std::vector<GenericArg>& genericArgs) {
-    Substitution subst;
-    if (entry.generics)
-        for (uint32_t i = 0; i < entry.generics->params.size() && i < genericArgs.size(); ++i)
-            subst.map.push_back({entry.generics->params[i], genericArgs[i]});
+    const Substitution subst = entrySubstitution(entry, genericArgs);
     Collector collector(checker);
     for (size_t i = 0; i < entry.params.size(); ++i) {
         const ParamDecl* param = entry.params[i];
