@@ -226,6 +226,7 @@ Status DeviceVk::createLogicalDevice() {
     use12.hostQueryReset = VK_TRUE;
     // Optional features that generated shaders may rely on; none of them costs anything when unused.
     use11.shaderDrawParameters = have11.shaderDrawParameters;
+    use11.multiview = have11.multiview;  // SV_ViewID (gl_ViewIndex) needs the MultiView capability
     use12.scalarBlockLayout = have12.scalarBlockLayout;
     use12.uniformBufferStandardLayout = have12.uniformBufferStandardLayout;
     use.features.samplerAnisotropy = have.features.samplerAnisotropy;
@@ -235,6 +236,12 @@ Status DeviceVk::createLogicalDevice() {
     use.features.shaderStorageImageReadWithoutFormat = have.features.shaderStorageImageReadWithoutFormat;
     use.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
     use.features.imageCubeArray = have.features.imageCubeArray;
+    // System values: SV_SampleIndex (SampleRateShading), SV_PrimitiveID in a fragment shader (its SPIR-V needs
+    // the Geometry capability), SV_ClipDistance / SV_CullDistance.
+    use.features.sampleRateShading = have.features.sampleRateShading;
+    use.features.geometryShader = have.features.geometryShader;
+    use.features.shaderClipDistance = have.features.shaderClipDistance;
+    use.features.shaderCullDistance = have.features.shaderCullDistance;
     m_anisotropy = have.features.samplerAnisotropy;
     m_independentBlend = have.features.independentBlend;
 

@@ -7,6 +7,7 @@
 #include "facet/compiler/ir/IrPrinter.h"
 #include "facet/compiler/ir/IrValidator.h"
 
+#include "DefaultMatrixLayout.h"
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"
@@ -143,9 +144,6 @@ std::string Session::Impl::requestKey(const ProgramRequest& request) {
 
 Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& request) {
     if (request.entryPoints.empty()) return makeError("compileProgram: the request names no entry point");
-    if (m_impl->desc.defaultMatrixLayout == MatrixLayout::RowMajor)
-        return makeError(std::string("error ") + diagCodeName(DiagCode::NotAvailableYet) +
-                         ": -matrix-layout-row-major (row-major as the default matrix layout) is not supported yet");
     for (const SpecializationArg& a : request.args)
         if (!a.isValue && !a.type) return makeError("compileProgram: a specialization argument has no type");
     auto lowerStart = Clock::now();
@@ -201,7 +199,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         for (layout::ShaderParameter& p : params) p.entryPoint = int(e);  // reflection lists it under entry e
         entryParams.insert(entryParams.end(), params.begin(), params.end());
     }
-    layout::TypeLayoutBuilder builder(checker);
+    layout::TypeLayoutBuilder builder(checker, layout::LayoutOptions{layoutMatrixLayout(m_impl->desc.defaultMatrixLayout)});
     auto bindings = layout::layoutProgram(globals, entryParams, builder, m_impl->textureSamplerUses());
     if (!bindings.ok()) return bindings.error();
     program->bindings = std::move(bindings.value());

@@ -34,6 +34,7 @@ SessionDesc sessionDescOf(const Options& options) {
     desc.warnings.asErrors = options.warningsAsErrorsCodes;
     desc.warnings.disabled = options.disabledWarnings;
     if (options.matrixLayout == MatrixLayoutOption::RowMajor) desc.defaultMatrixLayout = MatrixLayout::RowMajor;
+    if (options.matrixLayout == MatrixLayoutOption::ColumnMajor) desc.defaultMatrixLayout = MatrixLayout::ColumnMajor;
     return desc;
 }
 

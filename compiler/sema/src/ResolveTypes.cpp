@@ -98,6 +98,22 @@ Type* Checker::tryResolveType(Expr* expr) {
     return result;
 }
 
+Decl* Checker::namespaceNamed(Expr* expr) {
+    if (auto* n = expr->as<NameExpr>()) {
+        Found f = lookupName(n->name.text());
+        return !f.decls.empty() && f.decls[0]->is<NamespaceDecl>() ? f.decls[0] : nullptr;
+    }
+    Expr* baseExpr = nullptr;
+    Identifier member;
+    if (auto* m = expr->as<MemberExpr>()) baseExpr = m->base, member = m->member;
+    else if (auto* sm = expr->as<StaticMemberExpr>()) baseExpr = sm->base, member = sm->member;
+    else return nullptr;
+    Decl* outer = namespaceNamed(baseExpr);
+    if (!outer) return nullptr;
+    Found f = lookupMember(types.namespaceType(outer), member.text());
+    return !f.decls.empty() && f.decls[0]->is<NamespaceDecl>() ? f.decls[0] : nullptr;
+}
+
 Type* Checker::tryResolveTypeImpl(Expr* expr) {
     Type* result = nullptr;
     switch (expr->kind) {
@@ -144,12 +160,10 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
             else baseExpr = static_cast<StaticMemberExpr*>(expr)->base, member = static_cast<StaticMemberExpr*>(expr)->member;
             Type* base = tryResolveType(baseExpr);
             if (!base) {
-                // `ns.T`: a namespace is not a type but has member types.
-                auto* bn = baseExpr->as<NameExpr>();
-                if (!bn) return nullptr;
-                Found nf = lookupName(bn->name.text());
-                if (nf.decls.empty() || !nf.decls[0]->is<NamespaceDecl>()) return nullptr;
-                base = types.namespaceType(nf.decls[0]);
+                // `ns.T`, `a::b::T`: a namespace is not a type but has member types.
+                Decl* ns = namespaceNamed(baseExpr);
+                if (!ns) return nullptr;
+                base = types.namespaceType(ns);
             }
             if (base->isError()) return expr->type = base;
             Found f = lookupMember(base, member.text());
@@ -176,21 +190,33 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
         }
         case NodeKind::GenericAppExpr: {
             auto* app = static_cast<GenericAppExpr*>(expr);
-            auto* baseName = app->base->as<NameExpr>();
-            if (!baseName) return nullptr;
-            Found f = lookupName(baseName->name.text());
+            // `Box<int>`, or a generic of a namespace: `G::Box<int>`, `G.Box<int>`.
+            std::string_view baseText;
+            Found f;
+            if (auto* baseName = app->base->as<NameExpr>()) {
+                baseText = baseName->name.text();
+                f = lookupName(baseText);
+            } else {
+                Expr* outer = nullptr;
+                if (auto* m = app->base->as<MemberExpr>()) outer = m->base, baseText = m->member.text();
+                else if (auto* sm = app->base->as<StaticMemberExpr>()) outer = sm->base, baseText = sm->member.text();
+                Decl* ns = outer ? namespaceNamed(outer) : nullptr;
+                if (!ns) return nullptr;
+                f = lookupMember(types.namespaceType(ns), baseText);
+                if (f.decls.empty()) return nullptr;  // no builtin generics inside namespaces
+            }
             Decl* decl = nullptr;
             for (Decl* d : f.decls)
                 if (isTypeDecl(d)) decl = d;
             if (decl == nullptr) {
                 if (!f.decls.empty()) return nullptr;  // a generic function: `f<T>` is not a type
                 ResourceKind rk{};
-                BuiltinGeneric g = builtinGenericNamed(baseName->name.text(), rk);
+                BuiltinGeneric g = builtinGenericNamed(baseText, rk);
                 if (g == BuiltinGeneric::None) return nullptr;
                 size_t want = g == BuiltinGeneric::Vector ? 2 : g == BuiltinGeneric::Matrix ? 3 : 1;
                 if (app->args.size() != want) {
                     error(DiagCode::GenericArgumentCount, *expr,
-                          "'" + std::string(baseName->name.text()) + "' takes " + std::to_string(want) +
+                          "'" + std::string(baseText) + "' takes " + std::to_string(want) +
                               " generic argument" + (want == 1 ? "" : "s") + ", not " + std::to_string(app->args.size()));
                     return expr->type = types.errorType();
                 }
