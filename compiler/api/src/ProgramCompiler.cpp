@@ -11,6 +11,7 @@
 #include "SessionImpl.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"
+#include "facet/compiler/layout/VertexInputs.h"
 #include "facet/compiler/passes/Specialize.h"
 #include "facet/compiler/targets/GlslEmitter.h"
 #include "facet/compiler/targets/TextureSamplerUses.h"
@@ -27,24 +28,6 @@ std::string codeOptionsKey(const CodeOptions& o) {
     return std::to_string(o.generateCode) + std::to_string(o.validateSpirv) + std::to_string(o.optimizationLevel) +
            std::to_string(o.debugInfo) + std::to_string(o.lineDirectives) + std::to_string(o.spirvMinorVersion) +
            std::to_string(o.keepIr);
-}
-
-ir::Stage irStage(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return ir::Stage::Vertex;
-        case Stage::Fragment: return ir::Stage::Fragment;
-        case Stage::Compute: return ir::Stage::Compute;
-    }
-    return ir::Stage::None;
-}
-
-glsl::Stage glslangStage(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return glsl::Stage::Vertex;
-        case Stage::Fragment: return glsl::Stage::Fragment;
-        case Stage::Compute: return glsl::Stage::Compute;
-    }
-    return glsl::Stage::Compute;
 }
 
 std::vector<ast::GenericArg> genericArgsOf(const std::vector<SpecializationArg>& args, size_t count) {
@@ -80,6 +63,7 @@ Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const
     Kernel kernel;
     kernel.entryName = entry.name;
     kernel.stage = entry.stage;
+    if (entry.stage == Stage::Vertex) kernel.vertexInputs = layout::vertexInputs(*entry.decl, *checker, args);
     for (int i = 0; i < 3; ++i) kernel.numThreads[i] = entryFunction.numThreads[i];
     auto phase = Clock::now();
     auto specialized = specializeEntryPoint(generic, entryFunction, args, *checker, diagnostics);
@@ -88,7 +72,7 @@ Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const
     if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
     // The stage is the request's: a function without [shader] may be an entry of any stage. Set on the
     // kernel's own copy, so the session's generic IR stays as lowered.
-    specializedEntry->stage = irStage(entry.stage);
+    specializedEntry->stage = entry.stage;
     if (request.code.keepIr) {
         ir::ValidateOptions check;
         check.requireSpecialized = true;
@@ -126,7 +110,7 @@ Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const
     options.spirvMinorVersion = request.code.spirvMinorVersion;
     options.debugInfo = request.code.debugInfo;
     phase = Clock::now();
-    auto spirv = glsl::compileGlslToSpirv(glslangStage(entry.stage), kernel.code, options);
+    auto spirv = glsl::compileGlslToSpirv(entry.stage, kernel.code, options);
     if (!spirv.ok()) return internalError(entry, "glslang rejected the GLSL emitted for it", spirv.message());
     auto optimized = glsl::optimizeSpirv(spirv.value(), request.code.optimizationLevel);
     if (!optimized.ok()) return internalError(entry, "the SPIR-V optimizer failed on it", optimized.message());
@@ -152,7 +136,7 @@ Error Session::Impl::internalError(const EntryPointRef& entry, const std::string
 std::string Session::Impl::requestKey(const ProgramRequest& request) {
     std::string key = std::string(targetName(request.target)) + "|" + codeOptionsKey(request.code);
     for (const EntryPointRef& e : request.entryPoints)
-        key += "|" + (e.module ? e.module->path() : std::string("?")) + ":" + e.name + ":" + stageName(e.stage);
+        key += "|" + (e.module ? e.module->path() : std::string("?")) + ":" + e.name + ":" + shaderStageName(e.stage);
     for (const SpecializationArg& a : request.args)
         key += a.isValue ? "|v" + std::to_string(a.value) : "|t" + (a.type ? typeKey(a.type.type) : std::string());
     return key + "|" + loweredKey;

@@ -180,7 +180,7 @@ std::string reflectionJson(const CompiledProgram& program, const std::string& so
         const Kernel& k = program.kernels[e];
         json.beginObject();
         json.field("name", k.entryName);
-        json.field("stage", stageName(k.stage));
+        json.field("stage", shaderStageName(k.stage));
         reflection::writeSlangParameters(json, program, int(e), false);
         if (k.stage == Stage::Compute)
             json.numbers("threadGroupSize", {k.numThreads[0], k.numThreads[1], k.numThreads[2]});

@@ -49,13 +49,6 @@ compiler::Target sessionTarget(const Options& options) {
     return compiler::Target::Spirv;
 }
 
-Result<Stage> stageNamed(const std::string& name) {
-    if (name == "vertex") return Stage::Vertex;
-    if (name == "fragment") return Stage::Fragment;
-    if (name == "compute") return Stage::Compute;
-    return makeError("unknown stage '" + name + "'");
-}
-
 /// -entry NAME [-stage S] looked up in the inputs in order; without any -entry, every function with a
 /// [shader("...")] (or [numthreads]) attribute of every input, as slangc does.
 Result<std::vector<EntryPointRef>> entryPointsOf(Session& session, const Options& options,
@@ -76,9 +69,9 @@ Result<std::vector<EntryPointRef>> entryPointsOf(Session& session, const Options
             if (request.stage.empty()) {
                 found = session.findEntryPoint(*module, request.name);
             } else {
-                auto stage = stageNamed(request.stage);
-                if (!stage.ok()) return stage.error();
-                found = session.findEntryPoint(*module, request.name, stage.value());
+                Stage stage = Stage::Compute;
+                if (!parseShaderStage(request.stage, stage)) return makeError("unknown stage '" + request.stage + "'");
+                found = session.findEntryPoint(*module, request.name, stage);
             }
             if (found.ok()) break;
         }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "facet/common/ShaderStage.h"
+
 namespace facet::compiler::driver {
 
 namespace {
@@ -29,8 +31,8 @@ Result<Target> parseTarget(const std::string& text) {
 }
 
 Result<std::string> parseStage(const std::string& text) {
-    if (text == "vertex" || text == "fragment" || text == "compute") return text;
-    if (text == "pixel") return std::string("fragment");
+    ShaderStage stage = ShaderStage::Compute;
+    if (parseShaderStage(text, stage)) return std::string(shaderStageName(stage));  // "pixel" is "fragment"
     return makeError("unknown stage '" + text + "' (expected vertex, fragment, pixel or compute)");
 }
 

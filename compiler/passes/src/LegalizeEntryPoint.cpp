@@ -39,12 +39,13 @@ public:
           m_diagnostics(diagnostics) {}
 
     bool run() {
-        m_stage = m_options.stage != ir::Stage::None ? m_options.stage : m_entry.stage;
-        if (m_stage == ir::Stage::None) {
+        const std::optional<ir::Stage> stage = m_options.stage ? m_options.stage : m_entry.stage;
+        if (!stage) {
             report(m_entry.decl ? m_entry.decl->span.begin : SourceLoc{},
                    "entry point '" + m_entry.name + "' has no stage: add [shader(\"...\")] or pass -stage");
             return false;
         }
+        m_stage = *stage;
         ir::Function* main = m_module.newFunction();
         main->name = main->qualifiedName = "main";
         main->result = m_types.voidType();
@@ -284,7 +285,7 @@ private:
         const SystemValue* sv = findSystemValue(base, m_stage, input, m_options.vulkan, why);
         if (!sv)
             report(where(), "the semantic '" + semantic + "' is not supported as a " +
-                                std::string(ir::stageName(m_stage)) + (input ? " input" : " output") +
+                                std::string(shaderStageName(m_stage)) + (input ? " input" : " output") +
                                 (why.empty() ? " by the GLSL targets yet" : ": " + why));
         return sv;
     }
@@ -425,7 +426,7 @@ private:
     EntryPointOptions m_options;
     EntryInterface& m_out;
     DiagnosticSink& m_diagnostics;
-    ir::Stage m_stage = ir::Stage::None;
+    ir::Stage m_stage = ir::Stage::Compute;  // the resolved stage (set first thing in run)
     const ast::Decl* m_leafDecl = nullptr;  // the parameter or field of the varying being made (its attributes)
     ir::Function* m_main = nullptr;
     ir::Stmt* m_body = nullptr;

@@ -334,7 +334,7 @@ TEST_P(ReflectionJsonSchema, EntryPointsAsSlangcWritesThem) {
         const Kernel& k = m_program->kernels[e];
         const json& entry = doc.at("entryPoints").at(e);
         EXPECT_EQ(entry.at("name"), k.entryName);
-        EXPECT_EQ(entry.at("stage"), stageName(k.stage));
+        EXPECT_EQ(entry.at("stage"), shaderStageName(k.stage));
         if (k.stage == Stage::Compute) {
             EXPECT_EQ(entry.at("threadGroupSize"), json::array({k.numThreads[0], k.numThreads[1], k.numThreads[2]}));
         } else {

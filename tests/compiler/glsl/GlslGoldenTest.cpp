@@ -44,9 +44,9 @@ std::vector<std::string> splitEntries(const std::string& output, size_t count) {
 }
 
 glsl::Stage stageOf(const std::string& stage) {
-    if (stage == "vertex") return glsl::Stage::Vertex;
-    if (stage == "fragment") return glsl::Stage::Fragment;
-    return glsl::Stage::Compute;
+    ShaderStage parsed = ShaderStage::Compute;  // a golden without a stage is a compute kernel
+    parseShaderStage(stage, parsed);
+    return parsed;
 }
 
 class GlslGolden : public ::testing::TestWithParam<std::string> {};

@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "facet/common/Result.h"
+#include "facet/common/ShaderStage.h"
 #include "facet/compiler/layout/ProgramBindingLayout.h"
+#include "facet/compiler/layout/VertexInputs.h"
 
 namespace facet::compiler {
 
@@ -34,8 +36,8 @@ enum class Target : uint8_t {
 };
 const char* targetName(Target target);
 
-enum class Stage : uint8_t { Vertex, Fragment, Compute };
-const char* stageName(Stage stage);
+/// The project's one stage enumeration (facet/common/ShaderStage.h; its name: shaderStageName).
+using Stage = ShaderStage;
 
 /// Which warnings are reported, and which of them count as errors (slangc's -warnings-as-errors and
 /// -warnings-disable). Codes are the numbers of diagnostics (319 for E0319).
@@ -106,6 +108,7 @@ struct Kernel {
     std::vector<uint32_t> spirv;    // Target::Spirv only
     std::string ir;                 // the specialized IR as text, when CodeOptions::keepIr asked for it
     std::array<uint32_t, 3> numThreads = {1, 1, 1};  // compute only
+    std::vector<layout::VertexInput> vertexInputs;   // vertex only: the inputs' locations and types
     // Where the time went (seconds), for benchmarks: specializing the IR, the target passes and GLSL emission,
     // and glslang's GLSL -> SPIR-V (Target::Spirv only).
     double specializeSeconds = 0;
