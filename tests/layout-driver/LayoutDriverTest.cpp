@@ -51,14 +51,14 @@ Result<DriverView> glView(GlDriver& driver, const CompiledShape& compiled) {
 
 /// A shape the compiler refuses today: the refusal must still come, with its message (a silent acceptance
 /// would leave the shape untested; an acceptance means the directive should go and the shape be compared).
-void expectRefused(const Shape& shape, Target target) {
+void expectRefused(const Shape& shape, Target target, const std::string& message) {
     compiler::Session session(shapeSessionDesc());
     Result<CompiledShape> compiled = compileShape(session, shape, target);
     ASSERT_FALSE(compiled.ok()) << shape.name << " now compiles for " << compiler::targetName(target)
                                 << ": remove its LAYOUT-DRIVER-UNSUPPORTED line so the drivers check it";
-    EXPECT_NE(compiled.message().find(shape.unsupported), std::string::npos) << compiled.message();
+    EXPECT_NE(compiled.message().find(message), std::string::npos) << compiled.message();
     std::printf("[layout-driver] %s: refused for %s as expected (%s)\n", shape.name.c_str(),
-                compiler::targetName(target), shape.unsupported.c_str());
+                compiler::targetName(target), message.c_str());
 }
 
 /// FACET_LAYOUT_DRIVER_DUMP=1: every path with the reflected and the driver's numbers, to see what was compared.
@@ -116,7 +116,8 @@ protected:
         if (!backendRequested(backend)) GTEST_SKIP() << "not in FACET_BACKENDS";
         Result<GlDriver*> driver = GlDriver::forBackend(backend);
         ASSERT_TRUE(driver.ok()) << "a requested backend must start: " << driver.message();
-        if (!s.unsupported.empty()) return expectRefused(s, Target::GlslOpenGL);
+        if (!s.unsupported.empty()) return expectRefused(s, Target::GlslOpenGL, s.unsupported);
+        if (!s.unsupportedGl.empty()) return expectRefused(s, Target::GlslOpenGL, s.unsupportedGl);
         compiler::Session session(shapeSessionDesc());
         Result<CompiledShape> compiled = compileShape(session, s, Target::GlslOpenGL);
         ASSERT_TRUE(compiled.ok()) << compiled.message();
@@ -133,7 +134,7 @@ protected:
 
 TEST_P(LayoutDriver, SpirvDecorations) {
     const Shape& s = shape();
-    if (!s.unsupported.empty()) return expectRefused(s, Target::Spirv);
+    if (!s.unsupported.empty()) return expectRefused(s, Target::Spirv, s.unsupported);
     compiler::Session session(shapeSessionDesc());
     Result<CompiledShape> compiled = compileShape(session, s, Target::Spirv);
     ASSERT_TRUE(compiled.ok()) << compiled.message();

@@ -48,6 +48,7 @@ std::vector<Shape> loadCorpus() {
             shape.source = text.str();
             shape.typeArgs = splitArgs(directiveValue(shape.source, "//LAYOUT-DRIVER-ARGS:"));
             shape.unsupported = directiveValue(shape.source, "//LAYOUT-DRIVER-UNSUPPORTED:");
+            shape.unsupportedGl = directiveValue(shape.source, "//LAYOUT-DRIVER-UNSUPPORTED-GL:");
             shapes.push_back(std::move(shape));
         }
     if (shapes.empty()) {

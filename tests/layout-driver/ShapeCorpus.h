@@ -4,6 +4,7 @@
 // Two optional directive lines steer the test:
 //   //LAYOUT-DRIVER-ARGS: T1; T2       type arguments for the entry point's generic parameters, in order
 //   //LAYOUT-DRIVER-UNSUPPORTED: text  the compiler refuses the shape today with a message containing `text`
+//   //LAYOUT-DRIVER-UNSUPPORTED-GL: text  the same for the GL target only (Vulkan compiles and is compared)
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ struct Shape {
     std::string path;  // absolute path of the .slang file
     std::string source;
     std::vector<std::string> typeArgs;
-    std::string unsupported;  // empty: the shape must compile and agree
+    std::string unsupported;    // empty: the shape must compile and agree
+    std::string unsupportedGl;  // the GL target alone refuses it (empty: as `unsupported` says)
 };
 
 /// Every shape in the corpus folder, sorted by name. Aborts the run when the folder is missing or empty, so a

@@ -207,7 +207,6 @@ ir::Expr* Lowerer::lowerAccessorRead(const AccessorUse& use) {
 ir::Expr* Lowerer::lowerAccessorWrite(const AccessorUse& use, Expr* whole, std::optional<BinaryOp> combine, Expr* rhs,
                                       const CallExpr* overloaded, bool discarded) {
     Decl* set = findAccessor(use.member, AccessorKind::Set);
-    Type* type = typeOf(use.member);
     if (!set) return unsupported(*whole, "writing '" + nameOf(use.member) + "', which has no setter", whole->type);
     // The setter returns nothing: its assignment has no value to use.
     if (!discarded) return unsupported(*whole, "the value of an assignment to a property or subscript", whole->type);
@@ -234,7 +233,10 @@ ir::Expr* Lowerer::lowerAccessorWrite(const AccessorUse& use, Expr* whole, std::
             value->operands = {coerce(current, common), coerce(operand, common)};
         }
     }
-    return callAccessor(use, set, {coerce(value, type)}, m_types.voidType());
+    // callAccessor converts the value to the setter's parameter type as the object's type arguments make it
+    // (a generic struct's `T` is `int` for Pair<int>); converting to the declared `T` here would leave a
+    // conversion to a generic type behind.
+    return callAccessor(use, set, {value}, m_types.voidType());
 }
 
 ir::Expr* Lowerer::inlineRef(const AccessorUse& use, AccessorDecl& ref) {

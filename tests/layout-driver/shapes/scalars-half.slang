@@ -1,5 +1,6 @@
-// half is 2 bytes in layout/ but GLSL 450 without extensions has no 16-bit float: the emitter refuses it.
-//LAYOUT-DRIVER-UNSUPPORTED: half (16-bit floats)
+// half is 2 bytes: on Vulkan through GL_EXT_shader_explicit_arithmetic_types (compared with the SPIR-V
+// decorations); OpenGL 4.5 core has no 16-bit floats, so the GL target refuses it.
+//LAYOUT-DRIVER-UNSUPPORTED-GL: the type 'half' is not available on the GL target
 struct S { half a; float b; half c; };
 ParameterBlock<S> gShape;
 RWStructuredBuffer<float> gOut;
