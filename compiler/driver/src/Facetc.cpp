@@ -2,6 +2,8 @@
 // compile them as one program, then write its kernels, reflection JSON and dependency file.
 #include "Facetc.h"
 
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 

@@ -378,7 +378,7 @@ Result<Options> parseOptions(const std::vector<std::string>& arguments) {
             p.options.disabledWarnings.insert(codes.value().begin(), codes.value().end());
             continue;
         }
-        const bool glued = !inlineValue && splitGlued(name, inlineValue);
+        if (!inlineValue) splitGlued(name, inlineValue);
         const OptionSpec* spec = findOption(name);
         if (!spec) return makeError("unknown option '" + argument + "'; the options are: " + optionNames());
         std::string value;
@@ -391,7 +391,6 @@ Result<Options> parseOptions(const std::vector<std::string>& arguments) {
             if (i + 1 >= arguments.size()) return makeError("option " + name + " needs a value (" + spec->valueName + ")");
             value = arguments[++i];
         }
-        (void)glued;
         Status handled = spec->handle(p, value);
         if (!handled.ok()) return handled.error();
     }
