@@ -141,7 +141,14 @@ Result<const ir::Module*> Session::Impl::loweredIr() {
     std::string key;
     for (ast::ModuleDecl* file : files) {
         const SourceFile* source = sources.fileOf(file->span.begin);
-        key += source ? source->path + "#" + std::to_string(std::hash<std::string>{}(source->contents)) : "?";
+        if (!source) {
+            key += "?";
+        } else {
+            // A file's text never changes once loaded: its hash is computed once, not at every compile.
+            auto [at, added] = sourceHashes.try_emplace(source->id, 0);
+            if (added) at->second = std::hash<std::string>{}(source->contents);
+            key += source->path + "#" + std::to_string(at->second);
+        }
         key += "\n";
     }
     if (lowered && key == loweredKey) return lowered.get();

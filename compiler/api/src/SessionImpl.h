@@ -69,6 +69,7 @@ struct Session::Impl {
 
     std::unique_ptr<ir::Module> lowered;
     std::string loweredKey;  // the sources `lowered` was made from (paths and texts)
+    std::map<FileId, size_t> sourceHashes;  // each loaded file's text hash, for loweredKey
     std::unique_ptr<layout::TextureSamplerUses> uses;
     std::map<std::string, std::unique_ptr<layout::BlockBindingLayout>> blockLayouts;  // by type and its pairs
     std::map<std::string, std::unique_ptr<CompiledProgram>> programs;

@@ -188,7 +188,9 @@ FacetcResult runFacetc(const Options& options) {
     ProgramRequest request;
     request.entryPoints = std::move(entries.value());
     request.args = std::move(args.value());
-    request.target = sessionTarget(options);
+    // -dump-ir prints the specialized IR, which no target changes: without -target it stops at GLSL instead of
+    // also running glslang and spirv-val on code nobody asked for.
+    request.target = options.emit == EmitKind::Ir && !options.target ? compiler::Target::GlslVulkan : sessionTarget(options);
     request.code.generateCode = !options.noCodegen && (options.target || options.emit == EmitKind::Ir);
     request.code.validateSpirv = options.validateSpirv;
     request.code.optimizationLevel = options.optimizationLevel;
