@@ -19,6 +19,7 @@ add_library(facet_compiler_sema STATIC
   src/CheckMembers.cpp
   src/CheckInit.cpp
   src/CheckStmts.cpp
+  src/Existentials.cpp
   src/WitnessQuery.cpp
   src/FieldQuery.cpp
   src/ControlFlow.cpp

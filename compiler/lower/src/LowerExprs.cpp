@@ -448,7 +448,19 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             if (auto* call = static_cast<InitListExpr*>(expr)->construction) return lowerCall(call);
             return unsupported(*expr, "an initializer list outside a declaration", expr->type);
         case NodeKind::StringLiteralExpr: return unsupported(*expr, "strings", expr->type);
-        case NodeKind::TypeTestExpr: return unsupported(*expr, "`is` and `as`", expr->type);
+        case NodeKind::TypeTestExpr: {
+            // `v is T` on an interface-typed value: a test of its conformance ID (LowerExistentials.cpp).
+            auto* test = static_cast<TypeTestExpr*>(expr);
+            Type* valueType = test->value->type;
+            if (test->isAs || !valueType || valueType->kind != TypeKind::Interface)
+                return unsupported(*expr, test->isAs ? "`as` (Optional<T>)" : "`is` on a generic value", expr->type);
+            ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
+            e->name = "$is";
+            e->subject = test->targetType->type && test->targetType->type->kind == TypeKind::TypeOf ? test->targetType->type->element
+                                                                                                     : test->targetType->type;
+            e->operands.push_back(lowerExpr(test->value));
+            return e;
+        }
         default: return unsupported(*expr, std::string("the expression ") + std::string(nodeKindName(expr->kind)), expr->type);
     }
 }

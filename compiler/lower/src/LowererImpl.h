@@ -37,6 +37,9 @@ public:
     void lowerBody(ir::Function& function);
     std::vector<ir::GenericParam> genericsOf(GenericParamList* list);
 
+    // ---- LowerExistentials.cpp: interface-typed values as tagged words, calls on them dispatched -------
+    void lowerExistentials();
+
     // ---- LowerExprs.cpp ---------------------------------------------------------------------------
     ir::Expr* lowerExpr(Expr* expr);
     /// `expr` converted to `to` (explicit Convert/Splat); unchanged when it already has that type.

@@ -331,7 +331,7 @@ Type* Checker::callFunctions(CallExpr* expr, Callee& callee, const std::vector<T
         }
         int cost = 0;
         for (size_t i = 0; i < args.size() && cost < kNoConversion; ++i)
-            cost += conversionCost(args[i], substitute(fi.paramTypes[i], s));
+            cost += valueConversionCost(args[i], substitute(fi.paramTypes[i], s));
         if (cost >= kNoConversion) {
             failures.push_back({fn, Failure::Conversion});
             continue;

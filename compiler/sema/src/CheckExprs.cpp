@@ -142,14 +142,7 @@ Type* Checker::checkExprInner(Expr* expr) {
         case NodeKind::AssignExpr: return checkAssign(static_cast<AssignExpr*>(expr));
         case NodeKind::ConditionalExpr: return checkConditional(static_cast<ConditionalExpr*>(expr));
         case NodeKind::CastExpr: return checkCast(static_cast<CastExpr*>(expr));
-        case NodeKind::TypeTestExpr: {
-            // `v is T` tests the dynamic type of an interface value; `v as T` yields it (Slang's Optional<T>,
-            // represented as T until optionals exist).
-            auto* test = static_cast<TypeTestExpr*>(expr);
-            checkValue(test->value);
-            Type* target = resolveType(test->targetType);
-            return test->isAs ? target : types.boolType();
-        }
+        case NodeKind::TypeTestExpr: return checkTypeTest(static_cast<TypeTestExpr*>(expr));
         default: return types.errorType();
     }
 }
@@ -344,7 +337,7 @@ Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
 
 void Checker::requireConvertible(Expr* expr, Type* from, Type* to, const char* what) {
     if (from->kind == TypeKind::Struct) resolveHeader(from->decl);  // its base struct, for the conversion to it
-    if (convertible(from, to)) return;
+    if (valueConversionCost(from, to) < kNoConversion) return;
     Diagnostic& d = error(DiagCode::TypeMismatch, *expr,
                           std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
     // Slang would box the value in an existential; Facet specializes instead, so say how to write that.

@@ -58,7 +58,7 @@ Type* Checker::checkSubscript(IndexExpr* expr, Type* base) {
         arityMatched = true;
         int cost = 0;
         for (size_t i = 0; i < args.size() && cost < kNoConversion; ++i)
-            cost += conversionCost(args[i], substitute(si.paramTypes[i], found.subst));
+            cost += valueConversionCost(args[i], substitute(si.paramTypes[i], found.subst));
         if (cost >= kNoConversion) continue;
         if (cost < bestCost) {
             best = s, bestCost = cost, ambiguous = nullptr;

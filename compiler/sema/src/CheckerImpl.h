@@ -129,6 +129,14 @@ public:
     /// Interfaces `type` is known to conform to (declared, from extensions, inherited, from bounds).
     void conformances(Type* type, std::vector<InterfaceDecl*>& out);
     bool conformsTo(Type* type, InterfaceDecl* interface);
+    // ---- Existentials.cpp: interface-typed values ----
+    /// The cost of converting `from` to the interface type `to` (an existential value, which Slang boxes):
+    /// the same interface, or a concrete type conforming to it; kNoConversion otherwise.
+    int existentialCost(Type* from, Type* to);
+    /// conversionCost, with the conversions to interface-typed values added.
+    int valueConversionCost(Type* from, Type* to);
+    /// `v is T` / `v as T`: the value's type must be an interface (or a generic) and T a conforming type.
+    Type* checkTypeTest(TypeTestExpr* test);
     /// True when one of the bounds `type` is known by failed to resolve (it was diagnosed): what the type
     /// can do is unknown, so nothing more is reported about it.
     bool hasErrorBound(Type* type);

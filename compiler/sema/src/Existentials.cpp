@@ -1,0 +1,56 @@
+// Interface-typed values (Slang's existentials): which conversions make one, and `is` / `as` on them. How
+// they are represented and dispatched is lowering's concern (compiler/lower/src/LowerExistentials.cpp).
+#include "CheckerImpl.h"
+#include "facet/compiler/sema/Conversions.h"
+
+namespace facet::compiler::sema {
+
+namespace {
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// Dearer than any ordinary conversion, so an overload taking the concrete type (or a generic) wins.
+constexpr int kExistentialCost = 200;
+
+bool isGenericLike(const Type* t) {
+    return t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This;
+}
+}  // namespace
+
+int Checker::existentialCost(Type* from, Type* to) {
+    if (to->kind != TypeKind::Interface || from->isError()) return kNoConversion;
+    if (from == to) return 0;
+    if (from->kind == TypeKind::Interface || from->kind == TypeKind::TypeOf || from->kind == TypeKind::Overloads ||
+        from->kind == TypeKind::Void || from->kind == TypeKind::Namespace)
+        return kNoConversion;
+    if (from->kind == TypeKind::Struct) resolveHeader(from->decl);
+    // A generic value converts when its bounds say it conforms; lowering then reports that it cannot box it
+    // (E0431) rather than overload resolution failing somewhere else.
+    return conformsTo(from, static_cast<InterfaceDecl*>(to->decl)) ? kExistentialCost : kNoConversion;
+}
+
+int Checker::valueConversionCost(Type* from, Type* to) {
+    int cost = conversionCost(from, to);
+    if (cost < kNoConversion || to->kind != TypeKind::Interface) return cost;
+    return existentialCost(from, to);
+}
+
+Type* Checker::checkTypeTest(TypeTestExpr* test) {
+    Type* value = checkValue(test->value);
+    Type* target = resolveType(test->targetType);
+    Type* result = test->isAs ? target : types.boolType();
+    if (value->isError() || target->isError()) return result;
+    if (value->kind == TypeKind::Interface) {
+        if (target->kind == TypeKind::Interface || isGenericLike(target) ||
+            !conformsTo(target, static_cast<InterfaceDecl*>(value->decl)))
+            error(DiagCode::TypeTestNotInterface, *test->targetType,
+                  quoted(typeName(target)) + " is not a concrete type conforming to " + quoted(typeName(value)) +
+                      ", so a value of type " + quoted(typeName(value)) + " is never one");
+    } else if (!isGenericLike(value)) {
+        error(DiagCode::TypeTestNotInterface, *test->value,
+              std::string("'") + (test->isAs ? "as" : "is") + "' needs a value of interface or generic type, not " +
+                  quoted(typeName(value)));
+    }
+    return result;
+}
+
+}  // namespace facet::compiler::sema
