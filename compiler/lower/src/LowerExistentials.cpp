@@ -54,6 +54,7 @@ private:
         Type* type = nullptr;
         uint32_t id = 0;
         uint32_t words = 0;
+        SourceLoc boxedAt;  // where a value of it is first boxed
         ir::Function* pack = nullptr;
         ir::Function* unpack = nullptr;
     };
@@ -78,6 +79,8 @@ private:
     void collect(ir::Expr* e);
     void collectStmt(ir::Stmt* s);
     void addConformer(Type* iface, Type* from, SourceLoc loc);
+    /// `[anyValueSize(N)]` on the interface: the payload is N bytes, and every boxed type must fit in it.
+    void applyAnyValueSize(Existential& x);
 
     // Building code.
     ir::Expr* expr(ExprOp op, Type* type, SourceLoc loc) { return m_module.newExpr(op, type, loc); }
@@ -197,6 +200,7 @@ void ExistentialLowering::addConformer(Type* iface, Type* from, SourceLoc loc) {
     c.type = from;
     c.id = uint32_t(x.conformers.size());
     c.words = words;
+    c.boxedAt = loc;
     x.conformers.push_back(c);
 }
 
@@ -216,6 +220,27 @@ void ExistentialLowering::collectStmt(ir::Stmt* s) {
     collectStmt(s->body);
     collectStmt(s->elseBody);
     for (ir::Stmt* c : s->children) collectStmt(c);
+}
+
+void ExistentialLowering::applyAnyValueSize(Existential& x) {
+    for (const Attribute* a : x.decl->attributes) {
+        if (a->name.text() != "anyValueSize" || a->args.size() != 1) continue;
+        int64_t bytes = 0;
+        if (!m_l.constantValue(a->args[0], bytes) || bytes < 0 || bytes > 4096) {
+            m_diagnostics.report(DiagCode::ExistentialTooLarge, a->span,
+                                 "[anyValueSize] takes a constant number of bytes from 0 to 4096");
+            return;
+        }
+        const uint32_t limit = uint32_t((bytes + 3) / 4);
+        for (const Conformer& c : x.conformers)
+            if (c.words > limit)
+                m_diagnostics.report(DiagCode::ExistentialTooLarge, SourceSpan{c.boxedAt, 1},
+                                     "a value of type " + quoted(ast::typeName(c.type)) + " (" + std::to_string(c.words * 4) +
+                                         " bytes) does not fit in interface " + quoted(ast::typeName(x.iface)) +
+                                         ", whose [anyValueSize] is " + std::to_string(bytes) + " bytes");
+        x.words = limit;
+        return;
+    }
 }
 
 ir::Function* ExistentialLowering::newHelper(std::string name, Type* result) {
@@ -533,6 +558,7 @@ void ExistentialLowering::run() {
     for (Type* iface : m_order) {
         Existential& x = m_existentials[iface];
         for (const Conformer& c : x.conformers) x.words = std::max(x.words, c.words);
+        applyAnyValueSize(x);
         x.rep = m_types.array(m_types.uintType(), IntVal::constant(1 + x.words));
     }
     m_userFunctions = m_module.functions.size();

@@ -36,3 +36,44 @@ def case_ifacevalues_dynamic():
         describe = int(s[0] * 4.0) * 100 + s[1]
         out.append(describe * 1000 + t[1])
     return ints(out)
+
+
+def case_ifacevalues_is():
+    picks = [2, 0, 3, 1]
+    # Each counter: (kind, state); value and step restate the shader's methods.
+    def make(k):
+        return {0: ('flag', True), 1: ('moded', (3, 5)), 2: ('grid', [[1.0, 2.0], [3.0, 4.0]]), 3: ('offset', (10, 4, 7))}[k]
+
+    def value(c):
+        kind, s = c
+        if kind == 'flag':
+            return 1 if s else 0
+        if kind == 'moded':
+            return s[0] * 100 + s[1]
+        if kind == 'grid':
+            return int(s[0][0] + s[0][1] * 10 + s[1][0] * 100 + s[1][1] * 1000)
+        return s[0] - s[1] + s[2]
+
+    def step(c):
+        kind, s = c
+        if kind == 'flag':
+            return (kind, not s)
+        if kind == 'moded':
+            return (kind, (9 if s[0] == 3 else 3, s[1] + 1))
+        if kind == 'grid':
+            return (kind, [s[0], [s[1][0] + 1.0, s[1][1] + 2.0]])
+        return (kind, (s[0], s[1], s[2] * 2))
+
+    kind_id = {'flag': 1, 'moded': 2, 'grid': 3, 'offset': 4}
+    counters = [make(k) for k in picks]
+    out = [0] * 12
+    for i in range(4):
+        out[i] = kind_id[counters[i][0]] * 100000 + value(counters[i])
+        counters[i] = step(counters[i])
+        out[4 + i] = value(counters[i])
+    c = step(counters[3])
+    out[8] = value(c)
+    out[9] = value(counters[3])
+    out[10] = 1 if counters[0][0] == 'grid' else 0
+    out[11] = 1 if counters[1][0] == 'grid' else 0
+    return ints(out)
