@@ -470,7 +470,7 @@ void ExistentialLowering::rewrite(ir::Expr*& e) {
         return;
     }
     if (e->type && e->type->kind == TypeKind::Interface && isParameterRooted(e)) {
-        m_diagnostics.report(DiagCode::ExistentialGenericArgument, SourceSpan{e->loc, 1},
+        m_diagnostics.report(DiagCode::ExistentialShaderParameter, SourceSpan{e->loc, 1},
                              "an interface-typed shader parameter of type " + quoted(ast::typeName(e->type)) +
                                  " can only be called here, not copied into an interface-typed value");
         return;

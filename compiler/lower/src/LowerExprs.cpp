@@ -59,6 +59,8 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
     };
     // A ParameterBlock<T> or ConstantBuffer<T> read as the T it holds (sema's block-to-element conversion).
     if (isBlock(from) && from->element == to) return wrap(ExprOp::Deref, e, to);
+    // A value boxed in an interface-typed value, whatever its type (a generic one is refused when boxed).
+    if (to->kind == TypeKind::Interface) return wrap(ExprOp::Convert, e, to);
     // A struct read as the struct it inherits from: its base part (a field access, so still assignable).
     if (StructDecl* target = structOf(to); target && structOf(from) && structOf(from) != target)
         if (ir::Expr* base = upcast(e, target)) return base;

@@ -338,12 +338,8 @@ Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
 void Checker::requireConvertible(Expr* expr, Type* from, Type* to, const char* what) {
     if (from->kind == TypeKind::Struct) resolveHeader(from->decl);  // its base struct, for the conversion to it
     if (valueConversionCost(from, to) < kNoConversion) return;
-    Diagnostic& d = error(DiagCode::TypeMismatch, *expr,
-                          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
-    // Slang would box the value in an existential; Facet specializes instead, so say how to write that.
-    if (to->kind == TypeKind::Interface && !from->isError())
-        d.note(nameSpan(to->decl), "values of interface type are not supported; use a generic parameter '<T : " +
-                                       typeName(to) + ">' and a value of type T instead");
+    error(DiagCode::TypeMismatch, *expr,
+          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
 }
 
 }  // namespace facet::compiler::sema

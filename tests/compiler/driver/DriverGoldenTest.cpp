@@ -1,6 +1,6 @@
 // The diagnostics corpus through the driver, exactly as `facetc FILE` runs it from the repository root: for
 // each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file.
-// FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
+// tests/diagnostics/lower runs as `facetc FILE --emit=ir` (the lowering reports them). FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
 #include <gtest/gtest.h>
 
 #include "Golden.h"
@@ -25,6 +25,8 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
         if (entry.path().extension() != ".slang") continue;
         Options options;
         options.inputFiles = {entry.path().generic_string()};
+        // The lowering's diagnostics (interface-typed values, LowerExistentials.cpp) need the lowered module.
+        if (GetParam() == "lower") options.emit = EmitKind::Ir;
         FacetcResult result = runFacetc(options);
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".expected");
@@ -35,7 +37,7 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     EXPECT_GT(checked, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor"));
+INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "lower"));
 
 }  // namespace
 }  // namespace facet::compiler::driver

@@ -65,6 +65,10 @@ TEST(SemaDiagnosticFiles, EachMatchesItsExpectedOutput) {
 TEST(SemaDiagnosticFiles, EverySemaCodeHasAFile) {
     std::set<std::string> covered;
     for (const fs::path& f : corpus()) covered.insert(f.filename().string().substr(0, 5));
+    // Codes the lowering reports (interface-typed values) have their files in tests/diagnostics/lower, which
+    // the driver's golden test runs through the lowering.
+    for (const auto& entry : fs::directory_iterator(fs::path(FACET_SOURCE_DIR) / "tests/diagnostics/lower"))
+        if (entry.path().extension() == ".slang") covered.insert(entry.path().filename().string().substr(0, 5));
     for (DiagCode code : allDiagCodes()) {
         unsigned n = unsigned(code);
         if (n < 300 || n >= 600) continue;
