@@ -293,6 +293,8 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
                              "': typed buffers have no binding kind in Facet yet (use StructuredBuffer)");
         case ResourceKind::String:
             return makeError("'string' has no layout");
+        case ResourceKind::Optional:
+            return makeError("'" + typeName(type) + "' is a value of code, not a shader parameter: it has no layout");
     }
     return makeError("'" + typeName(type) + "' has no layout");
 }

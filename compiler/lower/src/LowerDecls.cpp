@@ -211,7 +211,7 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
         param.semantic = semanticOf(p->semantics);
         param.interpolation = interpolationOf(p->modifiers);
         param.isUniform = p->modifiers.has(ModifierKind::Uniform) ||
-                          (param.type && param.type->kind == TypeKind::Resource);
+                          (param.type && param.type->kind == TypeKind::Resource && !isOptionalType(param.type));
         param.decl = p;
         f->params.push_back(std::move(param));
     }

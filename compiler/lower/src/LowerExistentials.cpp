@@ -10,6 +10,8 @@
 //   - boxing calls `$pack.I.T`, unboxing `$unpack.I.T`, and a requirement call `$dispatch.I.req`, a switch on
 //     the ID that unboxes the value, calls the concrete type's witness (a WitnessCall specialization resolves)
 //     and, for a [mutating] requirement, boxes the changed value back.
+//   - `Optional<T>` (what `v as T` gives) is `uint[1 + words(T)]`: word 0 is hasValue, then T's words, so
+//     `v as T` copies the payload's prefix when v's ID is T's; `none` is all zeros.
 // When every value in a slot has one concrete type the switch has one case; the targets' compilers fold it.
 // Interface-typed shader parameters (uniform globals and entry-point parameters) are specialized from the host
 // instead and are left as they are here.
@@ -72,6 +74,22 @@ private:
         }
     };
 
+    struct OptionalRep {
+        Type* element = nullptr;
+        uint32_t words = 0;
+        bool valid = true;
+        Type* rep = nullptr;
+        ir::Function* wrap = nullptr;   // T -> Optional<T>
+        ir::Function* value = nullptr;  // Optional<T> -> T
+    };
+    static bool isOptional(const Type* t) { return Lowerer::isOptionalType(t); }
+    /// Notes the Optional<T> types in `t` (diagnosed at `loc` when T has no fixed bits).
+    void noteType(Type* t, SourceLoc loc);
+    ir::Function* optionalWrap(OptionalRep& o);
+    ir::Function* optionalValue(OptionalRep& o);
+    ir::Function* asFunction(Existential& x, Conformer& c, OptionalRep& o);
+    ir::Expr* lowerOptionalOp(ir::Expr* e, Type* valueType, Type* rhsType);
+
     Existential& existentialOf(Type* iface);
     Type* mapType(Type* t);
     /// The 32-bit words a value of `t` takes; false (diagnosed at `loc`) when it has no fixed bits.
@@ -121,6 +139,8 @@ private:
     ir::Module& m_module;
     DiagnosticSink& m_diagnostics;
     std::map<Type*, Existential> m_existentials;
+    std::map<Type*, OptionalRep> m_optionals;  // by element type
+    std::map<std::pair<Type*, Type*>, ir::Function*> m_asFunctions;  // by (interface, T)
     std::vector<Type*> m_order;
     ir::Function* m_current = nullptr;
     size_t m_userFunctions = 0;
@@ -142,7 +162,12 @@ Type* ExistentialLowering::mapType(Type* t) {
         auto it = m_existentials.find(t);
         return it != m_existentials.end() && it->second.rep ? it->second.rep : t;
     }
-    if (t->kind == TypeKind::Array && mentionsInterface(t)) return m_types.array(mapType(t->element), t->count);
+    if (isOptional(t)) {
+        auto it = m_optionals.find(t->element);
+        return it != m_optionals.end() && it->second.rep ? it->second.rep : t;
+    }
+    if (t->kind == TypeKind::Array && (mentionsInterface(t) || isOptional(t->element)))
+        return m_types.array(mapType(t->element), t->count);
     return t;
 }
 
@@ -210,6 +235,67 @@ void ExistentialLowering::collect(ir::Expr* e) {
     if (e->op == ExprOp::Convert && e->type && e->type->kind == TypeKind::Interface && !e->operands.empty())
         addConformer(e->type, e->operands[0]->type, e->loc);
     if (e->type && e->type->kind == TypeKind::Interface) existentialOf(e->type);
+    noteType(e->type, e->loc);
+}
+
+void ExistentialLowering::noteType(Type* t, SourceLoc loc) {
+    while (t && t->kind == TypeKind::Array) t = t->element;
+    if (!isOptional(t) || m_optionals.count(t->element)) return;
+    OptionalRep& o = m_optionals[t->element];
+    o.element = t->element;
+    std::string why;
+    if (o.element && o.element->kind != TypeKind::Void && !wordsOf(o.element, o.words, why)) {
+        o.valid = false;
+        m_diagnostics.report(DiagCode::ExistentialOpaque, SourceSpan{loc, 1},
+                             "an Optional<" + ast::typeName(o.element) + "> cannot be made: " + why);
+        return;
+    }
+    o.rep = m_types.array(m_types.uintType(), IntVal::constant(1 + o.words));
+}
+
+ir::Function* ExistentialLowering::optionalWrap(OptionalRep& o) {
+    if (o.wrap) return o.wrap;
+    o.wrap = newHelper("$optional.wrap." + ast::typeName(o.element), o.rep);
+    o.wrap->params.push_back(ir::Param{"value", o.element});
+    ir::Expr* built = expr(ExprOp::Construct, o.rep, SourceLoc{});
+    built->operands.push_back(uintConst(1, SourceLoc{}));
+    ir::Function* f = o.wrap;
+    packWords(o.element, [&] { return paramRef(*f, 0, SourceLoc{}); }, built->operands);
+    ir::Stmt* ret = m_module.newStmt(StmtOp::Return, SourceLoc{});
+    ret->expr = built;
+    f->body->children.push_back(ret);
+    return f;
+}
+
+ir::Function* ExistentialLowering::optionalValue(OptionalRep& o) {
+    if (o.value) return o.value;
+    o.value = newHelper("$optional.value." + ast::typeName(o.element), o.element);
+    o.value->params.push_back(ir::Param{"optional", o.rep});
+    ir::Function* f = o.value;
+    uint32_t next = 1;
+    ir::Stmt* ret = m_module.newStmt(StmtOp::Return, SourceLoc{});
+    ret->expr = unpackWords(o.element, [&](uint32_t i) { return indexed(paramRef(*f, 0, SourceLoc{}), m_types.uintType(), i); },
+                            next, SourceLoc{});
+    f->body->children.push_back(ret);
+    return f;
+}
+
+ir::Function* ExistentialLowering::asFunction(Existential& x, Conformer& c, OptionalRep& o) {
+    ir::Function*& f = m_asFunctions[{x.iface, c.type}];
+    if (f) return f;
+    // The boxed value's payload holds T's words first (packWords), so the Optional copies that prefix.
+    f = newHelper("$as." + ast::typeName(x.iface) + "." + ast::typeName(c.type), o.rep);
+    f->params.push_back(ir::Param{"boxed", x.rep});
+    ir::Expr* built = expr(ExprOp::Construct, o.rep, SourceLoc{});
+    ir::Expr* same = expr(ExprOp::Binary, m_types.boolType(), SourceLoc{});
+    same->binaryOp = BinaryOp::Equal;
+    same->operands = {indexed(paramRef(*f, 0, SourceLoc{}), m_types.uintType(), 0), uintConst(c.id, SourceLoc{})};
+    built->operands.push_back(wrap(ExprOp::Convert, m_types.uintType(), same));
+    for (uint32_t i = 1; i <= o.words; ++i) built->operands.push_back(indexed(paramRef(*f, 0, SourceLoc{}), m_types.uintType(), i));
+    ir::Stmt* ret = m_module.newStmt(StmtOp::Return, SourceLoc{});
+    ret->expr = built;
+    f->body->children.push_back(ret);
+    return f;
 }
 
 void ExistentialLowering::collectStmt(ir::Stmt* s) {
@@ -476,6 +562,7 @@ void ExistentialLowering::rewrite(ir::Expr*& e) {
         return;
     }
     Type* valueType = e->operands.empty() ? nullptr : e->operands[0]->type;  // before rewriting
+    Type* rhsType = e->operands.size() < 2 ? nullptr : e->operands[1]->type;
     for (ir::Expr*& o : e->operands) rewrite(o);
     Type* original = e->type;
     e->type = mapType(e->type);
@@ -494,10 +581,59 @@ void ExistentialLowering::rewrite(ir::Expr*& e) {
         e = call;
         return;
     }
+    if (e->op == ExprOp::Convert && isOptional(original) && !e->operands.empty()) {
+        auto it = m_optionals.find(original->element);
+        if (it == m_optionals.end() || !it->second.valid) return;
+        OptionalRep& o = it->second;
+        ir::Expr* operand = e->operands[0];
+        if (operand->type == o.rep) {
+            e = operand;
+            return;
+        }
+        if (isOptional(valueType)) {  // `none` (Optional<void>) to Optional<T>: all zeros
+            ir::Expr* zero = expr(ExprOp::Construct, o.rep, e->loc);
+            for (uint32_t i = 0; i < 1 + o.words; ++i) zero->operands.push_back(uintConst(0, e->loc));
+            e = zero;
+            return;
+        }
+        ir::Expr* call = expr(ExprOp::Call, o.rep, e->loc);
+        call->callee = optionalWrap(o);
+        call->operands.push_back(operand);
+        e = call;
+        return;
+    }
+    if (e->op == ExprOp::Construct && isOptional(original) && e->operands.empty()) {
+        auto it = m_optionals.find(original->element);
+        if (it == m_optionals.end() || !it->second.valid) return;
+        for (uint32_t i = 0; i < 1 + it->second.words; ++i) e->operands.push_back(uintConst(0, e->loc));
+        return;
+    }
+    if (e->op == ExprOp::Intrinsic && e->name == "$as" && valueType && valueType->kind == TypeKind::Interface &&
+        isOptional(original)) {
+        auto it = m_optionals.find(original->element);
+        if (it == m_optionals.end() || !it->second.valid) return;
+        Existential& x = m_existentials[valueType];
+        Conformer* c = x.find(e->subject);
+        if (!c) {  // no value of T is ever boxed in this interface: always none
+            ir::Expr* zero = expr(ExprOp::Construct, it->second.rep, e->loc);
+            for (uint32_t i = 0; i < 1 + it->second.words; ++i) zero->operands.push_back(uintConst(0, e->loc));
+            e = zero;
+            return;
+        }
+        ir::Expr* call = expr(ExprOp::Call, it->second.rep, e->loc);
+        call->callee = asFunction(x, *c, it->second);
+        call->operands.push_back(e->operands[0]);
+        e = call;
+        return;
+    }
     if (e->op == ExprOp::Construct && original && original->kind == TypeKind::Interface && e->operands.empty()) {
         // A default-initialized interface-typed value: every word zero.
         const Existential& x = m_existentials[original];
         for (uint32_t i = 0; i < 1 + x.words; ++i) e->operands.push_back(uintConst(0, e->loc));
+        return;
+    }
+    if (ir::Expr* lowered = lowerOptionalOp(e, valueType, rhsType)) {
+        e = lowered;
         return;
     }
     if (e->op == ExprOp::Intrinsic && e->name == "$is" && valueType && valueType->kind == TypeKind::Interface) {
@@ -536,6 +672,44 @@ void ExistentialLowering::rewrite(ir::Expr*& e) {
     }
 }
 
+ir::Expr* ExistentialLowering::lowerOptionalOp(ir::Expr* e, Type* valueType, Type* rhsType) {
+    auto optionalOf = [&](Type* t) -> OptionalRep* {
+        if (!isOptional(t)) return nullptr;
+        auto it = m_optionals.find(t->element);
+        return it != m_optionals.end() && it->second.valid ? &it->second : nullptr;
+    };
+    auto hasValue = [&](ir::Expr* optional, bool negate) {
+        ir::Expr* test = expr(ExprOp::Binary, m_types.boolType(), e->loc);
+        test->binaryOp = negate ? BinaryOp::Equal : BinaryOp::NotEqual;
+        test->operands = {indexed(optional, m_types.uintType(), 0), uintConst(0, e->loc)};
+        return test;
+    };
+    Type* original = e->type;  // already mapped for e itself; its Optional-ness is read from the operands
+    if (e->op == ExprOp::Intrinsic && e->name == "$optional.hasValue" && e->operands.size() == 1) return hasValue(e->operands[0], false);
+    if (e->op == ExprOp::Intrinsic && e->name == "$optional.value" && e->operands.size() == 1) {
+        OptionalRep* o = optionalOf(valueType);
+        if (!o) return nullptr;
+        ir::Expr* call = expr(ExprOp::Call, o->element, e->loc);
+        call->callee = optionalValue(*o);
+        call->operands.push_back(e->operands[0]);
+        return call;
+    }
+    if (e->op == ExprOp::Binary && (e->binaryOp == BinaryOp::Equal || e->binaryOp == BinaryOp::NotEqual) &&
+        (isOptional(valueType) || isOptional(rhsType))) {
+        // `o == none` / `o != none` (the checker allows nothing else): a test of o's hasValue word.
+        const bool lhsNone = valueType && valueType->element && valueType->element->kind == TypeKind::Void;
+        const bool rhsNone = rhsType && rhsType->element && rhsType->element->kind == TypeKind::Void;
+        if (lhsNone && rhsNone) {
+            ir::Expr* c = expr(ExprOp::ConstInt, m_types.boolType(), e->loc);
+            c->intValue = e->binaryOp == BinaryOp::Equal;
+            return c;
+        }
+        return hasValue(lhsNone ? e->operands[1] : e->operands[0], e->binaryOp == BinaryOp::Equal);
+    }
+    (void)original;
+    return nullptr;
+}
+
 void ExistentialLowering::rewriteStmt(ir::Stmt* s) {
     if (!s) return;
     rewrite(s->expr);
@@ -551,10 +725,15 @@ void ExistentialLowering::run() {
         for (const ir::Param& p : f->params)
             if (p.type && p.type->kind == TypeKind::Interface && !p.isUniform) existentialOf(p.type);
         if (f->result && f->result->kind == TypeKind::Interface) existentialOf(f->result);
+        for (const ir::Param& p : f->params) noteType(p.type, f->decl ? f->decl->span.begin : SourceLoc{});
+        noteType(f->result, f->decl ? f->decl->span.begin : SourceLoc{});
+        for (const ir::Local* l : f->locals) noteType(l->type, l->decl ? l->decl->span.begin : SourceLoc{});
         collectStmt(f->body);
     }
     for (ir::Global* g : m_module.globals) collect(g->init);
-    if (m_existentials.empty()) return;
+    for (ir::StructDef* s : m_module.structs)
+        for (ir::Field& f : s->fields) noteType(f.type, f.decl ? f.decl->span.begin : SourceLoc{});
+    if (m_existentials.empty() && m_optionals.empty()) return;
     for (Type* iface : m_order) {
         Existential& x = m_existentials[iface];
         for (const Conformer& c : x.conformers) x.words = std::max(x.words, c.words);

@@ -201,6 +201,13 @@ ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
 }
 
 ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
+    if (isOptionalType(base->type)) {
+        // `o.hasValue`, `o.value`: read from its representation by LowerExistentials.cpp.
+        ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
+        e->name = member.text() == "hasValue" ? "$optional.hasValue" : "$optional.value";
+        e->operands.push_back(lowerExpr(base));
+        return e;
+    }
     Decl* decl = m_checker.resolvedDecl(expr);
     if (decl && decl->is<VarDecl>() && decl->modifiers.has(ModifierKind::Static) && decl->parent &&
         decl->parent->is<InterfaceDecl>() && base->type) {
@@ -387,7 +394,10 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             e->floatValue = static_cast<FloatLiteralExpr*>(expr)->value;
             return e;
         }
-        case NodeKind::NameExpr: return lowerName(expr, m_checker.resolvedDecl(expr));
+        case NodeKind::NameExpr:
+            if (isOptionalType(expr->type) && !m_checker.resolvedDecl(expr))
+                return newExpr(ExprOp::Construct, expr->type, *expr);  // `none`: filled in by LowerExistentials.cpp
+            return lowerName(expr, m_checker.resolvedDecl(expr));
         case NodeKind::ThisExpr: {
             ir::Expr* self = thisRef(expr->span.begin);
             return self ? self : unsupported(*expr, "`this` here", expr->type);
@@ -454,10 +464,10 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             // `v is T` on an interface-typed value: a test of its conformance ID (LowerExistentials.cpp).
             auto* test = static_cast<TypeTestExpr*>(expr);
             Type* valueType = test->value->type;
-            if (test->isAs || !valueType || valueType->kind != TypeKind::Interface)
-                return unsupported(*expr, test->isAs ? "`as` (Optional<T>)" : "`is` on a generic value", expr->type);
+            if (!valueType || valueType->kind != TypeKind::Interface)
+                return unsupported(*expr, test->isAs ? "`as` on a generic value" : "`is` on a generic value", expr->type);
             ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
-            e->name = "$is";
+            e->name = test->isAs ? "$as" : "$is";
             e->subject = test->targetType->type && test->targetType->type->kind == TypeKind::TypeOf ? test->targetType->type->element
                                                                                                      : test->targetType->type;
             e->operands.push_back(lowerExpr(test->value));

@@ -39,6 +39,9 @@ public:
 
     // ---- LowerExistentials.cpp: interface-typed values as tagged words, calls on them dispatched -------
     void lowerExistentials();
+    static bool isOptionalType(const Type* t) {
+        return t && t->kind == TypeKind::Resource && t->resource == ResourceKind::Optional;
+    }
 
     // ---- LowerExprs.cpp ---------------------------------------------------------------------------
     ir::Expr* lowerExpr(Expr* expr);

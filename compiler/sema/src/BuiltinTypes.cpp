@@ -53,6 +53,7 @@ constexpr ResourceSpelling kResources[] = {
     {"ConstantBuffer", ResourceKind::ConstantBuffer, true},
     {"ParameterBlock", ResourceKind::ParameterBlock, true},
     {"string", ResourceKind::String, false},
+    {"Optional", ResourceKind::Optional, true},
 };
 
 const ResourceSpelling* findResource(std::string_view name) {

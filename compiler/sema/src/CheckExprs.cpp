@@ -98,6 +98,7 @@ Type* Checker::checkExprInner(Expr* expr) {
         case NodeKind::NameExpr: {
             auto* name = static_cast<NameExpr*>(expr);
             Found f = lookupName(name->name.text());
+            if (f.empty() && name->name.text() == "none") return noneType();  // Slang's empty Optional
             if (f.empty()) {
                 if (!reportDerivativeRequest(*expr, name->name.text()))
                     error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
@@ -151,6 +152,8 @@ Type* Checker::memberType(Type* base, Identifier member, const Expr& at) {
     bool staticAccess = base->kind == TypeKind::TypeOf || base->kind == TypeKind::Namespace;
     Type* owner = base->kind == TypeKind::TypeOf ? base->element : base;
     if (owner->isError()) return owner;
+    if (!staticAccess && owner->kind == TypeKind::Resource && owner->resource == ResourceKind::Optional)
+        return optionalMember(owner, member);
     if (!staticAccess && owner->kind == TypeKind::Resource) {
         if (isBlockResource(owner->resource) && owner->element) return memberType(owner->element, member, at);
         return types.overloads();  // a method of the resource: the call checks it
@@ -273,6 +276,7 @@ bool Checker::isLValue(Expr* expr) {
             if (expr->kind == NodeKind::MemberExpr) {
                 auto* m = static_cast<MemberExpr*>(expr);
                 Type* b = m->base->type;
+                if (b && isOptional(b)) return false;  // `hasValue` and `value` are read-only, as in Slang
                 if (b && b->isNumericShape()) {
                     // A swizzle is assignable when its base is and no component repeats; a matrix swizzle's
                     // components are its `_mRC` / `_RC` elements.

@@ -37,6 +37,10 @@ Type* Checker::checkBinary(BinaryExpr* expr) {
     for (size_t i = spine.size(); i-- > 0;) {
         Type* b = checkValue(spine[i]->rhs);
         BinaryExpr* e = spine[i];
+        if (isOptional(a) || isOptional(b)) {  // `o == none`, `o != none`
+            a = checkOptionalComparison(e, a, b);
+            continue;
+        }
         // An operand of struct type: the operator functions declared for it (Slang overloads every operator
         // but `&&`, `||` and `,`).
         const bool parameter = a->kind == TypeKind::GenericParam || a->kind == TypeKind::This || a->kind == TypeKind::Associated;

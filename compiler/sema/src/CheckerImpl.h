@@ -137,6 +137,13 @@ public:
     int valueConversionCost(Type* from, Type* to);
     /// `v is T` / `v as T`: the value's type must be an interface (or a generic) and T a conforming type.
     Type* checkTypeTest(TypeTestExpr* test);
+    static bool isOptional(const Type* t) { return t->kind == TypeKind::Resource && t->resource == ResourceKind::Optional; }
+    /// The type of `none`: Optional<void>, which converts to every Optional<T>.
+    Type* noneType() { return types.resource(ResourceKind::Optional, types.voidType()); }
+    /// `o.hasValue` (bool) and `o.value` (T) of an Optional<T>.
+    Type* optionalMember(Type* optional, Identifier member);
+    /// `o == none` / `o != none` (either order): bool; anything else on an Optional is diagnosed.
+    Type* checkOptionalComparison(BinaryExpr* e, Type* a, Type* b);
     /// True when one of the bounds `type` is known by failed to resolve (it was diagnosed): what the type
     /// can do is unknown, so nothing more is reported about it.
     bool hasErrorBound(Type* type);

@@ -30,14 +30,38 @@ int Checker::existentialCost(Type* from, Type* to) {
 
 int Checker::valueConversionCost(Type* from, Type* to) {
     int cost = conversionCost(from, to);
-    if (cost < kNoConversion || to->kind != TypeKind::Interface) return cost;
+    if (cost < kNoConversion) return cost;
+    if (isOptional(to) && !from->isError()) {
+        if (from == noneType()) return 1;                     // `none`
+        if (from == to->element) return kExistentialCost;     // a T wrapped (Slang converts it implicitly)
+        return kNoConversion;
+    }
+    if (to->kind != TypeKind::Interface) return cost;
     return existentialCost(from, to);
+}
+
+Type* Checker::optionalMember(Type* optional, Identifier member) {
+    if (member.text() == "hasValue") return types.boolType();
+    if (member.text() == "value" && optional->element && optional->element->kind != TypeKind::Void) return optional->element;
+    error(DiagCode::NoSuchMember, SourceSpan{member.loc, uint32_t(member.text().size())},
+          quoted(typeName(optional)) + " has no member named " + quoted(member.text()) + " (it has 'hasValue' and 'value')");
+    return types.errorType();
+}
+
+Type* Checker::checkOptionalComparison(BinaryExpr* e, Type* a, Type* b) {
+    if (a->isError() || b->isError()) return types.boolType();
+    const bool compare = e->op == BinaryOp::Equal || e->op == BinaryOp::NotEqual;
+    if (!compare || !((isOptional(a) && b == noneType()) || (isOptional(b) && a == noneType())))
+        error(DiagCode::OptionalOperation, *e,
+              "an Optional is only compared with 'none' ('o != none'), not " + quoted(typeName(a)) + " " +
+                  std::string(compare ? (e->op == BinaryOp::Equal ? "==" : "!=") : "with this operator") + " " + quoted(typeName(b)));
+    return types.boolType();
 }
 
 Type* Checker::checkTypeTest(TypeTestExpr* test) {
     Type* value = checkValue(test->value);
     Type* target = resolveType(test->targetType);
-    Type* result = test->isAs ? target : types.boolType();
+    Type* result = test->isAs ? (target->isError() ? target : types.resource(ResourceKind::Optional, target)) : types.boolType();
     if (value->isError() || target->isError()) return result;
     if (value->kind == TypeKind::Interface) {
         if (target->kind == TypeKind::Interface || isGenericLike(target) ||

@@ -282,7 +282,7 @@ const char* resourceName(ResourceKind kind) {
         "TextureCubeArray", "RWTexture1D",  "RWTexture2D",     "RWTexture2DArray",   "RWTexture3D",
         "SamplerState", "SamplerComparisonState", "StructuredBuffer", "RWStructuredBuffer", "ByteAddressBuffer",
         "RWByteAddressBuffer", "Buffer",    "RWBuffer",        "ConstantBuffer",     "ParameterBlock",
-        "string"};
+        "string",      "Optional"};
     return names[unsigned(kind)];
 }
 

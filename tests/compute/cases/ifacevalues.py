@@ -77,3 +77,16 @@ def case_ifacevalues_is():
     out[10] = 1 if counters[0][0] == 'grid' else 0
     out[11] = 1 if counters[1][0] == 'grid' else 0
     return ints(out)
+
+
+def case_ifacevalues_as():
+    kinds = [1, 0, 2, 1]
+    out = [0] * 14
+    for i, k in enumerate(kinds):
+        # make(k): 0 Apple(weight 7), 1 Pear(size 12, ripe), 2 Plum(seeds 1, 2, 3)
+        out[i] = 12 * 10 + 1 if k == 1 else -1
+        out[4 + i] = 7 if k == 0 else -2
+        out[8 + i] = 3 * 100 + (1 + 2 + 3) if k == 2 else -3
+    out[12] = 9
+    out[13] = 5
+    return ints(out)

@@ -47,6 +47,9 @@ enum class ResourceKind : uint8_t {
     StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
     ConstantBuffer, ParameterBlock,
     String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
+    /// `Optional<T>`: what `v as T` gives (`hasValue`, `value`); `none` is Optional<void>. A value type, given
+    /// its representation by lowering (LowerExistentials.cpp); never a shader parameter.
+    Optional,
 };
 
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
