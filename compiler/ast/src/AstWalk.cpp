@@ -140,6 +140,7 @@ void stmtChildren(const Stmt& stmt, const Visit& visit) {
             break;
         case NodeKind::IfStmt: {
             auto& s = static_cast<const IfStmt&>(stmt);
+            one(visit, "let", s.binding);
             one(visit, "cond", s.condition);
             one(visit, "then", s.thenStmt);
             one(visit, "else", s.elseStmt);

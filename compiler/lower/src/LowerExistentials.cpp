@@ -763,4 +763,39 @@ void ExistentialLowering::run() {
 
 void Lowerer::lowerExistentials() { ExistentialLowering(*this).run(); }
 
+ir::Stmt* Lowerer::lowerIfLet(IfStmt* stmt) {
+    VarDecl* var = stmt->binding;
+    const SourceLoc loc = stmt->span.begin;
+    ir::Stmt* block = m_module->newStmt(StmtOp::Block, loc);
+    ir::Expr* init = lowerExpr(var->init);
+    if (!init || !isOptionalType(init->type)) return block;  // diagnosed by the checker
+    ir::Local* optional = m_module->newLocal(*m_function, "optional", init->type, nullptr);
+    ir::Stmt* hold = m_module->newStmt(StmtOp::Var, loc);
+    hold->local = optional;
+    hold->expr = init;
+    block->children.push_back(hold);
+    auto read = [&](const char* name, Type* type) {
+        ir::Expr* ref = m_module->newExpr(ExprOp::LocalRef, optional->type, loc);
+        ref->local = optional;
+        ir::Expr* e = m_module->newExpr(ExprOp::Intrinsic, type, loc);
+        e->name = name;
+        e->operands.push_back(ref);
+        return e;
+    };
+    ir::Stmt* branch = m_module->newStmt(StmtOp::If, loc);
+    branch->expr = read("$optional.hasValue", m_types.boolType());
+    ir::Stmt* then = m_module->newStmt(StmtOp::Block, loc);
+    ir::Local* bound = m_module->newLocal(*m_function, nameOf(var), typeOf(var), var);
+    m_locals[var] = bound;
+    ir::Stmt* bind = m_module->newStmt(StmtOp::Var, var->span.begin);
+    bind->local = bound;
+    bind->expr = read("$optional.value", typeOf(var));
+    then->children.push_back(bind);
+    then->children.push_back(lowerStmt(stmt->thenStmt));
+    branch->body = then;
+    if (stmt->elseStmt) branch->elseBody = lowerStmt(stmt->elseStmt);
+    block->children.push_back(branch);
+    return block;
+}
+
 }  // namespace facet::compiler::lower

@@ -88,6 +88,7 @@ ir::Stmt* Lowerer::lowerStmtKind(Stmt* stmt) {
         }
         case NodeKind::IfStmt: {
             auto* i = static_cast<IfStmt*>(stmt);
+            if (i->binding) return lowerIfLet(i);
             ir::Stmt* s = m_module->newStmt(StmtOp::If, loc);
             s->expr = condition(i->condition);
             s->body = lowerStmt(i->thenStmt);

@@ -39,6 +39,8 @@ public:
 
     // ---- LowerExistentials.cpp: interface-typed values as tagged words, calls on them dispatched -------
     void lowerExistentials();
+    /// `if (let x = o) then else`: { var o' = o; if (o'.hasValue) { var x = o'.value; then } else else }.
+    ir::Stmt* lowerIfLet(IfStmt* stmt);
     static bool isOptionalType(const Type* t) {
         return t && t->kind == TypeKind::Resource && t->resource == ResourceKind::Optional;
     }

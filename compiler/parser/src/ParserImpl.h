@@ -320,6 +320,8 @@ public:
     Stmt* parseDeclOrExpressionStatement();
     Stmt* parseLocalDeclaration(Prefix& prefix, Expr* type, SourceLoc begin);
     Stmt* parseIf();
+    /// `(let x = e)` of Slang's if-let.
+    VarDecl* parseIfLetBinding();
     Stmt* parseFor();
     /// `( expression )` after if/while/switch; an ErrorExpr when the `(` is missing.
     Expr* parseParenthesizedCondition();

@@ -191,13 +191,28 @@ Expr* ParserImpl::parseParenthesizedCondition() {
     return condition;
 }
 
+VarDecl* ParserImpl::parseIfLetBinding() {
+    Token open = advance();  // `(`
+    advance();               // `let` / `var`
+    VarDecl* var = make<VarDecl>(peek().span().begin);
+    var->syntax = VarSyntax::Let;
+    var->name = expectName("a name for the variable");
+    if (expect(TokenKind::Equal)) var->init = parseExpression();
+    else var->init = makeError();
+    expectClosing(TokenKind::RParen, open);
+    return finish(var);
+}
+
 Stmt* ParserImpl::parseIf() {
     // `else if` chains are parsed in a loop, so a long chain does not count as nesting.
     IfStmt* head = nullptr;
     IfStmt* last = nullptr;
     for (;;) {
         IfStmt* stmt = make<IfStmt>(advance());  // `if`
-        stmt->condition = parseParenthesizedCondition();
+        if (at(TokenKind::LParen) && (peekAt(1).isIdentifier("let") || peekAt(1).isIdentifier("var")))
+            stmt->binding = parseIfLetBinding();
+        else
+            stmt->condition = parseParenthesizedCondition();
         stmt->thenStmt = parseStatement();
         if (last)
             last->elseStmt = stmt;

@@ -62,6 +62,10 @@ void Checker::checkStmtBody(Stmt* stmt) {
         case NodeKind::ExprStmt: checkExpr(static_cast<ExprStmt*>(stmt)->expr); break;
         case NodeKind::IfStmt: {
             auto* s = static_cast<IfStmt*>(stmt);
+            if (s->binding) {
+                checkIfLet(s);
+                break;
+            }
             checkCondition(s->condition);
             checkStmt(s->thenStmt);
             checkStmt(s->elseStmt);

@@ -144,6 +144,8 @@ public:
     Type* optionalMember(Type* optional, Identifier member);
     /// `o == none` / `o != none` (either order): bool; anything else on an Optional is diagnosed.
     Type* checkOptionalComparison(BinaryExpr* e, Type* a, Type* b);
+    /// `if (let x = o) then else`: o an Optional<T>; x, of type T, is visible in `then` only.
+    void checkIfLet(IfStmt* s);
     /// True when one of the bounds `type` is known by failed to resolve (it was diagnosed): what the type
     /// can do is unknown, so nothing more is reported about it.
     bool hasErrorBound(Type* type);

@@ -77,4 +77,23 @@ Type* Checker::checkTypeTest(TypeTestExpr* test) {
     return result;
 }
 
+void Checker::checkIfLet(IfStmt* s) {
+    VarDecl* var = s->binding;
+    Type* t = var->init ? checkValue(var->init) : types.errorType();
+    if (!t->isError() && !isOptional(t))
+        error(DiagCode::OptionalOperation, *var->init,
+              "'if (let " + std::string(var->name.text()) + " = ...)' needs an Optional value (such as 'v as T'), not " +
+                  quoted(typeName(t)));
+    DeclInfo& di = info(var);
+    di.type = isOptional(t) && t->element && t->element->kind != TypeKind::Void ? t->element : types.errorType();
+    di.state = DeclInfo::State::Resolved;
+    di.bodyChecked = true;
+    pushScope();
+    di.headerScope = scope;
+    declare(scope, var);
+    checkStmt(s->thenStmt);
+    popScope();
+    checkStmt(s->elseStmt);
+}
+
 }  // namespace facet::compiler::sema

@@ -90,3 +90,19 @@ def case_ifacevalues_as():
     out[12] = 9
     out[13] = 5
     return ints(out)
+
+
+def case_ifacevalues_if_let():
+    kinds = [2, 0, 3, 1, 1, 2]
+    out = []
+    for i, k in enumerate(kinds):
+        n = i + 1
+        if k == 0:
+            out.append(1000 + n * 10 + 2)            # Bird: wings, 2 legs
+        elif k == 1:
+            out.append(2000 + int(n * 1.5 * 2.0))   # Dog: speed * 2
+        elif k == 2:
+            out.append(3000 + n * (n + 1))           # Ant: size.x * size.y
+        else:
+            out.append(-0 - 1)                       # Snake: no binding matches, -legs - 1
+    return ints(out)

@@ -6,6 +6,7 @@ namespace facet::compiler::ast {
 
 class Attribute;
 class Decl;
+class VarDecl;
 
 class Stmt : public Node {
 public:
@@ -37,9 +38,11 @@ public:
 class IfStmt : public Stmt {
 public:
     FACET_AST_CONCRETE(IfStmt)
-    Expr* condition = nullptr;
+    Expr* condition = nullptr;  // null for `if (let x = o)`
     Stmt* thenStmt = nullptr;
     Stmt* elseStmt = nullptr;  // null without `else`
+    /// `if (let x = o)` (Slang's if-let): x, initialized with the Optional o, is o's value inside `then`.
+    VarDecl* binding = nullptr;
 };
 
 class ForStmt : public Stmt {
