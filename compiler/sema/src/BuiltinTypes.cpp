@@ -1,5 +1,8 @@
 // The builtin type names: scalars, vectors (`float3`), matrices (`float4x4`), and the resource types.
 #include <cstring>
+#include <deque>
+#include <string>
+#include <unordered_map>
 
 #include "facet/compiler/sema/Builtins.h"
 
@@ -61,45 +64,69 @@ const ResourceSpelling* findResource(std::string_view name) {
     return nullptr;
 }
 
-// Parses the digits of `float3` / `float4x4` after the scalar prefix; each dimension is 1 to 4.
-bool parseDims(std::string_view rest, uint32_t& a, uint32_t& b, bool& isMatrix) {
-    auto dim = [](char c) { return c >= '1' && c <= '4'; };
-    if (rest.size() == 1 && dim(rest[0])) {
-        a = uint32_t(rest[0] - '0');
-        isMatrix = false;
-        return true;
-    }
-    if (rest.size() == 3 && dim(rest[0]) && rest[1] == 'x' && dim(rest[2])) {
-        a = uint32_t(rest[0] - '0');
-        b = uint32_t(rest[2] - '0');
-        isMatrix = true;
-        return true;
-    }
-    return false;
+/// What a builtin type name denotes, before a TypeContext makes the type.
+struct BuiltinName {
+    enum class Kind : uint8_t { Void, Scalar, Vector, Matrix, Resource } kind = Kind::Void;
+    ScalarKind scalar = ScalarKind::Float;
+    uint32_t rows = 0, cols = 0;
+    ResourceKind resource = ResourceKind::Texture2D;
+    bool defaultElement = false;  // a texture without `<T>`: float4
+};
+
+/// Every builtin type name, spelled out once: every name the checker cannot find in a scope ends here
+/// (`float3`, but also each intrinsic's name), so this is one hash lookup rather than a scan of prefixes.
+const std::unordered_map<std::string_view, BuiltinName>& builtinNames() {
+    static const std::unordered_map<std::string_view, BuiltinName> table = [] {
+        std::unordered_map<std::string_view, BuiltinName> t;
+        static std::deque<std::string> spellings;  // the table's keys point into these
+        auto add = [&](std::string name, const BuiltinName& n) {
+            spellings.push_back(std::move(name));
+            t.emplace(spellings.back(), n);  // the first spelling of a name wins, as in the scan it replaces
+        };
+        add("void", {});
+        for (const ScalarSpelling& s : kScalars) {
+            std::string base(s.name);
+            add(base, {BuiltinName::Kind::Scalar, s.kind});
+            for (uint32_t a = 1; a <= 4; ++a) {
+                add(base + char('0' + a), {BuiltinName::Kind::Vector, s.kind, a});
+                for (uint32_t b = 1; b <= 4; ++b)
+                    add(base + char('0' + a) + 'x' + char('0' + b), {BuiltinName::Kind::Matrix, s.kind, a, b});
+            }
+        }
+        add("vector", {BuiltinName::Kind::Vector, ScalarKind::Float, 4});     // `vector` alone is float4
+        add("matrix", {BuiltinName::Kind::Matrix, ScalarKind::Float, 4, 4});  // and `matrix` float4x4
+        for (const ResourceSpelling& r : kResources) {
+            bool texture = r.kind <= ResourceKind::RWTexture3D || r.kind == ResourceKind::Buffer ||
+                           r.kind == ResourceKind::RWBuffer;
+            // StructuredBuffer, ConstantBuffer, ParameterBlock need their <T>: no type by the name alone.
+            if (!r.hasElement || texture) {
+                BuiltinName n{BuiltinName::Kind::Resource};
+                n.resource = r.kind;
+                n.defaultElement = r.hasElement;
+                add(std::string(r.name), n);
+            }
+        }
+        return t;
+    }();
+    return table;
 }
 
 }  // namespace
 
 Type* builtinTypeNamed(TypeContext& types, std::string_view name) {
-    if (name == "void") return types.voidType();
-    for (const ScalarSpelling& s : kScalars) {
-        if (name.substr(0, s.name.size()) != s.name) continue;
-        std::string_view rest = name.substr(s.name.size());
-        if (rest.empty()) return types.scalar(s.kind);
-        uint32_t a = 0, b = 0;
-        bool isMatrix = false;
-        if (!parseDims(rest, a, b, isMatrix)) continue;
-        return isMatrix ? types.matrix(s.kind, a, b) : types.vector(s.kind, a);
+    const auto& names = builtinNames();
+    auto it = names.find(name);
+    if (it == names.end()) return nullptr;
+    const BuiltinName& n = it->second;
+    switch (n.kind) {
+        case BuiltinName::Kind::Void: return types.voidType();
+        case BuiltinName::Kind::Scalar: return types.scalar(n.scalar);
+        case BuiltinName::Kind::Vector: return types.vector(n.scalar, n.rows);
+        case BuiltinName::Kind::Matrix: return types.matrix(n.scalar, n.rows, n.cols);
+        case BuiltinName::Kind::Resource:
+            return types.resource(n.resource, n.defaultElement ? types.vector(ScalarKind::Float, 4) : nullptr);
     }
-    if (name == "vector") return types.vector(ScalarKind::Float, 4);     // `vector` alone is float4
-    if (name == "matrix") return types.matrix(ScalarKind::Float, 4, 4);  // and `matrix` float4x4
-    if (const ResourceSpelling* r = findResource(name)) {
-        bool texture = r->kind <= ResourceKind::RWTexture3D || r->kind == ResourceKind::Buffer ||
-                       r->kind == ResourceKind::RWBuffer;
-        if (!r->hasElement) return types.resource(r->kind, nullptr);
-        if (texture) return types.resource(r->kind, types.vector(ScalarKind::Float, 4));
-    }
-    return nullptr;  // StructuredBuffer, ConstantBuffer, ParameterBlock need their <T>
+    return nullptr;
 }
 
 BuiltinGeneric builtinGenericNamed(std::string_view name, ResourceKind& resource) {

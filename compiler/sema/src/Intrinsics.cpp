@@ -1,5 +1,6 @@
 // The intrinsic functions (a table of signature patterns) and the methods of the resource types.
 #include <algorithm>
+#include <unordered_map>
 
 #include "facet/compiler/sema/Builtins.h"
 
@@ -123,9 +124,14 @@ bool unifyShape(const std::vector<Type*>& args, Type*& shape) {
 }  // namespace
 
 const Intrinsic* findIntrinsic(std::string_view name) {
-    for (const Intrinsic& i : kIntrinsics)
-        if (i.name == name) return &i;
-    return nullptr;
+    // Every name no scope declares is asked for: one hash lookup, not a scan of the table.
+    static const std::unordered_map<std::string_view, const Intrinsic*> byName = [] {
+        std::unordered_map<std::string_view, const Intrinsic*> m;
+        for (const Intrinsic& i : kIntrinsics) m.emplace(i.name, &i);  // the first entry of a name wins
+        return m;
+    }();
+    auto it = byName.find(name);
+    return it == byName.end() ? nullptr : it->second;
 }
 
 Type* resolveIntrinsic(TypeContext& types, const Intrinsic& in, const std::vector<Type*>& args,

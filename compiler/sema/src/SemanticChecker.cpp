@@ -100,6 +100,10 @@ void Checker::declare(Scope* target, Decl* decl) {
 }
 
 Type* Checker::selfTypeOf(AggregateDecl* decl) {
+    // Once the header is resolved, its type is this one (asked for at every extension match and member lookup).
+    if (decl->checked && decl->checked->state == DeclInfo::State::Resolved && decl->checked->type &&
+        !decl->is<ExtensionDecl>())
+        return decl->checked->type;
     if (auto* iface = decl->as<InterfaceDecl>()) return types.thisType(iface);
     if (decl->is<EnumDecl>()) return types.declType(TypeKind::Enum, decl);
     if (decl->is<ExtensionDecl>()) return nullptr;  // known once the target is resolved
@@ -143,9 +147,11 @@ void Checker::collect(ContainerDecl* container, Scope* target) {
             if (agg->generics) collectGenerics(agg->generics, pushScope());
             Scope* body = pushScope(selfTypeOf(agg));
             if (auto* ext = agg->as<ExtensionDecl>()) m_allExtensions.push_back(ext);
-            for (Decl* d : agg->members)
-                if (auto* fn = d->as<FuncDecl>(); fn && fn->body && (agg->is<InterfaceDecl>() || agg->is<ExtensionDecl>()))
-                    m_hasDefaultBodies = true;  // a default body, or an extension's method (perhaps of an interface)
+            // A default body of a requirement; the methods of `extension IFoo` count once its target is
+            // known (attachExtensions): extensions of structs add members of their own, not defaults.
+            if (agg->is<InterfaceDecl>())
+                for (Decl* d : agg->members)
+                    if (auto* fn = d->as<FuncDecl>(); fn && fn->body) m_hasDefaultBodies = true;
             if (agg->is<StructDecl>() || agg->is<ExtensionDecl>()) m_aggregates.push_back(agg);
             collect(agg, body);
             if (auto* e = agg->as<EnumDecl>(); e && !e->isClass)
@@ -201,6 +207,7 @@ void Checker::attachExtensions(size_t first) {
         Type* target = ext->targetType ? resolveType(ext->targetType) : types.errorType();
         if (target->kind == TypeKind::Struct || target->kind == TypeKind::Interface || target->kind == TypeKind::This) {
             m_extensions[target->decl].push_back(ext);
+            if (target->kind != TypeKind::Struct && !ext->members.empty()) m_hasDefaultBodies = true;
             // Inside `extension IFoo`, `this` is the conforming type, as inside the interface itself.
             info(ext).bodyScope->selfType = target->kind == TypeKind::Interface
                                               ? types.thisType(static_cast<InterfaceDecl*>(target->decl))
