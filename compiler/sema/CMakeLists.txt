@@ -15,6 +15,7 @@ add_library(facet_compiler_sema STATIC
   src/Conformance.cpp
   src/CheckExprs.cpp
   src/CheckOperators.cpp
+  src/ByteAddressAccess.cpp
   src/CheckCalls.cpp
   src/CheckMembers.cpp
   src/CheckInit.cpp

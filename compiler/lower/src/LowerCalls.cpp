@@ -55,6 +55,22 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     auto* staticCallee = named->as<StaticMemberExpr>();
     Expr* baseExpr = memberCallee ? memberCallee->base : staticCallee ? staticCallee->base : nullptr;
 
+    // `arr.getCount()`: the array type's element count (the checker admits constants and plain parameters).
+    if (!decl && memberCallee && baseExpr->type && baseExpr->type->kind == TypeKind::Array &&
+        memberCallee->member.text() == "getCount") {
+        const IntVal& count = baseExpr->type->count;
+        if (count.isConst()) return constInt(count.value, call->type, call->span.begin);
+        ir::Expr* e = newExpr(ExprOp::GenericValue, call->type, *call);
+        e->decl = count.param;
+        return e;
+    }
+
+    if (!decl && baseExpr) {
+        if (Type* t = typedByteAddressType(call, "Load")) return lowerTypedByteAddressLoad(call, t);
+        if (typedByteAddressType(call, "Store"))
+            return unsupported(*call, "a typed byte-address Store<T> inside an expression (write it as a statement)", call->type);
+    }
+
     // Resource methods: `tex.Sample(s, uv)`, `buffer.Load(i)`, `tex.GetDimensions(w, h)`.
     if (!decl && baseExpr && baseExpr->type && baseExpr->type->kind == TypeKind::Resource && !isBlock(baseExpr->type)) {
         ir::Expr* resource = lowerExpr(baseExpr);

@@ -81,6 +81,8 @@ ir::Stmt* Lowerer::lowerStmtKind(Stmt* stmt) {
                 assign && isMatrixSwizzle(stripParensOf(assign->lhs)) && assign->lhs->type &&
                 assign->lhs->type->kind == TypeKind::Vector)
                 return lowerMatrixSwizzleStore(assign);
+            if (auto* call = stripParensOf(static_cast<ExprStmt*>(stmt)->expr)->as<CallExpr>())
+                if (Type* t = typedByteAddressType(call, "Store")) return lowerTypedByteAddressStore(call, t);
             ir::Stmt* s = m_module->newStmt(StmtOp::Eval, loc);
             m_discardValue = true;
             s->expr = lowerExpr(static_cast<ExprStmt*>(stmt)->expr);

@@ -90,6 +90,17 @@ public:
     ir::Expr* inlinedArgument(const Decl* param);
     ir::Expr* inlinedThis(SourceLoc loc);
     bool hasSideEffects(Expr* e);
+    // ---- LowerByteAddress.cpp: `buffer.Load<T>(offset)`, `buffer.Store<T>(offset, value)` ----------------
+    /// T of a typed byte-address `method` call (the checker records it; null for the word forms).
+    Type* typedByteAddressType(CallExpr* call, std::string_view method);
+    ir::Expr* lowerTypedByteAddressLoad(CallExpr* call, Type* type);
+    ir::Stmt* lowerTypedByteAddressStore(CallExpr* call, Type* type);
+    ir::Expr* byteAddressOffset(ir::Expr* base, uint32_t word, SourceLoc loc);
+    /// Visits the 32-bit leaves of a value of `type` in layout order; `path` makes a fresh access to the value.
+    void forEachByteAddressLeaf(Type* type, const std::function<ir::Expr*()>& path,
+                                const std::function<void(ir::Expr* leaf, Type* leafType)>& visit, SourceLoc loc);
+    /// A value of `type` built from its leaves in layout order.
+    ir::Expr* byteAddressValue(Type* type, const std::function<ir::Expr*(Type* leafType)>& nextLeaf, SourceLoc loc);
     /// The first property or subscript access without `ref` on the access path of `lvalue` (null: none).
     Expr* accessorInPath(Expr* lvalue);
     /// E0002 when `lvalue` would be written through an accessor that is not a `ref`; true when reported.

@@ -52,9 +52,17 @@ Type* Checker::checkCall(CallExpr* expr) {
         case Callee::Kind::Functions: return callFunctions(expr, callee, args);
         case Callee::Kind::Intrinsic: return callIntrinsic(expr, callee, args);
         case Callee::Kind::Construct: return construct(expr, callee.type, args);
+        case Callee::Kind::ArrayCount: return callArrayCount(expr, callee.type);
         case Callee::Kind::ResourceMethod: {
             for (Type* a : args)
                 if (a->isError()) return types.errorType();
+            if (Type* typed = checkTypedByteAddressAccess(expr, callee, args)) return typed;
+            if (callee.hasExplicitArgs) {
+                error(DiagCode::NotAvailableYet, *expr->callee,
+                      "explicit generic arguments on " + quoted(typeName(callee.type) + "." + std::string(callee.name)) +
+                          " are not supported");
+                return types.errorType();
+            }
             std::vector<Type*> params;
             bool known = false;
             Type* result = resolveResourceMethod(types, callee.type, callee.name, args, params, known);
@@ -166,6 +174,14 @@ Callee Checker::resolveCallee(Expr* expr) {
             }
             Type* owner = base->kind == TypeKind::TypeOf ? base->element : base;
             while (owner->kind == TypeKind::Resource && isBlockResource(owner->resource) && owner->element) owner = owner->element;
+            if (owner->kind == TypeKind::Array && base->kind != TypeKind::TypeOf && member.text() == "getCount") {
+                // Slang's `arr.getCount()`: the array's element count (its core module's Array<T, N> method).
+                c.kind = Callee::Kind::ArrayCount;
+                c.type = owner;
+                c.name = member.text();
+                expr->type = types.overloads();
+                return c;
+            }
             if (owner->kind == TypeKind::Resource) {
                 c.kind = Callee::Kind::ResourceMethod;
                 c.type = owner;
@@ -508,6 +524,25 @@ Type* Checker::construct(CallExpr* expr, Type* type, const std::vector<Type*>& a
         }
         default: return bad("it has no constructors");
     }
+}
+
+Type* Checker::callArrayCount(CallExpr* expr, Type* array) {
+    if (!expr->args.empty()) {
+        error(DiagCode::NoMatchingOverload, *expr, "getCount() of an array takes no arguments");
+        return types.errorType();
+    }
+    const IntVal& count = array->count;
+    if (count.kind == IntVal::Kind::None) {
+        error(DiagCode::NotAvailableYet, *expr,
+              "getCount() of an unsized array is not supported yet: its length is known only at run time");
+        return types.errorType();
+    }
+    if (count.kind == IntVal::Kind::Param && !count.isPlainParam()) {
+        error(DiagCode::NotAvailableYet, *expr,
+              "getCount() of an array whose size is an expression of generic parameters is not supported yet");
+        return types.errorType();
+    }
+    return types.intType();
 }
 
 }  // namespace facet::compiler::sema

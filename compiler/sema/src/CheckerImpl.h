@@ -43,12 +43,12 @@ struct Found {
 
 /// What the callee of a call denotes.
 struct Callee {
-    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct };
+    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct, ArrayCount };
     Kind kind = Kind::Error;
     std::vector<Decl*> functions;
     Substitution subst;
     const Intrinsic* intrinsic = nullptr;
-    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed
+    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed; ArrayCount: the array
     std::string_view name;
     std::vector<GenericArg> explicitArgs;
     bool hasExplicitArgs = false;
@@ -212,6 +212,14 @@ public:
     Type* callFunctions(CallExpr* expr, Callee& callee, const std::vector<Type*>& args);
     Type* callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args);
     Type* construct(CallExpr* expr, Type* type, const std::vector<Type*>& args);
+    /// `arr.getCount()`: int, the element count of a sized array (a constant or a generic value parameter).
+    Type* callArrayCount(CallExpr* expr, Type* array);
+    // ---- ByteAddressAccess.cpp: `buffer.Load<T>(offset)`, `buffer.Store<T>(offset, value)` --------------
+    /// The result type of a typed byte-address load or store (null when the call is not one: the word forms
+    /// `Load(offset)`, `Store(offset, uint)` are ordinary resource methods).
+    Type* checkTypedByteAddressAccess(CallExpr* expr, Callee& callee, const std::vector<Type*>& args);
+    /// Why `type` cannot be read or written word by word (empty: it can).
+    std::string byteAddressProblem(Type* type, uint32_t depth);
     bool unify(Type* param, Type* arg, GenericParamList* generics, Substitution& subst);
 
     // ---- CheckInit.cpp ---------------------------------------------------------------------------
