@@ -257,6 +257,9 @@ Status DeviceVk::createLogicalDevice() {
     use12.uniformAndStorageBuffer8BitAccess = have12.uniformAndStorageBuffer8BitAccess;
     use12.storagePushConstant8 = have12.storagePushConstant8;
     use12.shaderSubgroupExtendedTypes = have12.shaderSubgroupExtendedTypes;
+    // 64-bit buffer and groupshared atomics (InterlockedAdd on uint64_t): GL_EXT_shader_atomic_int64.
+    use12.shaderBufferInt64Atomics = have12.shaderBufferInt64Atomics;
+    use12.shaderSharedInt64Atomics = have12.shaderSharedInt64Atomics;
     m_anisotropy = have.features.samplerAnisotropy;
     m_independentBlend = have.features.independentBlend;
 

@@ -6,6 +6,9 @@
 #         [-DEXPECT_ERROR=<text>] -P RunComputeTest.cmake
 #
 # With EXPECT_ERROR the run must fail instead, with stderr containing that text (facet-run's own error paths).
+# A file may say that a backend lacks what it uses: `//FACET-UNSUPPORTED-ON: gl-egl,gl-osmesa: text` makes
+# those backends pass only when the compiler refuses it with a located E0002 whose message contains text.
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 if(DEFINED ENV{FACET_BACKENDS} AND NOT "$ENV{FACET_BACKENDS}" STREQUAL "")
   string(REPLACE "," ";" backends "$ENV{FACET_BACKENDS}")
 else()
@@ -38,9 +41,27 @@ string(REGEX REPLACE "\n$" "" expectedLines "${expected}")
 string(REPLACE "\n" ";" expectedLines "${expectedLines}")
 list(LENGTH expectedLines expectedCount)
 
+set(unsupportedOn "")
+set(unsupportedText "")
+file(STRINGS "${SOURCE}" unsupportedLine REGEX "^//FACET-UNSUPPORTED-ON: ")
+if(unsupportedLine)
+  string(REGEX REPLACE "^//FACET-UNSUPPORTED-ON: ([^:]+): (.*)$" "\\1" unsupportedOn "${unsupportedLine}")
+  string(REGEX REPLACE "^//FACET-UNSUPPORTED-ON: ([^:]+): (.*)$" "\\2" unsupportedText "${unsupportedLine}")
+  string(REPLACE "," ";" unsupportedOn "${unsupportedOn}")
+endif()
+
 foreach(backend IN LISTS backends)
   execute_process(COMMAND "${FACET_RUN}" --backend ${backend} -I "${MODULES}" "${SOURCE}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(backend IN_LIST unsupportedOn)
+    string(FIND "${err}" "${unsupportedText}" at)
+    if(rc EQUAL 0 OR at EQUAL -1 OR NOT err MATCHES "${name}\\.slang:[0-9]+:[0-9]+: error E0002")
+      string(APPEND failures "\n[${backend}] expected a located E0002 mentioning '${unsupportedText}' (exit ${rc}):\n${err}")
+    else()
+      message(STATUS "[${backend}] ${name}: refused as expected: ${unsupportedText}")
+    endif()
+    continue()
+  endif()
   if(NOT rc EQUAL 0)
     string(APPEND failures "\n[${backend}] facet-run failed (exit ${rc}):\n${err}")
     continue()

@@ -201,7 +201,20 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
     }
     layout::TypeLayoutBuilder builder(checker, layout::LayoutOptions{layoutMatrixLayout(m_impl->desc.defaultMatrixLayout)});
     auto bindings = layout::layoutProgram(globals, entryParams, builder, m_impl->textureSamplerUses());
-    if (!bindings.ok()) return bindings.error();
+    if (!bindings.ok()) {
+        // A layout refusal names the parameter first ('name', 'name.field', parameter 'name'): it is reported
+        // at that parameter's declaration, as a construct this build does not translate.
+        const std::string& message = bindings.error().message;
+        for (const auto* list : {&globals, &entryParams})
+            for (const layout::ShaderParameter& p : *list) {
+                const bool named = message.rfind("'" + p.name + "'", 0) == 0 || message.rfind("'" + p.name + ".", 0) == 0 ||
+                                   message.rfind("'" + p.name + "[", 0) == 0 || message.rfind("parameter '" + p.name + "'", 0) == 0;
+                if (!named || p.span.length == 0) continue;
+                m_impl->diagnostics.report(DiagCode::NotAvailableYet, p.span, message);
+                return m_impl->failure("a shader parameter cannot be laid out");
+            }
+        return bindings.error();
+    }
     program->bindings = std::move(bindings.value());
     program->layoutSeconds = secondsSince(phase);
 

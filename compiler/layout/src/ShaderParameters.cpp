@@ -17,6 +17,7 @@ void collect(const ContainerDecl& container, std::vector<ShaderParameter>& out) 
         } else if (auto* cb = member->as<CBufferDecl>()) {
             ShaderParameter p;
             p.name = std::string(cb->name.text());
+            p.span = {cb->name.loc, uint32_t(cb->name.text().size())};
             p.isCBuffer = true;
             for (Decl* field : cb->members)
                 if (auto* var = field->as<VarDecl>())
@@ -29,6 +30,7 @@ void collect(const ContainerDecl& container, std::vector<ShaderParameter>& out) 
             if (m.has(ModifierKind::Static) || m.has(ModifierKind::Groupshared) || m.has(ModifierKind::Const)) continue;
             ShaderParameter p;
             p.name = std::string(var->name.text());
+            p.span = {var->name.loc, uint32_t(var->name.text().size())};
             p.type = checkedType(var);
             p.modifiers = m;
             out.push_back(std::move(p));
@@ -56,6 +58,7 @@ std::vector<ShaderParameter> entryPointParameters(const FuncDecl& entry, Semanti
         if (!param->modifiers.has(ModifierKind::Uniform) && !resource) continue;
         ShaderParameter p;
         p.name = std::string(param->name.text());
+        p.span = {param->name.loc, uint32_t(param->name.text().size())};
         p.type = type;
         p.modifiers = param->modifiers;
         out.push_back(std::move(p));

@@ -175,9 +175,11 @@ Type* Checker::checkAssign(AssignExpr* expr) {
 }
 
 Type* Checker::checkConditional(ConditionalExpr* expr) {
-    checkCondition(expr->condition);
+    Type* condition = checkValue(expr->condition);
     Type* a = checkValue(expr->thenExpr);
     Type* b = checkValue(expr->elseExpr);
+    if (condition->kind == TypeKind::Vector && condition->cols > 1) return checkComponentwiseConditional(expr, condition, a, b);
+    validateCondition(expr->condition, condition);
     if (a == b || a->isError()) return b;
     if (b->isError()) return a;
     if (Type* common = commonNumericType(types, a, b, false)) return common;
@@ -204,6 +206,29 @@ Type* Checker::checkCast(CastExpr* expr) {
     if (!ok)
         error(DiagCode::TypeMismatch, *expr, "cannot cast " + quoted(typeName(from)) + " to " + quoted(typeName(to)));
     return to;
+}
+
+Type* Checker::checkComponentwiseConditional(ConditionalExpr* expr, Type* condition, Type* a, Type* b) {
+    // `mask ? x : y` with a vector condition selects component by component (HLSL and Slang): the branches
+    // are vectors of the condition's size, or scalars broadcast to it.
+    if (condition->isError() || a->isError() || b->isError()) return types.errorType();
+    const uint32_t n = condition->cols;
+    auto shapeOk = [&](Type* t) {
+        return t->kind == TypeKind::Scalar || (t->kind == TypeKind::Vector && t->cols == n && !t->hasSymbolicDims());
+    };
+    if (!shapeOk(a) || !shapeOk(b)) {
+        error(DiagCode::TypeMismatch, *expr,
+              "the branches of a componentwise '?:' with a " + quoted(typeName(condition)) + " condition must be scalars or " +
+                  std::to_string(n) + "-component vectors, not " + quoted(typeName(a)) + " and " + quoted(typeName(b)));
+        return types.errorType();
+    }
+    Type* common = a == b ? a : commonNumericType(types, a, b, false);
+    if (!common) {
+        error(DiagCode::TypeMismatch, *expr,
+              "the branches of '?:' have incompatible types " + quoted(typeName(a)) + " and " + quoted(typeName(b)));
+        return types.errorType();
+    }
+    return types.vector(common->scalar, n);
 }
 
 }  // namespace facet::compiler::sema

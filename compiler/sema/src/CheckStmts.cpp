@@ -8,7 +8,10 @@ namespace facet::compiler::sema {
 
 void Checker::checkCondition(Expr* condition) {
     if (condition == nullptr) return;
-    Type* t = checkValue(condition);
+    validateCondition(condition, checkValue(condition));
+}
+
+void Checker::validateCondition(Expr* condition, Type* t) {
     if (t->isError()) return;
     // HLSL takes any scalar (or a one-component vector) as a condition.
     bool ok = (t->kind == TypeKind::Scalar) || (t->kind == TypeKind::Vector && t->cols == 1) || t->kind == TypeKind::Enum;

@@ -289,6 +289,9 @@ public:
     void checkStmt(Stmt* stmt);
     void checkStmtBody(Stmt* stmt);
     void checkCondition(Expr* condition);
+    /// A condition of type `t` (checked already): a scalar, a one-component vector or an enum.
+    void validateCondition(Expr* condition, Type* t);
+    Type* checkComponentwiseConditional(ConditionalExpr* expr, Type* condition, Type* a, Type* b);
 
     // The function being checked and its loop nesting (for return and break).
     CallableDecl* currentFunction = nullptr;

@@ -49,6 +49,25 @@ TEST(GlslDiagnostics, BoolVarying) {
     EXPECT_NE(r.diagnostics.find("bool"), std::string::npos) << r.diagnostics;
 }
 
+TEST(GlslDiagnostics, LayoutRefusalsAreLocatedAtTheParameter) {
+    // Shader parameters the binding layout cannot express: E0002 at the parameter's name, on both targets.
+    const std::pair<const char*, const char*> cases[] = {
+        {"unsized-resources", "Texture2D textures[];\nSamplerState s;\n"
+                              "[numthreads(1,1,1)] void main() { outputBuffer[0] = textures[1].SampleLevel(s, float2(0), 0).x; }\n"},
+        {"parameter-block-array", "struct M { float4 c; }; ParameterBlock<M> blocks[2];\n"
+                                  "[numthreads(1,1,1)] void main() { outputBuffer[0] = blocks[1].c.x; }\n"},
+    };
+    for (const auto& [name, body] : cases)
+        for (const char* target : {"glsl-vk", "glsl-gl"}) {
+            FacetcResult r = emit(name, std::string("RWStructuredBuffer<float> outputBuffer;\n") + body, target,
+                                  {"-entry", "main", "-stage", "compute"});
+            EXPECT_FALSE(r.succeeded()) << name;
+            EXPECT_NE(r.diagnostics.find(std::string(name) + ".slang:2:"), std::string::npos) << r.diagnostics;
+            EXPECT_NE(r.diagnostics.find("error E0002"), std::string::npos) << r.diagnostics;
+            EXPECT_NE(r.diagnostics.find("not supported"), std::string::npos) << r.diagnostics;
+        }
+}
+
 TEST(GlslDiagnostics, UnknownSystemValue) {
     FacetcResult r = emit("sv", R"(
 [shader("fragment")] float4 fs(uint c : SV_InnerCoverage) : SV_Target { return c; }

@@ -220,6 +220,13 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
             ops[0]->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
             ops[0]->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D)
             return unsupported(e->loc, "atomics on storage image elements");
+        if (ops[0]->type->kind == TypeKind::Scalar &&
+            (ops[0]->type->scalar == ScalarKind::Int64 || ops[0]->type->scalar == ScalarKind::UInt64)) {
+            // 64-bit buffer atomics: Vulkan's GL_EXT_shader_atomic_int64 (shaderBufferInt64Atomics); GL has
+            // only vendor extensions (GL_NV_shader_atomic_int64), which this target does not rely on.
+            if (!vulkan()) return unsupported(e->loc, "64-bit atomics (" + std::string(n) + ") on the OpenGL target");
+            needExtension("GL_EXT_shader_atomic_int64");
+        }
         if (n == "InterlockedCompareExchange") return arg(3) + " = atomicCompSwap(" + args(3) + ")";
         if (n == "InterlockedCompareStore") return "atomicCompSwap(" + args(3) + ")";
         const char* f = renamed(n);

@@ -21,6 +21,7 @@ struct ShaderParameter {
     bool isCBuffer = false;
     std::vector<FieldInfo> cbufferFields;  // a cbuffer's members, laid out std140 as one uniform buffer
     int entryPoint = -1;  // a uniform parameter of an entry point: the entry's index in the program; -1: a global
+    SourceSpan span;      // its name in the source (layout refusals are reported there)
 };
 
 /// The shader parameters a module declares, in declaration order (namespaces included): globals that are not
