@@ -106,3 +106,22 @@ def case_ifacevalues_if_let():
         else:
             out.append(-0 - 1)                       # Snake: no binding matches, -legs - 1
     return ints(out)
+
+
+def case_ifacevalues_property():
+    kinds = [1, 0, 1]
+    out = []
+    for i, k in enumerate(kinds):
+        if k == 0:
+            c = 3 + i
+            out.append(c * 10 + c * 2)
+        else:
+            out.append((int(5.0 * i) + 100) * 10 + 7)
+    return ints(out)
+
+
+def case_ifacevalues_generic_conformer():
+    leaf = 4
+    box = leaf + 1          # Box<Leaf>.get = inner.get() + 1
+    box_box = box + 1       # Box<Box<Leaf>>
+    return ints([box, box_box])
