@@ -82,11 +82,16 @@ private:
             case LayoutKind::Resource:
                 return addSlot(node, path, instances);
             case LayoutKind::ConstantBuffer:
-                if (node.element[0].hasResources)
-                    return makeError(
-                        "'" + path + "' in block '" + m_block.name +
-                        "': a ConstantBuffer whose element holds resources is not supported (use a ParameterBlock)");
-                return addSlot(node, path, instances);
+                // A ConstantBuffer<T> whose T holds resources (Slang): the buffer of T's data, then T's
+                // resources as slots of the enclosing block, named by their path (`cb.texture`), in order.
+                FACET_TRY(addSlot(node, path, instances));
+                if (node.element[0].hasResources) {
+                    if (instances != 1)
+                        return makeError("'" + path + "' in block '" + m_block.name +
+                                         "': arrays of ConstantBuffer whose element holds resources are not supported");
+                    return slots(node.element[0], path, instances);
+                }
+                return Status::success();
             case LayoutKind::ParameterBlock: {
                 if (instances != 1)
                     return makeError("'" + path + "' in block '" + m_block.name +

@@ -28,3 +28,7 @@ def case_atomic_int64():
     for value in [1 + (4 << 32), max(5, 3 << 33), 0x300000009, 7 + 1]:
         words += [value & 0xFFFFFFFF, value >> 32]
     return ints(words)
+
+
+def case_constant_buffer_resources():
+    return ints([v * 3 + w * 7 for v, w in zip([10, 20, 30, 40], [1, 2, 3, 4])])

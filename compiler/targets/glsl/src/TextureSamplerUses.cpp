@@ -46,6 +46,8 @@ std::optional<UsePath> pathOf(const ir::Expr* e, const ir::Function& f) {
         case ExprOp::Deref: {
             auto p = pathOf(e->operands[0], f);
             if (!p || !p->dims.empty()) return std::nullopt;
+            // A ConstantBuffer<T>'s resources are slots of the block holding it, named on from its path.
+            if (e->operands[0]->type->resource == ResourceKind::ConstantBuffer) return p;
             if (e->operands[0]->type->resource != ResourceKind::ParameterBlock) return std::nullopt;
             UsePath q;
             q.owner = e->type;  // a nested block is laid out (and paired) as its element type alone
