@@ -3,11 +3,11 @@
 #   facet_run_directives  the directive parser and the command line
 #   facet_run_binding     directives -> bytes and buffers at the places a reflected layout gives
 #   facet-run             compile (compiler API), create RHI objects (rhi/reflect), dispatch, print
-add_library(facet_run_directives STATIC TestDirectives.cpp RunOptions.cpp)
+add_library(facet_run_directives STATIC TestDirectives.cpp TestValues.cpp TestCommand.cpp FileCheck.cpp RunOptions.cpp)
 target_include_directories(facet_run_directives PUBLIC .)
-target_link_libraries(facet_run_directives PUBLIC facet_rhi facet_common)
+target_link_libraries(facet_run_directives PUBLIC facet_rhi facet_common facet_compiler_driver)
 
-add_library(facet_run_binding STATIC InputBinder.cpp UniformPath.cpp WordPrinter.cpp)
+add_library(facet_run_binding STATIC InputBinder.cpp UniformPath.cpp WordPrinter.cpp TextureContent.cpp)
 target_link_libraries(facet_run_binding PUBLIC facet_run_directives facet_compiler_layout)
 
 if(TARGET facet_compiler_api)

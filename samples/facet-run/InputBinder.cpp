@@ -263,8 +263,14 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
         case InputValue::Kind::Object:
             status = writeObject(place, value);
             break;
-        case InputValue::Kind::StorageTexture:
+        case InputValue::Kind::Array:
+            status = writeArray(place, value);
+            break;
+        case InputValue::Kind::Texture:
             status = writeTexture(place, value);
+            break;
+        case InputValue::Kind::Sampler:
+            status = writeSampler(place, value);
             break;
     }
     if (status.ok() || status.message().find(": error: ") != std::string::npos) return status;
@@ -277,35 +283,91 @@ Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
         return makeError(describe(place.name, node) + " is not a storage buffer: a ubuffer cannot fill it");
     Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageBuffer);
     if (!slot.ok()) return slot.error();
-    if (!node.element.empty()) {  // structured buffers: the directive's stride must be the element's std430 stride
-        const TypeLayout& element = node.element[0];
-        uint32_t stride = roundUp(element.size, element.alignment);
-        if (value.stride != stride)
-            return makeError("size mismatch: the ubuffer's stride is " + std::to_string(value.stride) + " bytes but " +
-                             describe(place.name, node) + " has " + std::to_string(stride) + "-byte elements (std430)");
-    }
     if (value.words.empty()) return makeError("the ubuffer for " + describe(place.name, node) + " has no data");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a buffer twice");
     contents.set = true;
     contents.output = value.output;
+    // The data is raw words whatever the stride says (as in Slang's harness, where a structured buffer of a
+    // larger element is filled from a stride-4 word list); the buffer is padded with zeros to whole elements.
     contents.words = value.words;
-    if (value.output) m_outputs.push_back({place.block, slot.value(), place.element, place.name});
+    contents.givenWords = value.words.size();
+    if (!node.element.empty()) {
+        const TypeLayout& element = node.element[0];
+        const uint32_t strideWords = roundUp(element.size, element.alignment) / 4;
+        if (strideWords > 0 && contents.words.size() % strideWords != 0)
+            contents.words.resize((contents.words.size() / strideWords + 1) * strideWords, 0u);
+    }
+    contents.location = value.location.text();
+    if (value.output) m_outputs.push_back({place.block, slot.value(), place.element, place.name, place.node});
     return {};
 }
 
 Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
-    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageImage);
-    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a storage image: a RWTexture2D cannot fill it");
+    const TextureInput& texture = value.texture;
+    const layout::SlotKind kind = texture.writable ? layout::SlotKind::StorageImage : layout::SlotKind::SampledTexture;
+    Result<uint32_t> slot = slotAt(place, kind);
+    if (!slot.ok())
+        return makeError(describe(place.name, node) + " is not a " +
+                         (texture.writable ? "storage image" : "sampled texture") + ": a " + texture.kindName +
+                         " cannot fill it");
+    const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
+    using layout::TextureShape;
+    const bool arrayed = texture.arrayLength > 0;
+    TextureShape wanted = texture.cube    ? (arrayed ? TextureShape::TextureCubeArray : TextureShape::TextureCube)
+                          : texture.dimension == 1 ? TextureShape::Texture1D
+                          : texture.dimension == 3 ? TextureShape::Texture3D
+                          : arrayed                ? TextureShape::Texture2DArray
+                                                   : TextureShape::Texture2D;
+    if (slotLayout.textureShape != wanted)
+        return makeError("shape mismatch: a " + texture.kindName + (arrayed ? " with arrayLength" : "") + " for " +
+                         describe(place.name, node) + ", a " + layout::textureShapeName(slotLayout.textureShape) +
+                         " slot");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a texture twice");
     contents.set = true;
     contents.texture = true;
-    contents.textureSize = value.textureSize;
-    contents.textureFormat = value.textureFormat;
-    contents.contentOne = value.contentOne;
+    contents.textureInput = texture;
     contents.location = value.location.text();
+    return {};
+}
+
+Status InputBinder::writeSampler(const Place& place, const InputValue& value) {
+    const TypeLayout& node = *place.node;
+    Result<uint32_t> slot = slotAt(place, layout::SlotKind::Sampler);
+    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a sampler: a Sampler cannot fill it");
+    const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
+    if (slotLayout.comparison != value.depthCompare)
+        return makeError(describe(place.name, node) + (slotLayout.comparison
+                                                           ? " is a SamplerComparisonState: write Sampler(depthCompare)"
+                                                           : " is a SamplerState: a Sampler(depthCompare) cannot fill it"));
+    SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
+    if (contents.set) return makeError(describe(place.name, node) + " is given a sampler twice");
+    contents.set = true;
+    contents.sampler = true;
+    contents.depthCompare = value.depthCompare;
+    contents.location = value.location.text();
+    return {};
+}
+
+Status InputBinder::writeArray(const Place& place, const InputValue& value) {
+    Result<Place> inside = enterContainer(place);
+    if (!inside.ok()) return inside.error();
+    const Place& target = inside.value();
+    const TypeLayout& node = *target.node;
+    if (node.kind != LayoutKind::Array || node.unsized)
+        return makeError(describe(place.name, node) + " is not a sized array: a [...] value cannot fill it");
+    // Slang's harness fills the elements given; the others keep zero (a resource element left out is reported
+    // by checkComplete).
+    if (value.fields.size() > node.arrayCount)
+        return makeError("size mismatch: " + std::to_string(value.fields.size()) + " elements for " +
+                         describe(place.name, node) + ", which has " + std::to_string(node.arrayCount));
+    for (size_t i = 0; i < value.fields.size(); ++i) {
+        Result<Place> element = enterIndex(target, uint32_t(i));
+        if (!element.ok()) return at(value.fields[i].location, element.error().message);
+        FACET_TRY(write(element.value(), value.fields[i]));
+    }
     return {};
 }
 
@@ -338,11 +400,18 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
                                                         : 0;
     if (node.kind != LayoutKind::Struct && node.kind != LayoutKind::Array && node.kind != LayoutKind::Vector)
         return makeError(describe(place.name, node) + " cannot take a {...} value (give its words with uniform(...))");
-    if (value.fields.size() != expected)
+    const bool named = std::any_of(value.fields.begin(), value.fields.end(),
+                                   [](const InputValue& field) { return !field.fieldName.empty(); });
+    // Fields in order must all be given (a missing one is a mistake facet-run names); fields by name may be
+    // any subset, as in Slang's harness, the others keeping zero.
+    if (!named && value.fields.size() != expected)
         return makeError("size mismatch: " + std::to_string(value.fields.size()) + " values for " +
                          describe(place.name, node) + ", which has " + std::to_string(expected) +
                          (node.kind == LayoutKind::Struct ? " fields" : " elements"));
-    for (size_t i = 0; i < expected; ++i) {
+    if (named && node.kind != LayoutKind::Struct)
+        return makeError(describe(place.name, node) + " has no fields: 'name: value' fills struct fields only");
+    size_t nextInOrder = 0;
+    for (size_t i = 0; i < value.fields.size(); ++i) {
         const InputValue& field = value.fields[i];
         if (node.kind == LayoutKind::Vector) {  // a vector's components: one word each, 4 bytes apart
             if (field.kind != InputValue::Kind::UniformWords || field.words.size() != 1)
@@ -353,8 +422,24 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
             FACET_TRY(writeData(component, field.words, 4));
             continue;
         }
-        Result<Place> part =
-            node.kind == LayoutKind::Struct ? enterField(target, node.fields[i].name) : enterIndex(target, uint32_t(i));
+        Result<Place> part = makeError("");
+        if (node.kind == LayoutKind::Array) {
+            part = enterIndex(target, uint32_t(i));
+        } else {
+            size_t index = nextInOrder;
+            if (!field.fieldName.empty()) {
+                index = node.fields.size();
+                for (size_t f = 0; f < node.fields.size(); ++f)
+                    if (node.fields[f].name == field.fieldName) index = f;
+                if (index == node.fields.size())
+                    return at(field.location, describe(target.name, node) + " has no field '" + field.fieldName + "'");
+            }
+            if (index >= node.fields.size())
+                return at(field.location, "size mismatch: more values than " + describe(target.name, node) +
+                                              " has fields (" + std::to_string(node.fields.size()) + ")");
+            nextInOrder = index + 1;
+            part = enterField(target, node.fields[index].name);
+        }
         if (!part.ok()) return at(field.location, part.error().message);
         FACET_TRY(write(part.value(), field));
     }
@@ -393,10 +478,8 @@ Status InputBinder::checkComplete() const {
             const layout::SlotLayout& slot = block.slots[s];
             std::string where = "'" + slot.name + "' (a " + layout::slotKindName(slot.kind) + " slot of block '" +
                                 contents.block->parameterName + "')";
-            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer &&
-                !(slot.kind == layout::SlotKind::StorageImage && slot.textureShape == layout::TextureShape::Texture2D))
-                return makeError("unsupported parameter " + where +
-                                 ": facet-run fills buffers, uniform data and RWTexture2D only");
+            if (slot.kind == layout::SlotKind::CombinedTextureSampler)
+                return makeError("unsupported parameter " + where + ": facet-run fills no combined texture-samplers");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)
                 if (!contents.slots[s][e].set)
                     return makeError("shader parameter " + where +

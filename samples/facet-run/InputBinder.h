@@ -19,11 +19,15 @@ struct SlotContents {
     bool set = false;
     bool output = false;  // a storage buffer marked `out`: read back and printed
     std::vector<uint32_t> words;
-    /// A storage image (RWTexture2D): its size, format name and initial content (see InputValue).
+    /// A storage buffer: how many of `words` the directive gave (the rest pads to a whole element) and are
+    /// printed when `out`; 0 means all of them.
+    size_t givenWords = 0;
+    /// A texture or storage image, as the directive described it (TestDirectives.h).
     bool texture = false;
-    uint32_t textureSize = 0;
-    std::string textureFormat;
-    bool contentOne = false;
+    TextureInput textureInput;
+    /// A sampler: Slang's harness default (linear filtering, wrap addressing), or a comparison sampler.
+    bool sampler = false;
+    bool depthCompare = false;
     std::string location;  // the directive's file:line:col, for errors found on the device
 };
 
@@ -40,6 +44,7 @@ struct OutputBuffer {
     uint32_t slot = 0;
     uint32_t element = 0;
     std::string name;
+    const compiler::layout::TypeLayout* resource = nullptr;  // the buffer's reflected node (its element type)
 };
 
 class InputBinder {
@@ -66,6 +71,8 @@ private:
     Status write(const Place& at, const InputValue& value);
     Status writeBuffer(const Place& at, const InputValue& value);
     Status writeTexture(const Place& at, const InputValue& value);
+    Status writeSampler(const Place& at, const InputValue& value);
+    Status writeArray(const Place& at, const InputValue& value);
     Status writeUniformBlock(const Place& at, const InputValue& value);
     Status writeObject(const Place& at, const InputValue& value);
     /// Raw words at the place's offset; `room` is how many bytes the place holds.

@@ -1,5 +1,6 @@
 #include "ProgramRunner.h"
 
+#include "TextureContent.h"
 #include "WordPrinter.h"
 
 #include "facet/rhi/reflect/ReflectedProgram.h"
@@ -14,7 +15,8 @@ namespace layout = compiler::layout;
 struct DeviceInputs {
     std::vector<rhi::Ref<rhi::ParameterBlock>> blocks;
     std::vector<std::vector<std::vector<rhi::Ref<rhi::Buffer>>>> buffers;  // [block][slot][element]
-    std::vector<rhi::Ref<rhi::Texture>> images;  // the storage images, kept alive for the dispatch
+    std::vector<rhi::Ref<rhi::Texture>> images;  // the textures and storage images, kept alive for the dispatch
+    std::vector<rhi::Ref<rhi::Sampler>> samplers;
 };
 
 Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents& contents, bool uniform,
@@ -28,35 +30,68 @@ Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents
     return device.createBuffer(desc, contents.words.data());
 }
 
-/// A storage image for a RWTexture2D directive: Slang's format names for the formats the RHI has (the format
-/// the element type gives when none is written), every texel zero or one.
-Result<rhi::Ref<rhi::Texture>> makeStorageImage(rhi::Device& device, const SlotContents& contents,
-                                                const layout::SlotLayout& slot, const std::string& label) {
-    const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
-    std::string format = contents.textureFormat;
-    if (format.empty() && element) {  // what the shader's element type implies
-        const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
-        const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
-        format = isUint && n == 1 ? "R32Uint" : n == 4 ? "RGBA32Float" : n == 1 ? "R_Float32" : "";
+/// The RHI format of a texture directive: the one written (Slang's names), else for a storage image the one its
+/// element type implies (the GLSL image format the compiler declares), else Slang's default R8G8B8A8_UNORM.
+Result<rhi::Format> textureFormat(const SlotContents& contents, const layout::SlotLayout& slot) {
+    const TextureInput& texture = contents.textureInput;
+    if (texture.format.empty() && texture.writable) {
+        const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
+        if (element) {
+            const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
+            const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+            if (isUint && n == 1) return rhi::Format::R32Uint;
+            if (!isUint && n == 1) return rhi::Format::R32Float;
+            if (!isUint && n == 4) return rhi::Format::RGBA32Float;
+        }
     }
+    rhi::Format format = formatFromSlangName(texture.format);
+    if (format == rhi::Format::Undefined)
+        return makeError(contents.location + ": error: unsupported " + texture.kindName + " format '" + texture.format +
+                         "' (facet-run has R8G8B8A8_UNORM, R8G8B8A8_UNORM_SRGB, R16G16B16A16_FLOAT, "
+                         "R32G32B32A32_FLOAT, R32_FLOAT, R32_UINT)");
+    return format;
+}
+
+/// A texture or storage image for a texture directive, holding the content Slang's harness gives it.
+Result<rhi::Ref<rhi::Texture>> makeTexture(rhi::Device& device, const SlotContents& contents,
+                                           const layout::SlotLayout& slot, const std::string& label) {
+    const TextureInput& texture = contents.textureInput;
+    auto fail = [&](const std::string& message) { return makeError(contents.location + ": error: " + message); };
+    if (texture.dimension != 2 || texture.arrayLength > 0)
+        return fail(texture.kindName + (texture.arrayLength ? " with arrayLength" : "") +
+                    ": the RHI makes 2D and cube textures only");
+    if (texture.depth) return fail("depth textures are not supported by facet-run");
+    Result<rhi::Format> format = textureFormat(contents, slot);
+    if (!format.ok()) return format.error();
     rhi::TextureDesc desc;
-    if (format == "R32Uint" || format == "R32_UINT") desc.format = rhi::Format::R32Uint;
-    else if (format == "R_Float32" || format == "R32Float" || format == "R32_FLOAT") desc.format = rhi::Format::R32Float;
-    else if (format == "RGBA32Float" || format == "RGBA_Float32") desc.format = rhi::Format::RGBA32Float;
-    else
-        return makeError(contents.location + ": error: unsupported RWTexture2D format '" + format +
-                         "' (facet-run has R32Uint, R_Float32, RGBA32Float)");
-    desc.width = desc.height = contents.textureSize;
-    desc.usage = rhi::TextureUsage::Storage | rhi::TextureUsage::CopyDestination;
+    desc.type = texture.cube ? rhi::TextureType::TextureCube : rhi::TextureType::Texture2D;
+    desc.format = format.value();
+    desc.width = desc.height = texture.size;
+    // A storage image is bound at level 0 only, so one level holds all the shader sees.
+    desc.mipLevels = texture.writable ? 1 : mipLevelCount(texture);
+    desc.usage = (texture.writable ? rhi::TextureUsage::Storage : rhi::TextureUsage::Sampled) |
+                 rhi::TextureUsage::CopyDestination;
     desc.label = label;
-    Result<rhi::Ref<rhi::Texture>> texture = device.createTexture(desc);
-    if (!texture.ok()) return texture;
-    const uint32_t texelWords = rhi::formatTexelSize(desc.format) / 4;
-    const uint32_t one = desc.format == rhi::Format::R32Uint ? 1u : 0x3F800000u;
-    std::vector<uint32_t> texels(size_t(desc.width) * desc.height * texelWords, contents.contentOne ? one : 0u);
-    Status written = device.writeTexture(texture.value(), 0, 0, texels.data(), texels.size() * 4);
-    if (!written.ok()) return written.error();
-    return texture;
+    Result<std::vector<TextureImage>> images = makeTextureImages(texture, desc.format, desc.mipLevels);
+    if (!images.ok()) return fail(images.error().message);
+    Result<rhi::Ref<rhi::Texture>> created = device.createTexture(desc);
+    if (!created.ok()) return created;
+    for (const TextureImage& image : images.value()) {
+        Status written = device.writeTexture(created.value(), image.mip, image.layer, image.bytes.data(), image.bytes.size());
+        if (!written.ok()) return written.error();
+    }
+    return created;
+}
+
+/// Slang's harness sampler: linear filtering, wrap addressing; `depthCompare` compares with Less.
+Result<rhi::Ref<rhi::Sampler>> makeSampler(rhi::Device& device, const SlotContents& contents, const std::string& label) {
+    rhi::SamplerDesc desc;
+    desc.minFilter = desc.magFilter = desc.mipFilter = rhi::Filter::Linear;
+    desc.addressU = desc.addressV = desc.addressW = rhi::AddressMode::Repeat;
+    desc.compareEnable = contents.depthCompare;
+    desc.compareOp = rhi::CompareOp::Less;
+    desc.label = label;
+    return device.createSampler(desc);
 }
 
 /// The blocks of `program` filled with what the directives gave them.
@@ -87,12 +122,24 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
             for (uint32_t e = 0; e < contents.slots[s].size(); ++e) {
                 std::string label = blockName + "." + slots[s].name +
                                     (slots[s].count > 1 ? "[" + std::to_string(e) + "]" : std::string());
-                if (slots[s].kind == layout::SlotKind::StorageImage) {
-                    Result<rhi::Ref<rhi::Texture>> image = makeStorageImage(device, contents.slots[s][e], slots[s], label);
+                if (slots[s].kind == layout::SlotKind::StorageImage || slots[s].kind == layout::SlotKind::SampledTexture) {
+                    Result<rhi::Ref<rhi::Texture>> image = makeTexture(device, contents.slots[s][e], slots[s], label);
                     if (!image.ok()) return image.error();
-                    Status bound = block.value()->setStorageImage(s, image.value());
+                    Status bound = slots[s].kind == layout::SlotKind::StorageImage
+                                       ? (e == 0 ? block.value()->setStorageImage(s, image.value())
+                                                 : makeError("arrays of storage images are not supported"))
+                                       : block.value()->setTexture(s, image.value(), e);
                     if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
                     created.images.push_back(image.value());
+                    elements.push_back(nullptr);
+                    continue;
+                }
+                if (slots[s].kind == layout::SlotKind::Sampler) {
+                    Result<rhi::Ref<rhi::Sampler>> sampler = makeSampler(device, contents.slots[s][e], label);
+                    if (!sampler.ok()) return fail("sampler '" + label + "'", sampler.error());
+                    Status bound = block.value()->setSampler(s, sampler.value(), e);
+                    if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
+                    created.samplers.push_back(sampler.value());
                     elements.push_back(nullptr);
                     continue;
                 }
@@ -116,7 +163,8 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
 }  // namespace
 
 Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler::CompiledProgram& program,
-                                             const InputBinder& inputs, const std::string& label) {
+                                             const InputBinder& inputs, const std::string& label,
+                                             const std::array<uint32_t, 3>& groups) {
     Result<rhi::reflect::ReflectedProgram> reflected = rhi::reflect::createProgram(device, program, label);
     if (!reflected.ok()) return reflected.error();
     if (!reflected.value().compute) return makeError("the compiled program is not a compute kernel");
@@ -128,7 +176,7 @@ Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler
     std::unique_ptr<rhi::CommandEncoder> encoder = device.createCommandEncoder();
     encoder->setPipeline(pipeline.value());
     for (uint32_t b = 0; b < created.value().blocks.size(); ++b) encoder->setBlock(b, created.value().blocks[b]);
-    encoder->dispatch(1, 1, 1);  // one group of the entry point's [numthreads] size
+    encoder->dispatch(groups[0], groups[1], groups[2]);  // groups of the entry point's [numthreads] size
     Result<rhi::Ref<rhi::CommandList>> list = encoder->finish();
     if (!list.ok()) return makeError("recording the dispatch: " + list.error().message);
     Result<uint64_t> submitted = device.submit(list.value());
@@ -141,7 +189,11 @@ Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler
         const rhi::Ref<rhi::Buffer>& buffer = created.value().buffers[out.block][out.slot][out.element];
         Result<std::vector<uint8_t>> bytes = device.readBuffer(buffer, 0, buffer->size());
         if (!bytes.ok()) return makeError("reading back '" + out.name + "': " + bytes.error().message);
-        outputs.push_back({out.name, wordsOf(bytes.value())});
+        std::vector<uint32_t> words = wordsOf(bytes.value());
+        // Only the words the directive gave are printed (the buffer may be padded to whole elements).
+        const SlotContents& given = inputs.blocks()[out.block].slots[out.slot][out.element];
+        if (given.givenWords > 0 && given.givenWords < words.size()) words.resize(given.givenWords);
+        outputs.push_back({out.name, std::move(words), out.resource});
     }
     return outputs;
 }

@@ -2,6 +2,7 @@
 // The device half of facet-run: a compiled compute program and the inputs the directives gave it become RHI
 // objects (block layouts from reflection, parameter blocks, buffers, a compute pipeline); one thread group is
 // dispatched and every `out` buffer is read back.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,11 +17,13 @@ namespace facet::run {
 struct OutputWords {
     std::string name;
     std::vector<uint32_t> words;
+    const compiler::layout::TypeLayout* resource = nullptr;  // the buffer's reflected node, for typed printing
 };
 
 /// Runs `program` (its kernel for the device's backend) once with `inputs` on `device` and returns the `out`
 /// buffers in directive order. Any failure of the RHI comes back as an error naming the step.
 Result<std::vector<OutputWords>> runOnDevice(rhi::Device& device, const compiler::CompiledProgram& program,
-                                             const InputBinder& inputs, const std::string& label);
+                                             const InputBinder& inputs, const std::string& label,
+                                             const std::array<uint32_t, 3>& groups = {1, 1, 1});
 
 }  // namespace facet::run

@@ -1,5 +1,7 @@
 #include "RunOptions.h"
 
+#include "Options.h"  // facetc's option table (compiler/driver)
+
 namespace facet::run {
 
 std::string usageText() {
@@ -15,10 +17,14 @@ std::string usageText() {
            "  -D NAME[=VALUE]       a preprocessor macro\n"
            "  --no-validation       run without the Vulkan validation layer / GL debug output\n"
            "  --print-code          print the emitted shader on stderr\n"
+           "  --filecheck PREFIX    check the output against the file's PREFIX: lines (FileCheck)\n"
+           "  --ignore-test-lines   do not read the file's //TEST lines\n"
            "  -h, --help            this text\n"
-           "\n"
-           "Directives: //TEST_INPUT:ubuffer(data=[...], stride=4):out,name=NAME, cbuffer(data=[...]):name=NAME,\n"
-           "uniform(data=[...]):name=PATH, and //TEST_INPUT: set NAME = [out] ubuffer(...) | new Type{...}.\n";
+           "Options of Slang's test harness: -output-using-type, -compute-dispatch X,Y,Z, -Xslang OPTION,\n"
+           "-xslang OPTION, -compile-arg OPTION (OPTION goes to the compiler); -compute, -shaderobj, -dx11,\n"
+           "-dx12, -cpu, -cuda, -slang, -profile P, -render-features F, ... are accepted and change nothing.\n"
+           "Any other option is one of facetc's (-matrix-layout-column-major, -warnings-disable IDS,\n"
+           "-specialize ARGS, -O2, ...). samples/facet-run/README.md lists the //TEST_INPUT forms.\n";
 }
 
 Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
@@ -26,9 +32,7 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
     for (size_t i = 0; i < arguments.size(); ++i) {
         std::string argument = arguments[i];
         if (argument.empty() || argument[0] != '-') {
-            if (!options.inputFile.empty())
-                return makeError("more than one input file: '" + options.inputFile + "' and '" + argument + "'");
-            options.inputFile = argument;
+            options.compilerArguments.push_back(argument);  // the input file, or the value of a facetc option
             continue;
         }
         std::string glued;  // -Ishaders, -DNAME=1, --backend=gl-egl
@@ -59,6 +63,7 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
             Result<std::string> name = value();
             if (!name.ok()) return name.error();
             options.entryPoint = name.value();
+            options.entryPointGiven = true;
         } else if (argument == "-I") {
             Result<std::string> path = value();
             if (!path.ok()) return path.error();
@@ -76,12 +81,66 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
             options.validation = false;
         } else if (argument == "--print-code") {
             options.printCode = true;
+        } else if (argument == "--ignore-test-lines") {
+            options.ignoreTestLines = true;
+        } else if (argument == "--filecheck") {
+            Result<std::string> prefix = value();
+            if (!prefix.ok()) return prefix.error();
+            options.fileCheckPrefix = prefix.value();
         } else {
-            return makeError("unknown option '" + arguments[i] + "' (see --help)");
+            Result<bool> taken = takeHarnessOption(arguments, i, options.harness);
+            if (!taken.ok()) return taken.error();
+            if (!taken.value()) {
+                // facetc's option (and its value, if it takes one: the driver's table decides below).
+                options.compilerArguments.push_back(arguments[i]);
+            }
         }
     }
-    if (options.inputFile.empty() && !options.help) return makeError("no input file (see --help)");
+    if (!options.harness.entryPoint.empty()) {
+        options.entryPoint = options.harness.entryPoint;
+        options.entryPointGiven = true;
+    }
+    if (options.help) return options;
+    // facetc's table tells options, their values and the input file apart.
+    Result<compiler::driver::Options> parsed = compiler::driver::parseOptions(options.compilerArguments);
+    if (!parsed.ok()) {
+        if (parsed.error().message == "no input file") return makeError("no input file (see --help)");
+        return makeError(parsed.error().message + " (facet-run's own options: see --help)");
+    }
+    if (parsed.value().inputFiles.size() != 1)
+        return makeError("more than one input file: '" + parsed.value().inputFiles[0] + "' and '" +
+                         parsed.value().inputFiles[1] + "'");
+    options.inputFile = parsed.value().inputFiles[0];
+    Result<CompilerSettings> settings = compilerSettings(options.compilerArguments);
+    if (!settings.ok()) return settings.error();
     return options;
+}
+
+Result<CompilerSettings> compilerSettings(const std::vector<std::string>& arguments) {
+    Result<compiler::driver::Options> parsed = compiler::driver::parseOptions(arguments);
+    if (!parsed.ok()) return makeError("compiler options: " + parsed.error().message);
+    const compiler::driver::Options& options = parsed.value();
+    auto refuse = [](const char* option) {
+        return makeError(std::string("compiler option ") + option +
+                         " chooses facetc's outputs and does not apply to facet-run");
+    };
+    if (options.target) return refuse("-target");
+    if (!options.outputFile.empty() || !options.entryPoints.empty()) return refuse("-o / -entry / -stage");
+    if (options.emit != compiler::driver::EmitKind::None) return refuse("--emit / -E / -dump-ir");
+    if (!options.reflectionJsonFile.empty()) return refuse("-reflection-json");
+    if (!options.depfile.empty()) return refuse("-depfile");
+    if (options.noCodegen) return refuse("-no-codegen");
+    CompilerSettings settings;
+    settings.searchPaths = options.includePaths;
+    settings.defines = options.defines;
+    settings.columnMajor = options.matrixLayout == compiler::driver::MatrixLayoutOption::ColumnMajor;
+    settings.rowMajorGiven = options.matrixLayout == compiler::driver::MatrixLayoutOption::RowMajor;
+    settings.warningsAsErrors = options.warningsAsErrors;
+    settings.warningsAsErrorsCodes.assign(options.warningsAsErrorsCodes.begin(), options.warningsAsErrorsCodes.end());
+    settings.disabledWarnings.assign(options.disabledWarnings.begin(), options.disabledWarnings.end());
+    settings.specializationArguments = options.specializationArguments;
+    settings.notes = options.warnings;
+    return settings;
 }
 
 }  // namespace facet::run

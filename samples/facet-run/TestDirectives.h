@@ -1,12 +1,17 @@
 #pragma once
-// The `//TEST_INPUT` comments of a compute test, as data. They follow the syntax of public Slang compute tests:
+// The `//TEST_INPUT` comments of a compute test, as data. They follow the syntax of Slang's own test harness
+// (tools/render-test/shader-input-layout.cpp); samples/facet-run/README.md lists every accepted form:
 //
 //   //TEST_INPUT:ubuffer(data=[0 1 2 3], stride=4):out,name=outputBuffer    a storage buffer, read back after
 //   //TEST_INPUT:cbuffer(data=[1 2 3 4]):name=Params                        raw words of a uniform block
 //   //TEST_INPUT:uniform(data=[7]):name=gParams.items[1].count              raw words at one field's offset
 //   //TEST_INPUT: set outputBuffer = out ubuffer(data=[0 0 0 0], stride=4)  the object form of the same
 //   //TEST_INPUT: set gBlock = new Params{ 3, 1.5, ubuffer(data=[1 2], stride=4) }   fields in declaration order
-//   //TEST_INPUT: RWTexture2D(format=R32Uint, size=4, content=zero):name=tex   a storage image (2D: the RHI's)
+//   //TEST_INPUT: set gCb = new{ values: [ 1, 2 ], scale: 2.0 };            named fields, arrays, a trailing ';'
+//   //TEST_INPUT: Texture2D(size=4, content=chessboard):name=tex            textures (content as Slang makes it)
+//   //TEST_INPUT: Sampler:name=samp                                         a sampler (Slang's: linear, wrap)
+//   //TEST_INPUT: globalSpecializationArg MyType                            specialization arguments
+//   //TEST_INPUT: type_conformance Impl:IFoo = 3                            a conformance with its id
 //
 // Parsing knows nothing about the shader: names and field orders are resolved later, against the program's
 // reflected layout (InputBinder). Errors name the file, line and column of the offending text.
@@ -28,34 +33,53 @@ struct DirectiveLocation {
     std::string text() const;
 };
 
+/// What Slang's harness fills a texture with (generateTextureDataRGB8): every texel 0 or all bits set, a
+/// chessboard of halves, or a gradient of x, y, z over the size.
+enum class TextureContent : uint8_t { Zero, One, ChessBoard, Gradient };
+
+/// A texture value: Texture1D/2D/3D/Cube and their RW forms, with the options of Slang's harness.
+struct TextureInput {
+    uint32_t dimension = 2;  // 1, 2 or 3
+    bool cube = false;
+    bool writable = false;  // RWTexture*: a storage image
+    uint32_t size = 4;      // Slang's default
+    uint32_t arrayLength = 0;  // 0: not an array texture
+    uint32_t mipMaps = 0;      // 0: the whole chain (Slang's default), else that many levels
+    TextureContent content = TextureContent::One;  // Slang's default
+    std::string format;        // Slang's format name as written ("R32_FLOAT"); empty: R8G8B8A8_UNORM
+    bool depth = false;        // `depth`: a depth texture
+    std::string kindName;      // "Texture2D", for messages
+};
+
 /// One value given to a shader parameter.
 struct InputValue {
     enum class Kind : uint8_t {
         StorageBuffer,  // ubuffer(...): a new storage buffer holding `words`
         UniformBlock,   // cbuffer(...): raw words for a constant buffer, a uniform block or a ParameterBlock's data
         UniformWords,   // uniform(...), or a literal number in the object form: raw words at a field's offset
-        Object,         // new Type{ ... } or { ... }: `fields` fill the target's fields in declaration order
-        StorageTexture, // RWTexture2D(format=R32Uint, size=4, content=zero): a new storage image
+        Object,         // new Type{ ... }, new{ ... } or { ... }: `fields` fill the target's fields
+        Array,          // [ v0, v1, ... ]: array elements in order (fewer than the array holds leave the rest zero)
+        Texture,        // Texture2D(...), RWTexture2D(...), ...: a new texture or storage image
+        Sampler,        // Sampler(...): a new sampler
     };
     Kind kind = Kind::UniformWords;
     DirectiveLocation location;
+    /// Inside `{ ... }`: the field this value fills when written `name: value` (else the next one in order).
+    std::string fieldName;
     /// The initial contents: 32-bit words (integers as their two's complement, floats as IEEE bits).
     std::vector<uint32_t> words;
     /// ubuffer: bytes per element (the `stride=` option, 4 by default). 0 in other kinds.
     uint32_t stride = 0;
-    /// ubuffer: marked `out`, so its words are printed after the dispatch.
+    /// ubuffer: marked `out`, so its contents are printed after the dispatch.
     bool output = false;
-    /// Object: the type written after `new` (empty for `{ ... }`), checked against the target's type.
+    /// Object: the type written after `new` (empty for `{ ... }` and `new{ ... }`), checked against the target.
     std::string typeName;
-    std::vector<InputValue> fields;
-    /// RWTexture2D: its width and height, format name (Slang's: R32Uint, R_Float32, RGBA32Float) and whether
-    /// every component starts at one (`content=one`) instead of zero.
-    uint32_t textureSize = 0;
-    std::string textureFormat;
-    bool contentOne = false;
+    std::vector<InputValue> fields;  // Object: fields; Array: elements
+    TextureInput texture;            // Texture
+    bool depthCompare = false;       // Sampler: `depthCompare`, a comparison sampler
 };
 
-/// One `//TEST_INPUT` line: a value for the shader parameter (or field path) `name`.
+/// One `//TEST_INPUT` line that gives a value: a value for the shader parameter (or field path) `name`.
 struct InputDirective {
     DirectiveLocation location;
     /// "outputBuffer", "gParams.items[1].count": the parameter, then fields and array elements.
@@ -63,17 +87,46 @@ struct InputDirective {
     InputValue value;
 };
 
+/// `//TEST_INPUT: globalSpecializationArg T` (and Slang's older spellings) or `entryPointSpecializationArg T`.
+struct SpecializationDirective {
+    DirectiveLocation location;
+    std::string typeExpression;
+};
+
+/// `//TEST_INPUT: type_conformance Derived:Base [= id]`.
+struct ConformanceDirective {
+    DirectiveLocation location;
+    std::string derivedType;
+    std::string baseType;
+    int64_t id = -1;  // -1: no id written
+};
+
+/// A `//TEST(...)` line: Slang's test-runner command, whose options tell how to compile and run the file.
+struct TestCommandLine {
+    DirectiveLocation location;
+    std::string categories;  // "compute, vulkan" from //TEST(compute, vulkan)
+    std::string command;     // COMPARE_COMPUTE, COMPARE_COMPUTE_EX, SIMPLE, ...
+    std::string commandArguments;  // "filecheck-buffer=CHECK" from COMPARE_COMPUTE_EX(filecheck-buffer=CHECK)
+    std::vector<std::string> options;  // the words after the second ':'
+};
+
 /// Everything a test file says about how to run it.
 struct TestDirectives {
     std::vector<InputDirective> inputs;
+    std::vector<SpecializationDirective> globalSpecializationArgs;
+    std::vector<SpecializationDirective> entryPointSpecializationArgs;
+    std::vector<ConformanceDirective> conformances;
+    std::vector<TestCommandLine> commands;  // //TEST lines; //TEST_DISABLED lines are not run and not kept
 };
 
-/// Parses every `//TEST_INPUT` comment of `source` (the text of file `path`). `//TEST(...)` and
-/// `//TEST_DISABLED` lines are commands of Slang's own test runner and are ignored; any other `//TEST_INPUT`
-/// form or option is an error naming it.
+/// Parses every `//TEST_INPUT` and `//TEST` comment of `source` (the text of file `path`). A `//TEST_INPUT`
+/// form or option facet-run does not know is an error naming it.
 Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_view source);
 
-/// Parses the text after `//TEST_INPUT:` on one line; `location` is where that text starts.
+/// Parses the text after `//TEST_INPUT:` on one line into `into`; `location` is where that text starts.
+Status parseInputLine(std::string_view text, const DirectiveLocation& location, TestDirectives& into);
+
+/// Parses the text after `//TEST_INPUT:` of a line that gives a value (tests use it directly).
 Result<InputDirective> parseInputDirective(std::string_view text, const DirectiveLocation& location);
 
 /// Parses one data word as the directives write it: an integer (decimal, or hexadecimal with 0x; negative ones
