@@ -184,6 +184,20 @@ TEST_F(InputBinderTest, ParameterBlockObjectFillsDataAndSlots) {
     EXPECT_EQ(m_binder.outputs()[0].name, "gBlock.buf");
 }
 
+TEST_F(InputBinderTest, NamedFieldsAndShortArrays) {
+    // Slang's harness: `name: value` fills that field (any subset, in any order); [...] fills the first elements.
+    applyOk("set gBlock = new { buf: ubuffer(data=[5], stride=4), weights: [ { 1.0, 2.0 } ], count: 7 }");
+    const std::vector<uint8_t>& data = m_binder.blocks()[1].uniformData;
+    EXPECT_EQ(wordAt(data, 0), 7u);
+    EXPECT_EQ(wordAt(data, 16), 0x3F800000u);
+    EXPECT_EQ(wordAt(data, 20), 0x40000000u);
+    EXPECT_EQ(wordAt(data, 32), 0u);  // weights[1] keeps zero
+    EXPECT_EQ(m_binder.blocks()[1].slots[0][0].words, std::vector<uint32_t>{5});
+    EXPECT_NE(applyError("set gBlock = new { nope: 1 }").find("has no field 'nope'"), std::string::npos);
+    EXPECT_NE(applyError("set gBlock.weights = [ {1.0, 2.0}, {1.0, 2.0}, {1.0, 2.0} ]").find("3 elements"),
+              std::string::npos);
+}
+
 TEST_F(InputBinderTest, FieldPathIntoParameterBlock) {
     applyOk("uniform(data=[1.5 2.5]):name=gBlock.weights[1]");
     EXPECT_EQ(wordAt(m_binder.blocks()[1].uniformData, 32), 0x3FC00000u);
@@ -211,7 +225,6 @@ TEST_F(InputBinderTest, Errors) {
     EXPECT_NE(applyError("ubuffer(data=[1]):name=nothing").find("unknown name 'nothing'"), std::string::npos);
     EXPECT_NE(applyError("ubuffer(data=[1]):name=nothing").find("gScale, Params, gA, gB, outputBuffer, gBlock"),
               std::string::npos);
-    EXPECT_NE(applyError("ubuffer(data=[1 2], stride=8):name=outputBuffer").find("size mismatch"), std::string::npos);
     EXPECT_NE(applyError("uniform(data=[1 2]):name=gScale").find("size mismatch: 2 words (8 bytes)"),
               std::string::npos);
     EXPECT_NE(applyError("uniform(data=[1]):name=gBlock.weights[2]").find("index 2 is out of range"),

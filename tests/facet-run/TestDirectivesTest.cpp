@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "RunOptions.h"
+#include "TestCommand.h"
 #include "TestDirectives.h"
 
 namespace facet::run {
@@ -159,43 +160,139 @@ TEST(Directives, StorageTexturesWithSlangsOptions) {
         "//TEST_INPUT: RWTexture2D(format=R32Uint, size=4, content = zero, mipMaps = 1):name outputTexture\n"
         "//TEST_INPUT: RWTexture2D(size=8, content=one):name=weights\n");
     ASSERT_EQ(d.inputs.size(), 2u);
-    EXPECT_EQ(d.inputs[0].value.kind, Kind::StorageTexture);
+    EXPECT_EQ(d.inputs[0].value.kind, Kind::Texture);
+    EXPECT_TRUE(d.inputs[0].value.texture.writable);
     EXPECT_EQ(d.inputs[0].name, "outputTexture");
-    EXPECT_EQ(d.inputs[0].value.textureFormat, "R32Uint");
-    EXPECT_EQ(d.inputs[0].value.textureSize, 4u);
-    EXPECT_FALSE(d.inputs[0].value.contentOne);
-    EXPECT_EQ(d.inputs[1].value.textureFormat, "");  // the element type's format
-    EXPECT_TRUE(d.inputs[1].value.contentOne);
+    EXPECT_EQ(d.inputs[0].value.texture.format, "R32Uint");
+    EXPECT_EQ(d.inputs[0].value.texture.size, 4u);
+    EXPECT_EQ(d.inputs[0].value.texture.content, TextureContent::Zero);
+    EXPECT_EQ(d.inputs[1].value.texture.format, "");  // the element type's format
+    EXPECT_EQ(d.inputs[1].value.texture.content, TextureContent::One);
 }
 
-TEST(DirectiveErrors, StorageTextureOptions) {
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, mipMaps=3):name=t\n").find("one mip level"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, arrayLength=2):name=t\n").find("unsupported option 'arrayLength'"),
+TEST(Directives, SampledTexturesAndSamplers) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: Texture2D(size=8, content=chessboard, mipMaps=2, format=R32_FLOAT):name=t\n"
+        "//TEST_INPUT: TextureCube(content=gradient, arrayLength=2):name=c\n"
+        "//TEST_INPUT: Texture3D(size=2, depth):name=v\n"
+        "//TEST_INPUT: Sampler:name=s\n"
+        "//TEST_INPUT: set cs = Sampler(depthCompare)\n");
+    ASSERT_EQ(d.inputs.size(), 5u);
+    const TextureInput& t = d.inputs[0].value.texture;
+    EXPECT_EQ(t.dimension, 2u);
+    EXPECT_EQ(t.size, 8u);
+    EXPECT_EQ(t.mipMaps, 2u);
+    EXPECT_EQ(t.content, TextureContent::ChessBoard);
+    EXPECT_EQ(t.format, "R32_FLOAT");
+    EXPECT_FALSE(t.writable);
+    EXPECT_TRUE(d.inputs[1].value.texture.cube);
+    EXPECT_EQ(d.inputs[1].value.texture.size, 4u);  // Slang's default size
+    EXPECT_EQ(d.inputs[1].value.texture.arrayLength, 2u);
+    EXPECT_EQ(d.inputs[1].value.texture.content, TextureContent::Gradient);
+    EXPECT_EQ(d.inputs[2].value.texture.dimension, 3u);
+    EXPECT_TRUE(d.inputs[2].value.texture.depth);
+    EXPECT_EQ(d.inputs[3].value.kind, Kind::Sampler);
+    EXPECT_FALSE(d.inputs[3].value.depthCompare);
+    EXPECT_TRUE(d.inputs[4].value.depthCompare);
+}
+
+TEST(Directives, NamedFieldsArraysAndTrailingSemicolon) {
+    TestDirectives d = parseOk("//TEST_INPUT:set gCb = new{ values: [ new MyImpl{ val: 1 }, 2 ], scale: 2.5 };\n");
+    ASSERT_EQ(d.inputs.size(), 1u);
+    const InputValue& v = d.inputs[0].value;
+    EXPECT_EQ(v.kind, Kind::Object);
+    EXPECT_EQ(v.typeName, "");
+    ASSERT_EQ(v.fields.size(), 2u);
+    EXPECT_EQ(v.fields[0].fieldName, "values");
+    EXPECT_EQ(v.fields[0].kind, Kind::Array);
+    ASSERT_EQ(v.fields[0].fields.size(), 2u);
+    EXPECT_EQ(v.fields[0].fields[0].typeName, "MyImpl");
+    EXPECT_EQ(v.fields[0].fields[0].fields[0].fieldName, "val");
+    EXPECT_EQ(v.fields[1].fieldName, "scale");
+    EXPECT_EQ(v.fields[1].words, std::vector<uint32_t>{0x40200000u});
+    EXPECT_EQ(parseOk("//TEST_INPUT: set gCount = 4;\n").inputs[0].value.words, std::vector<uint32_t>{4});
+}
+
+TEST(Directives, SpecializationArgumentsAndConformances) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: globalSpecializationArg MyImpl\n"
+        "//TEST_INPUT: globalExistentialType Pair< int, 3 >\n"
+        "//TEST_INPUT: entryPointSpecializationArg Other\n"
+        "//TEST_INPUT: type MoreImpl\n"
+        "//TEST_INPUT: type_conformance Impl:IFoo = 3\n"
+        "//TEST_INPUT: type_conformance B : IFoo\n");
+    ASSERT_EQ(d.globalSpecializationArgs.size(), 2u);
+    EXPECT_EQ(d.globalSpecializationArgs[0].typeExpression, "MyImpl");
+    EXPECT_EQ(d.globalSpecializationArgs[1].typeExpression, "Pair<int,3>");
+    ASSERT_EQ(d.entryPointSpecializationArgs.size(), 2u);
+    EXPECT_EQ(d.entryPointSpecializationArgs[1].typeExpression, "MoreImpl");
+    ASSERT_EQ(d.conformances.size(), 2u);
+    EXPECT_EQ(d.conformances[0].derivedType, "Impl");
+    EXPECT_EQ(d.conformances[0].baseType, "IFoo");
+    EXPECT_EQ(d.conformances[0].id, 3);
+    EXPECT_EQ(d.conformances[1].id, -1);
+}
+
+TEST(Directives, TestCommandLines) {
+    TestDirectives d = parseOk(
+        "//TEST(compute, vulkan):COMPARE_COMPUTE_EX(filecheck-buffer=BUF):-vk -compute -shaderobj -Xslang "
+        "-matrix-layout-column-major\n"
+        "//TEST(compute):COMPARE_COMPUTE:-cpu -output-using-type\n"
+        "//TEST_DISABLED:COMPARE_COMPUTE:-dx12\n");
+    ASSERT_EQ(d.commands.size(), 2u);
+    EXPECT_EQ(d.commands[0].categories, "compute, vulkan");
+    EXPECT_EQ(d.commands[0].command, "COMPARE_COMPUTE_EX");
+    EXPECT_EQ(d.commands[0].commandArguments, "filecheck-buffer=BUF");
+    EXPECT_EQ(d.commands[0].options.size(), 5u);
+    const TestCommandLine* chosen = chooseTestCommand(d.commands, facet::rhi::Backend::GlEgl);
+    ASSERT_EQ(chosen, &d.commands[0]);  // no -gl line: the -vk one
+    facet::Result<HarnessSettings> settings = harnessSettingsOf(*chosen);
+    ASSERT_TRUE(settings.ok()) << settings.error().message;
+    EXPECT_EQ(settings.value().fileCheckPrefix, "BUF");
+    EXPECT_EQ(settings.value().compilerArguments, std::vector<std::string>{"-matrix-layout-column-major"});
+    facet::Result<HarnessSettings> typed = harnessSettingsOf(d.commands[1]);
+    ASSERT_TRUE(typed.ok());
+    EXPECT_TRUE(typed.value().outputUsingType);
+    TestDirectives bad = parseOk("//TEST:COMPARE_COMPUTE:-vk -frobnicate\n");
+    facet::Result<HarnessSettings> unknown = harnessSettingsOf(bad.commands[0]);
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_NE(unknown.error().message.find("t.slang:1:1: error: //TEST:COMPARE_COMPUTE: unknown option '-frobnicate'"),
+              std::string::npos)
+        << unknown.error().message;
+}
+
+TEST(DirectiveErrors, TextureOptions) {
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, sampleCount=four):name=t\n").find("multisampled"),
               std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(format=R32Uint):name=t\n").find("needs size=N"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, content=random):name=t\n").find("zero or one"),
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=0):name=t\n").find("needs size=N"), std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, content=random):name=t\n").find("zero, one, chessboard"),
+              std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: Texture2D(size=4, filter=point):name=t\n").find("unknown option 'filter'"),
               std::string::npos);
 }
 
 TEST(DirectiveErrors, UnsupportedKindIsNamedWithItsLocation) {
-    std::string message = parseError("\n//TEST_INPUT:Texture2D(size=4, content=one):name=t\n");
-    EXPECT_NE(message.find("t.slang:2:14: error: unsupported TEST_INPUT kind 'Texture2D'"), std::string::npos)
+    std::string message = parseError("\n//TEST_INPUT:TextureSampler2D(size=4, content=one):name=t\n");
+    EXPECT_NE(message.find("t.slang:2:14: error: the TEST_INPUT form 'TextureSampler2D' of Slang's harness is not "
+                           "supported"),
+              std::string::npos)
         << message;
+    message = parseError("//TEST_INPUT: Frobnicator(size=4):name=t\n");
+    EXPECT_NE(message.find("t.slang:1:15: error: unknown TEST_INPUT kind 'Frobnicator'"), std::string::npos) << message;
 }
 
 TEST(DirectiveErrors, UnsupportedValueInObjectForm) {
-    std::string message = parseError("//TEST_INPUT: set s = Sampler\n");
-    EXPECT_NE(message.find("t.slang:1:23: error: unsupported TEST_INPUT value 'Sampler'"), std::string::npos)
-        << message;
+    std::string message = parseError("//TEST_INPUT: set s = ubuffer(random(float, 32))\n");
+    EXPECT_NE(message.find("t.slang:1:31: error: ubuffer option 'random(...)'"), std::string::npos) << message;
 }
 
 TEST(DirectiveErrors, UnsupportedOptionAndFlag) {
-    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], format=R32):name=b\n").find("unsupported option 'format'"),
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], format=R32):name=b\n").find("ubuffer option 'format'"),
               std::string::npos);
     EXPECT_NE(
-        parseError("//TEST_INPUT:ubuffer(data=[1]):out,name=b,bind=3\n").find("unsupported TEST_INPUT flag 'bind'"),
+        parseError("//TEST_INPUT:ubuffer(data=[1]):out,name=b,bind=3\n").find("unknown TEST_INPUT flag 'bind'"),
         std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT:cbuffer(data=[1], stride=4):name=b\n").find("unsupported option 'stride'"),
+    EXPECT_NE(parseError("//TEST_INPUT:cbuffer(data=[1], stride=4):name=b\n").find("unknown option 'stride'"),
               std::string::npos);
 }
 
@@ -221,8 +318,8 @@ TEST(DirectiveErrors, MalformedText) {
 
 TEST(DirectiveErrors, StrideAndCountAreChecked) {
     EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], stride=6):name=b\n").find("multiple of 4"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1 2 3], stride=8):name=b\n").find("whole number of 8-byte"),
-              std::string::npos);
+    // Data words are raw (as in Slang's harness): not a whole number of strides is no error.
+    EXPECT_EQ(parseOk("//TEST_INPUT:ubuffer(data=[1 2 3], stride=8):name=b\n").inputs[0].value.words.size(), 3u);
     EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1 2 3], count=2):name=b\n").find("do not fit"), std::string::npos);
 }
 
