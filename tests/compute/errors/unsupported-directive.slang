@@ -1,8 +1,9 @@
-// EXPECT_ERROR: unsupported TEST_INPUT kind 'Texture2D'
+// EXPECT_ERROR: the TEST_INPUT form 'TextureSampler2D' of Slang's harness is not supported by facet-run
 // Inputs facet-run cannot make are an error that names them.
-//TEST_INPUT:Texture2D(size=4, content=one):name=gTexture
+//TEST_INPUT:TextureSampler2D(size=4, content=one):name=gTexture
 //TEST_INPUT:ubuffer(data=[0 0 0 0], stride=4):out,name=outputBuffer
-Texture2D gTexture;
+Sampler2D gTexture;
 RWStructuredBuffer<float> outputBuffer;
+
 [numthreads(1, 1, 1)]
-void computeMain(uint3 id : SV_DispatchThreadID) { outputBuffer[0] = gTexture.Load(int3(0, 0, 0)).x; }
+void computeMain(uint3 id : SV_DispatchThreadID) { outputBuffer[0] = gTexture.SampleLevel(float2(0, 0), 0).x; }
