@@ -324,6 +324,10 @@ Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
         return makeError("shape mismatch: a " + texture.kindName + (arrayed ? " with arrayLength" : "") + " for " +
                          describe(place.name, node) + ", a " + layout::textureShapeName(slotLayout.textureShape) +
                          " slot");
+    // The RHI's textures are 2D and cube maps (rhi/Types.h): anything else is named here, at the directive.
+    if (texture.dimension != 2 || arrayed)
+        return makeError(texture.kindName + (arrayed ? " with arrayLength" : "") +
+                         ": the RHI makes 2D and cube textures only");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a texture twice");
     contents.set = true;

@@ -349,6 +349,35 @@ TEST(RunOptionsParsing, BackendsEntryIncludesAndDefines) {
     EXPECT_TRUE(parseRunOptions({"--help"}).value().help);
 }
 
+TEST(RunOptionsParsing, CompilerOptionsAsFacetcTakesThem) {
+    // Options facet-run does not own go through facetc's table: flags, options with values, the input file.
+    Result<RunOptions> options = parseRunOptions(
+        {"-matrix-layout-column-major", "-warnings-disable", "114", "t.slang", "-specialize", "Impl", "-O2"});
+    ASSERT_TRUE(options.ok()) << options.message();
+    EXPECT_EQ(options.value().inputFile, "t.slang");
+    Result<CompilerSettings> settings = compilerSettings(options.value().compilerArguments);
+    ASSERT_TRUE(settings.ok()) << settings.message();
+    EXPECT_TRUE(settings.value().columnMajor);
+    EXPECT_EQ(settings.value().disabledWarnings, std::vector<int>{114});
+    EXPECT_EQ(settings.value().specializationArguments, std::vector<std::string>{"Impl"});
+    EXPECT_NE(parseRunOptions({"-target", "spirv", "t.slang"}).message().find("-target chooses facetc's outputs"),
+              std::string::npos);
+}
+
+TEST(RunOptionsParsing, HarnessOptionsAsSlangsTestsPassThem) {
+    Result<RunOptions> options = parseRunOptions({"-vk", "-compute", "-shaderobj", "-output-using-type", "-Xslang",
+                                                  "-matrix-layout-column-major", "-compute-dispatch", "2,3,1",
+                                                  "-profile", "sm_6_0", "t.slang"});
+    ASSERT_TRUE(options.ok()) << options.message();
+    EXPECT_TRUE(options.value().harness.outputUsingType);
+    EXPECT_EQ(options.value().harness.compilerArguments, std::vector<std::string>{"-matrix-layout-column-major"});
+    EXPECT_EQ(options.value().harness.dispatch, (std::array<uint32_t, 3>{2, 3, 1}));
+    EXPECT_EQ(options.value().inputFile, "t.slang");
+    EXPECT_NE(parseRunOptions({"-graphics", "t.slang"}).message().find("compute programs only"), std::string::npos);
+    EXPECT_NE(parseRunOptions({"-compute-dispatch", "2,0,1", "t.slang"}).message().find("three positive numbers"),
+              std::string::npos);
+}
+
 TEST(RunOptionsParsing, Errors) {
     EXPECT_NE(parseRunOptions({"--backend", "metal", "a"}).message().find("unknown backend 'metal'"),
               std::string::npos);

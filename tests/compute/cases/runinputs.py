@@ -152,3 +152,7 @@ def case_runinputs_harness_options():
     v = [1, 2, 3, 1]
     r = [sum(v[k] * m[k][c] for k in range(4)) for c in range(4)]
     return ints([r[t % 4] + t * 100 for t in range(8)])  # two groups of 4 (-compute-dispatch 2,1,1)
+
+
+def case_runinputs_entry_specialization():
+    return ints([(t + 1) * (t + 1) for t in range(4)])  # Squarer
