@@ -179,7 +179,7 @@ Status run(const RunOptions& options) {
     const bool usingType = plan.value().harness.outputUsingType;
     std::string slangText;  // what Slang's harness would print: the text FileCheck reads
     for (const OutputWords& out : outputs) slangText += formatSlangText(out.words, out.resource, usingType);
-    if (usingType) std::fputs(slangText.c_str(), stdout);
+    if (usingType || options.slangText) std::fputs(slangText.c_str(), stdout);
     else
         for (const OutputWords& out : outputs) std::fputs(formatWords(out.words).c_str(), stdout);
     if (!plan.value().fileCheckPrefix.empty())

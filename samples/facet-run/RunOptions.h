@@ -29,6 +29,9 @@ struct RunOptions {
     std::vector<std::string> compilerArguments;
     /// Ignore the file's //TEST lines (--ignore-test-lines): use only the command line.
     bool ignoreTestLines = false;
+    /// --slang-text: print Slang's harness text ("%X" words, or typed with -output-using-type) instead of
+    /// facet-run's eight-digit words.
+    bool slangText = false;
     /// --filecheck PREFIX: check the output against the file's PREFIX: lines (as filecheck-buffer=PREFIX).
     std::string fileCheckPrefix;
 };

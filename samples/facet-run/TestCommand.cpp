@@ -61,6 +61,8 @@ Result<bool> takeHarnessOption(const std::vector<std::string>& arguments, size_t
     }
     if (among(kOtherPrograms, option))
         return makeError("option " + option + ": facet-run runs compute programs only (one compute dispatch)");
+    if (option == "-allow-glsl" || option == "-source-language")
+        return makeError("option " + option + ": facet-run compiles Slang source only");
     if (option == "-output-using-type") {
         into.outputUsingType = true;
         return true;
