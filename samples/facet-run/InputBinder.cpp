@@ -342,15 +342,15 @@ Status InputBinder::writeSampler(const Place& place, const InputValue& value) {
     Result<uint32_t> slot = slotAt(place, layout::SlotKind::Sampler);
     if (!slot.ok()) return makeError(describe(place.name, node) + " is not a sampler: a Sampler cannot fill it");
     const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
-    if (slotLayout.comparison != value.depthCompare)
-        return makeError(describe(place.name, node) + (slotLayout.comparison
-                                                           ? " is a SamplerComparisonState: write Sampler(depthCompare)"
-                                                           : " is a SamplerState: a Sampler(depthCompare) cannot fill it"));
+    // Slang's tests give a SamplerComparisonState a plain `Sampler` as often as `Sampler(depthCompare)`: the
+    // slot decides, so the sampler always compares where the shader compares (and never where it does not).
+    if (value.depthCompare && !slotLayout.comparison)
+        return makeError(describe(place.name, node) + " is a SamplerState: a Sampler(depthCompare) cannot fill it");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a sampler twice");
     contents.set = true;
     contents.sampler = true;
-    contents.depthCompare = value.depthCompare;
+    contents.depthCompare = slotLayout.comparison;
     contents.location = value.location.text();
     return {};
 }

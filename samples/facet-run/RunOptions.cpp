@@ -119,7 +119,23 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
     return options;
 }
 
-Result<CompilerSettings> compilerSettings(const std::vector<std::string>& arguments) {
+namespace {
+
+/// Slang's warning ids have five digits (-Wno-41016); Facet's diagnostics have four, so such an option names
+/// no Facet warning and disabling it changes nothing: it is dropped, with a note.
+bool isSlangOnlyWarningOption(const std::string& argument) {
+    if (!argument.starts_with("-Wno-")) return false;
+    std::string id = argument.substr(5);
+    return id.size() > 4 && id.find_first_not_of("0123456789") == std::string::npos;
+}
+
+}  // namespace
+
+Result<CompilerSettings> compilerSettings(const std::vector<std::string>& allArguments) {
+    std::vector<std::string> arguments;
+    std::vector<std::string> dropped;
+    for (const std::string& argument : allArguments)
+        (isSlangOnlyWarningOption(argument) ? dropped : arguments).push_back(argument);
     Result<compiler::driver::Options> parsed = compiler::driver::parseOptions(arguments);
     if (!parsed.ok()) return makeError("compiler options: " + parsed.error().message);
     const compiler::driver::Options& options = parsed.value();
@@ -143,6 +159,8 @@ Result<CompilerSettings> compilerSettings(const std::vector<std::string>& argume
     settings.disabledWarnings.assign(options.disabledWarnings.begin(), options.disabledWarnings.end());
     settings.specializationArguments = options.specializationArguments;
     settings.notes = options.warnings;
+    for (const std::string& option : dropped)
+        settings.notes.push_back(option + ": a Slang warning id (five digits), not one of Facet's; ignored");
     return settings;
 }
 
