@@ -1,6 +1,7 @@
 #include "InputBinder.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string_view>
@@ -62,6 +63,31 @@ bool isCbufferNode(const TypeLayout& node) {
 uint32_t uniformBufferBytes(const TypeLayout& constantBuffer) {
     uint32_t size = constantBuffer.element.empty() ? 0 : constantBuffer.element[0].size;
     return std::max<uint32_t>(16, roundUp(size, 16));
+}
+
+/// Bytes of one scalar (or vector component) of the node: its scalar type's width, 4 when it has none.
+uint32_t scalarBytes(const TypeLayout& node) {
+    using compiler::ast::ScalarKind;
+    if (!node.type) return 4;
+    switch (node.type->scalar) {
+        case ScalarKind::Int8:
+        case ScalarKind::UInt8:
+            return 1;
+        case ScalarKind::Int16:
+        case ScalarKind::UInt16:
+        case ScalarKind::Half:
+            return 2;
+        case ScalarKind::Int64:
+        case ScalarKind::UInt64:
+        case ScalarKind::Double:
+            return 8;
+        default:
+            return 4;
+    }
+}
+
+bool isFloatingNode(const TypeLayout& node) {
+    return node.type && compiler::ast::isFloatScalar(node.type->scalar);
 }
 
 Error at(const DirectiveLocation& location, const std::string& message) {
@@ -130,9 +156,10 @@ Result<InputBinder::Place> InputBinder::enterField(const Place& at, const std::s
         // One component of a vector, named as the shader names it (x, y, z, w or r, g, b, a).
         size_t component = std::string_view("xyzw").find(field[0]);
         if (component == std::string_view::npos) component = std::string_view("rgba").find(field[0]);
-        if (component != std::string_view::npos && component * 4 < from.node->size) {
+        const uint32_t width = scalarBytes(*from.node);
+        if (component != std::string_view::npos && component * width < from.node->size) {
             Place next = from;
-            next.offset = from.offset + uint32_t(component) * 4;
+            next.offset = from.offset + uint32_t(component) * width;
             next.component = uint32_t(component);
             next.name = join(from.name, field);
             return next;
@@ -383,9 +410,12 @@ Status InputBinder::writeUniformBlock(const Place& place, const InputValue& valu
         const char* what = value.kind == InputValue::Kind::UniformBlock ? "a cbuffer(...)" : "uniform data";
         return makeError(describe(place.name, *place.node) + " holds no plain data for " + std::string(what));
     }
+    const bool scalarPlace = node.kind == LayoutKind::Scalar || inside.value().component != ~0u;
+    if (!value.literal.empty() && scalarPlace)
+        return writeLiteral(inside.value(), value, scalarBytes(node), isFloatingNode(node));
     // Raw words for a whole uniform buffer may run into its final padding (the buffer is rounded to 16 bytes).
     uint32_t room = place.node->kind == LayoutKind::ConstantBuffer ? uniformBufferBytes(*place.node)
-                    : inside.value().component != ~0u              ? 4
+                    : inside.value().component != ~0u              ? scalarBytes(node)
                                                                    : node.size;
     return writeData(inside.value(), value.words, room);
 }
@@ -398,9 +428,10 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
     if (!value.typeName.empty() && node.type &&
         withoutSpaces(value.typeName) != withoutSpaces(compiler::ast::typeName(node.type)))
         return makeError("type mismatch: 'new " + value.typeName + "' for " + describe(place.name, node));
+    const uint32_t componentBytes = scalarBytes(node);
     size_t expected = node.kind == LayoutKind::Struct   ? node.fields.size()
                       : node.kind == LayoutKind::Array  ? node.arrayCount
-                      : node.kind == LayoutKind::Vector ? node.size / 4
+                      : node.kind == LayoutKind::Vector ? node.size / componentBytes
                                                         : 0;
     if (node.kind != LayoutKind::Struct && node.kind != LayoutKind::Array && node.kind != LayoutKind::Vector)
         return makeError(describe(place.name, node) + " cannot take a {...} value (give its words with uniform(...))");
@@ -417,13 +448,14 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
     size_t nextInOrder = 0;
     for (size_t i = 0; i < value.fields.size(); ++i) {
         const InputValue& field = value.fields[i];
-        if (node.kind == LayoutKind::Vector) {  // a vector's components: one word each, 4 bytes apart
+        if (node.kind == LayoutKind::Vector) {  // a vector's components: one number each, at the scalar's width
             if (field.kind != InputValue::Kind::UniformWords || field.words.size() != 1)
                 return at(field.location, "a vector's components are single numbers");
             Place component = target;
-            component.offset += uint32_t(i) * 4;
+            component.offset += uint32_t(i) * componentBytes;
             component.name += "[" + std::to_string(i) + "]";
-            FACET_TRY(writeData(component, field.words, 4));
+            FACET_TRY(field.literal.empty() ? writeData(component, field.words, componentBytes)
+                                            : writeLiteral(component, field, componentBytes, isFloatingNode(node)));
             continue;
         }
         Result<Place> part = makeError("");
@@ -450,11 +482,52 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
     return {};
 }
 
+Status InputBinder::writeLiteral(const Place& place, const InputValue& value, uint32_t bytes, bool floating) {
+    const std::string& text = value.literal;
+    const bool hex = text.find("0x") != std::string::npos || text.find("0X") != std::string::npos;
+    const bool floatText = !hex && text.find_first_of(".eE") != std::string::npos;
+    uint8_t data[8] = {};
+    if (bytes != 8) {  // a literal kept for a 64-bit field (TestValues.cpp) must fit in 32 bits here
+        Result<uint32_t> word = parseDataWord(text);
+        if (!word.ok()) return makeError(word.error().message + " (" + describe(place.name, *place.node) + ")");
+    }
+    if (bytes == 4) return writeData(place, value.words, 4);
+    if (bytes == 8) {
+        std::string digits = text;
+        if (!digits.empty() && (digits.back() == 'f' || digits.back() == 'F')) digits.pop_back();
+        if (floatText || (floating && !hex)) {
+            double number = std::strtod(digits.c_str(), nullptr);  // the literal at double precision
+            std::memcpy(data, &number, 8);
+        } else {
+            int64_t number = text[0] == '-' ? std::strtoll(digits.c_str(), nullptr, 0)
+                                            : int64_t(std::strtoull(digits.c_str(), nullptr, 0));
+            std::memcpy(data, &number, 8);
+        }
+        return writeBytes(place, data, 8, 8);
+    }
+    // 1- and 2-byte scalars take an integer literal that fits (half bits written as 0x3C00, as Slang's tests do).
+    if (floatText)
+        return makeError("'" + text + "' for " + describe(place.name, *place.node) + ": a " + std::to_string(bytes * 8) +
+                         "-bit field takes its bits as an integer (a half 1.0 is 0x3C00)");
+    const uint32_t word = value.words[0];
+    const uint32_t bits = bytes * 8;
+    const uint32_t high = word >> bits;
+    const bool negative = (word >> (bits - 1)) == (0xFFFFFFFFu >> (bits - 1));  // sign-extended
+    if (high != 0 && !negative)
+        return makeError("'" + text + "' does not fit in " + describe(place.name, *place.node) + " (" +
+                         std::to_string(bits) + " bits)");
+    std::memcpy(data, &word, bytes);  // the low bytes (little-endian)
+    return writeBytes(place, data, bytes, bytes);
+}
+
 Status InputBinder::writeData(const Place& place, const std::vector<uint32_t>& words, uint32_t room) {
-    uint64_t bytes = uint64_t(words.size()) * 4;
+    return writeBytes(place, words.data(), uint64_t(words.size()) * 4, room);
+}
+
+Status InputBinder::writeBytes(const Place& place, const void* source, uint64_t bytes, uint32_t room) {
     const TypeLayout& node = *place.node;
     if (bytes > room)
-        return makeError("size mismatch: " + std::to_string(words.size()) + " words (" + std::to_string(bytes) +
+        return makeError("size mismatch: " + std::to_string(bytes / 4) + " words (" + std::to_string(bytes) +
                          " bytes) for " + describe(place.name, node) + " of " + std::to_string(room) + " bytes");
     uint8_t* target = nullptr;
     size_t targetSize = 0;
@@ -471,7 +544,7 @@ Status InputBinder::writeData(const Place& place, const std::vector<uint32_t>& w
     if (place.offset + bytes > targetSize)
         return makeError("internal: " + describe(place.name, node) + " at offset " + std::to_string(place.offset) +
                          " lies outside its uniform data (" + std::to_string(targetSize) + " bytes)");
-    if (bytes) std::memcpy(target + place.offset, words.data(), bytes);
+    if (bytes) std::memcpy(target + place.offset, source, bytes);
     return {};
 }
 

@@ -77,6 +77,9 @@ private:
     Status writeObject(const Place& at, const InputValue& value);
     /// Raw words at the place's offset; `room` is how many bytes the place holds.
     Status writeData(const Place& at, const std::vector<uint32_t>& words, uint32_t room);
+    Status writeBytes(const Place& at, const void* bytes, uint64_t size, uint32_t room);
+    /// A number written in the object form, at the width of the scalar it fills (2, 4 or 8 bytes).
+    Status writeLiteral(const Place& at, const InputValue& value, uint32_t bytes, bool floating);
     std::string knownNames() const;
 
     const compiler::layout::ProgramBindingLayout& m_program;

@@ -68,6 +68,9 @@ struct InputValue {
     std::string fieldName;
     /// The initial contents: 32-bit words (integers as their two's complement, floats as IEEE bits).
     std::vector<uint32_t> words;
+    /// A number of the object form as written ("0x4500", "2.5"): a field narrower or wider than 32 bits (half,
+    /// int16_t, double, int64_t) takes it at its own width.
+    std::string literal;
     /// ubuffer: bytes per element (the `stride=` option, 4 by default). 0 in other kinds.
     uint32_t stride = 0;
     /// ubuffer: marked `out`, so its contents are printed after the dispatch.

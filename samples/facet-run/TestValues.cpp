@@ -1,6 +1,8 @@
 #include "TestValues.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdlib>
 #include <optional>
 
 namespace facet::run {
@@ -268,8 +270,19 @@ Result<InputValue> parseValue(DirectiveReader& in, uint32_t depth) {
     if (std::isdigit(static_cast<unsigned char>(first)) || first == '-' || first == '+' || first == '.') {
         value.kind = InputValue::Kind::UniformWords;
         std::string_view token = in.token();
+        value.literal = std::string(token);
         Result<uint32_t> word = parseDataWord(token);
-        if (!word.ok()) return errorAt(value.location, word.error().message);
+        if (!word.ok()) {
+            // A 64-bit integer is kept for a 64-bit field (the binder checks the width it fills).
+            std::string text(token);
+            char* end = nullptr;
+            errno = 0;
+            if (text[0] == '-') (void)std::strtoll(text.c_str(), &end, 0);
+            else (void)std::strtoull(text.c_str(), &end, 0);
+            if (errno != 0 || end != text.c_str() + text.size()) return errorAt(value.location, word.error().message);
+            value.words.push_back(uint32_t(std::strtoull(text.c_str(), nullptr, 0)));
+            return value;
+        }
         value.words.push_back(word.value());
         return value;
     }

@@ -257,5 +257,50 @@ TEST(FieldPath, SegmentsAndErrors) {
     EXPECT_FALSE(parseFieldPath(".a").ok());
 }
 
+TEST(InputBinderWidths, LiteralsFillFieldsAtTheirWidth) {
+    // uniform half h; uniform half2 v; uniform double d; as a loose block with the types' widths.
+    compiler::ast::TypeContext types;
+    auto field = [](std::string name, uint32_t offset, uint32_t size, compiler::ast::Type* type, LayoutKind kind) {
+        TypeLayout node;
+        node.name = std::move(name);
+        node.kind = kind;
+        node.offset = offset;
+        node.size = node.alignment = size;
+        node.hasData = true;
+        node.type = type;
+        return node;
+    };
+    ProgramBindingLayout program;
+    ProgramBlock globals;
+    globals.parameterName = kLooseBlockName;
+    globals.loose = true;
+    globals.layout.name = kLooseBlockName;
+    globals.layout.uniformSize = 16;
+    globals.layout.data = structOf(
+        kLooseBlockName,
+        {field("h", 0, 2, types.scalar(compiler::ast::ScalarKind::Half), LayoutKind::Scalar),
+         field("v", 4, 4, types.vector(compiler::ast::ScalarKind::Half, 2), LayoutKind::Vector),
+         field("d", 8, 8, types.scalar(compiler::ast::ScalarKind::Double), LayoutKind::Scalar)},
+        16);
+    program.blocks.push_back(globals);
+    InputBinder binder(program);
+    ASSERT_TRUE(binder.apply(directive("set h = 0x3C00")).ok());
+    Status vector = binder.apply(directive("set v = { 0x4000, 0x4200 }"));
+    ASSERT_TRUE(vector.ok()) << vector.message();
+    ASSERT_TRUE(binder.apply(directive("set d = 0.1")).ok());
+    const std::vector<uint8_t>& data = binder.blocks()[0].uniformData;
+    EXPECT_EQ(wordAt(data, 0) & 0xFFFF, 0x3C00u);
+    EXPECT_EQ(wordAt(data, 4), 0x42004000u);
+    double d;
+    std::memcpy(&d, data.data() + 8, 8);
+    EXPECT_EQ(d, 0.1);  // the double nearest 0.1, not a float widened
+    Status floating = binder.apply(directive("set h = 1.5"));
+    ASSERT_FALSE(floating.ok());
+    EXPECT_NE(floating.message().find("takes its bits as an integer"), std::string::npos) << floating.message();
+    Status wide = binder.apply(directive("set h = 0x10000"));
+    ASSERT_FALSE(wide.ok());
+    EXPECT_NE(wide.message().find("does not fit"), std::string::npos) << wide.message();
+}
+
 }  // namespace
 }  // namespace facet::run

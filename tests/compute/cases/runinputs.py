@@ -156,3 +156,10 @@ def case_runinputs_harness_options():
 
 def case_runinputs_entry_specialization():
     return ints([(t + 1) * (t + 1) for t in range(4)])  # Squarer
+
+
+def case_runinputs_wide_literals():
+    big, negative = 0x100000002, -3
+    out = [int(0.1 * 1000000000.0), int(0.1 * 10.0 + 0.5), big & 0xFFFFFFFF, big >> 32, negative & 0xFFFFFFFF, (negative >> 32) & 0xFFFFFFFF,
+           int(1.5 * 4), int(-2.25 * 4), 9, int(0.1 * 100.0 + 0.5), 1, (big // 2) & 0xFFFFFFFF]
+    return ints(out)
