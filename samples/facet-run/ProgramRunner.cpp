@@ -60,9 +60,14 @@ Result<rhi::Ref<rhi::Texture>> makeTexture(rhi::Device& device, const SlotConten
     if (texture.dimension != 2 || texture.arrayLength > 0)
         return fail(texture.kindName + (texture.arrayLength ? " with arrayLength" : "") +
                     ": the RHI makes 2D and cube textures only");
-    if (texture.depth) return fail("depth textures are not supported by facet-run");
     Result<rhi::Format> format = textureFormat(contents, slot);
     if (!format.ok()) return format.error();
+    // `depth` (Slang's option) makes a depth texture: D32_FLOAT, its content the red channel as a float.
+    if (texture.depth) {
+        if (texture.writable || texture.cube || (!texture.format.empty() && format.value() != rhi::Format::Depth32Float))
+            return fail("a depth texture is a Texture2D of format D32_FLOAT");
+        format = rhi::Format::Depth32Float;
+    }
     rhi::TextureDesc desc;
     desc.type = texture.cube ? rhi::TextureType::TextureCube : rhi::TextureType::Texture2D;
     desc.format = format.value();

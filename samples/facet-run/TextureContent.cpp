@@ -98,8 +98,9 @@ Result<std::vector<TextureImage>> makeTextureImages(const TextureInput& texture,
                                 break;
                             }
                             case rhi::Format::R32Float:
+                            case rhi::Format::Depth32Float:
                             case rhi::Format::RGBA32Float: {
-                                const int n = format == rhi::Format::R32Float ? 1 : 4;
+                                const int n = format == rhi::Format::RGBA32Float ? 4 : 1;
                                 for (int c = 0; c < n; ++c) {
                                     const float value = float(channels[c]) * (1.0f / 255);
                                     put(&value, 4);
@@ -130,6 +131,7 @@ rhi::Format formatFromSlangName(const std::string& name) {
     if (name == "R32G32B32A32_FLOAT" || name == "RGBA32Float" || name == "RGBA_Float32") return rhi::Format::RGBA32Float;
     if (name == "R16G16B16A16_FLOAT") return rhi::Format::RGBA16Float;
     if (name == "R32_UINT" || name == "R_UInt32" || name == "R32Uint") return rhi::Format::R32Uint;
+    if (name == "D32_FLOAT") return rhi::Format::Depth32Float;
     return rhi::Format::Undefined;
 }
 

@@ -25,8 +25,8 @@ uint32_t mipLevelCount(const TextureInput& texture);
 /// Slang's RGBA8 word of texel (x, y, z) of a level `size` texels wide.
 uint32_t contentTexel(TextureContent content, int x, int y, int z, int size);
 
-/// The images of `texture` in `format` (RGBA8Unorm/Srgb, RGBA16Float, RGBA32Float, R32Float; R32Uint takes
-/// zero or one only, as 0 or 1). An unsupported combination is an error.
+/// The images of `texture` in `format` (RGBA8Unorm/Srgb, RGBA16Float, RGBA32Float, R32Float, Depth32Float;
+/// R32Uint takes zero or one only, as 0 or 1). An unsupported combination is an error.
 Result<std::vector<TextureImage>> makeTextureImages(const TextureInput& texture, rhi::Format format, uint32_t mipLevels);
 
 /// Slang's format names (gfx / slang-rhi: R8G8B8A8_UNORM, R32_FLOAT, ...; the older RGBA_Unorm_UInt8, R_Float32,

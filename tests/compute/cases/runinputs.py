@@ -163,3 +163,9 @@ def case_runinputs_wide_literals():
     out = [int(0.1 * 1000000000.0), int(0.1 * 10.0 + 0.5), big & 0xFFFFFFFF, big >> 32, negative & 0xFFFFFFFF, (negative >> 32) & 0xFFFFFFFF,
            int(1.5 * 4), int(-2.25 * 4), 9, int(0.1 * 100.0 + 0.5), 1, (big // 2) & 0xFFFFFFFF]
     return ints(out)
+
+
+def case_runinputs_comparison_sampler():
+    depth = [_rgba_float('gradient', x, 0, 4)[0] for x in range(4)]  # the red channel along x
+    less = lambda reference, texel: 1 if reference < texel else 0
+    return [less(0.5, d) + 10 * less(0.2, d) for d in depth]
