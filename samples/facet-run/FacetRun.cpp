@@ -32,6 +32,7 @@ Result<std::string> readFile(const std::string& path) {
 /// How this run goes: the command line's options over those of the file's //TEST line for the backend.
 struct RunPlan {
     HarnessSettings harness;
+    bool slangText = false;  // print Slang's harness text (a //TEST line is followed, or --slang-text)
     std::string entryPoint;
     std::string fileCheckPrefix;
     CompilerSettings compiler;
@@ -45,7 +46,9 @@ Result<RunPlan> planRun(const RunOptions& options, const TestDirectives& directi
         Result<HarnessSettings> fromLine = harnessSettingsOf(*command);
         if (!fromLine.ok()) return fromLine.error();
         plan.harness = fromLine.value();
+        plan.slangText = true;  // a Slang test prints what Slang's harness prints, so its expected text compares
     }
+    plan.slangText = (plan.slangText || options.slangText) && !options.facetWords;
     const HarnessSettings& given = options.harness;
     plan.harness.outputUsingType = plan.harness.outputUsingType || given.outputUsingType;
     if (given.hasDispatch) {
@@ -179,7 +182,7 @@ Status run(const RunOptions& options) {
     const bool usingType = plan.value().harness.outputUsingType;
     std::string slangText;  // what Slang's harness would print: the text FileCheck reads
     for (const OutputWords& out : outputs) slangText += formatSlangText(out.words, out.resource, usingType);
-    if (usingType || options.slangText) std::fputs(slangText.c_str(), stdout);
+    if (usingType || plan.value().slangText) std::fputs(slangText.c_str(), stdout);
     else
         for (const OutputWords& out : outputs) std::fputs(formatWords(out.words).c_str(), stdout);
     if (!plan.value().fileCheckPrefix.empty())

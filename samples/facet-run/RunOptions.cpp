@@ -19,7 +19,9 @@ std::string usageText() {
            "  --print-code          print the emitted shader on stderr\n"
            "  --filecheck PREFIX    check the output against the file's PREFIX: lines (FileCheck)\n"
            "  --ignore-test-lines   do not read the file's //TEST lines\n"
-           "  --slang-text          print Slang's harness text (\"%X\" words; typed with -output-using-type)\n"
+           "  --slang-text          print Slang's harness text (\"%X\" words; typed with -output-using-type),\n"
+           "                        the default when the file's //TEST line is followed\n"
+           "  --facet-words         print eight-digit words even then (-output-using-type still types)\n"
            "  -h, --help            this text\n"
            "Options of Slang's test harness: -output-using-type, -compute-dispatch X,Y,Z, -Xslang OPTION,\n"
            "-xslang OPTION, -compile-arg OPTION (OPTION goes to the compiler); -compute, -shaderobj, -dx11,\n"
@@ -84,6 +86,8 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& arguments) {
             options.printCode = true;
         } else if (argument == "--slang-text") {
             options.slangText = true;
+        } else if (argument == "--facet-words") {
+            options.facetWords = true;
         } else if (argument == "--ignore-test-lines") {
             options.ignoreTestLines = true;
         } else if (argument == "--filecheck") {

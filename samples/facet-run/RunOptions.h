@@ -30,8 +30,10 @@ struct RunOptions {
     /// Ignore the file's //TEST lines (--ignore-test-lines): use only the command line.
     bool ignoreTestLines = false;
     /// --slang-text: print Slang's harness text ("%X" words, or typed with -output-using-type) instead of
-    /// facet-run's eight-digit words.
+    /// facet-run's eight-digit words (the default where the file's //TEST line is followed).
     bool slangText = false;
+    /// --facet-words: facet-run's eight-digit words even where a //TEST line makes the default Slang's text.
+    bool facetWords = false;
     /// --filecheck PREFIX: check the output against the file's PREFIX: lines (as filecheck-buffer=PREFIX).
     std::string fileCheckPrefix;
 };

@@ -2,7 +2,7 @@
 """Expected outputs of the compute corpus, computed here, independently of Facet.
 
 Each `case_NAME` function models what NAME.slang writes to its `out` buffers and returns the 32-bit words in
-order (or, for a file whose //TEST line asks for -output-using-type, the exact text facet-run prints).
+order (or, for a file with a //TEST line, the exact text facet-run prints then: Slang's harness text).
 `python3 expected.py` rewrites every NAME.expected (one uppercase 8-digit hex word per line); with --check it
 only compares them. Either fails when a .slang file has no model or a model has no .slang file. Inputs are chosen so every float result is exact in
 binary32 (or the shader rounds it to an integer first), so both drivers agree bit for bit.
@@ -892,7 +892,7 @@ def main():
     for name in sorted(models.keys() & sources):
         words = models[name]()
         if isinstance(words, str):
-            # The exact text facet-run prints (Slang's -output-using-type form, which a //TEST line asks for).
+            # The exact text facet-run prints for a file with a //TEST line (Slang's harness text).
             text = words
         else:
             assert all(0 <= w <= 0xFFFFFFFF for w in words), name

@@ -151,7 +151,8 @@ def case_runinputs_harness_options():
     m = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [10, 20, 30, 1]]
     v = [1, 2, 3, 1]
     r = [sum(v[k] * m[k][c] for k in range(4)) for c in range(4)]
-    return ints([r[t % 4] + t * 100 for t in range(8)])  # two groups of 4 (-compute-dispatch 2,1,1)
+    words = [r[t % 4] + t * 100 for t in range(8)]  # two groups of 4 (-compute-dispatch 2,1,1)
+    return ''.join('%X\n' % w for w in words)  # Slang's harness text: "%X" words
 
 
 def case_runinputs_entry_specialization():
