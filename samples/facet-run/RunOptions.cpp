@@ -1,5 +1,7 @@
 #include "RunOptions.h"
 
+#include <iterator>
+
 #include "Options.h"  // facetc's option table (compiler/driver)
 
 namespace facet::run {
@@ -133,13 +135,36 @@ bool isSlangOnlyWarningOption(const std::string& argument) {
     return id.size() > 4 && id.find_first_not_of("0123456789") == std::string::npos;
 }
 
+// slangc options Slang's tests pass with -Xslang that only choose how Slang itself generates or checks code:
+// they change no result of a program, so facet-run drops them with a note. (Options that change layouts or
+// values, such as -fvk-use-scalar-layout or -zero-initialize, stay errors: facetc does not take them.)
+constexpr const char* kSlangCodegenFlags[] = {"-emit-spirv-directly", "-fvk-use-entrypoint-name", "-validate-ir",
+                                              "-ignore-capabilities", "-enable-experimental-passes"};
+constexpr const char* kSlangCodegenOptionsWithValue[] = {"-capability"};
+
+bool among(const char* const* begin, const char* const* end, const std::string& argument) {
+    for (const char* const* name = begin; name != end; ++name)
+        if (argument == *name) return true;
+    return false;
+}
+
 }  // namespace
 
 Result<CompilerSettings> compilerSettings(const std::vector<std::string>& allArguments) {
     std::vector<std::string> arguments;
     std::vector<std::string> dropped;
-    for (const std::string& argument : allArguments)
-        (isSlangOnlyWarningOption(argument) ? dropped : arguments).push_back(argument);
+    for (size_t i = 0; i < allArguments.size(); ++i) {
+        const std::string& argument = allArguments[i];
+        if (isSlangOnlyWarningOption(argument) ||
+            among(std::begin(kSlangCodegenFlags), std::end(kSlangCodegenFlags), argument)) {
+            dropped.push_back(argument);
+        } else if (among(std::begin(kSlangCodegenOptionsWithValue), std::end(kSlangCodegenOptionsWithValue), argument) &&
+                   i + 1 < allArguments.size()) {
+            dropped.push_back(argument + " " + allArguments[++i]);
+        } else {
+            arguments.push_back(argument);
+        }
+    }
     Result<compiler::driver::Options> parsed = compiler::driver::parseOptions(arguments);
     if (!parsed.ok()) return makeError("compiler options: " + parsed.error().message);
     const compiler::driver::Options& options = parsed.value();
@@ -164,7 +189,9 @@ Result<CompilerSettings> compilerSettings(const std::vector<std::string>& allArg
     settings.specializationArguments = options.specializationArguments;
     settings.notes = options.warnings;
     for (const std::string& option : dropped)
-        settings.notes.push_back(option + ": a Slang warning id (five digits), not one of Facet's; ignored");
+        settings.notes.push_back(option + (option.starts_with("-Wno-")
+                                               ? ": a Slang warning id (five digits), not one of Facet's; ignored"
+                                               : ": chooses how Slang generates code; ignored"));
     return settings;
 }
 

@@ -362,6 +362,12 @@ TEST(RunOptionsParsing, CompilerOptionsAsFacetcTakesThem) {
     EXPECT_EQ(settings.value().specializationArguments, std::vector<std::string>{"Impl"});
     EXPECT_NE(parseRunOptions({"-target", "spirv", "t.slang"}).message().find("-target chooses facetc's outputs"),
               std::string::npos);
+    // Slang's warning ids and code-generation choices change no result: dropped, with notes.
+    Result<CompilerSettings> dropped =
+        compilerSettings({"-Wno-41016", "-capability", "spirv_1_5", "-emit-spirv-directly", "t.slang"});
+    ASSERT_TRUE(dropped.ok()) << dropped.message();
+    EXPECT_EQ(dropped.value().notes.size(), 3u);
+    EXPECT_FALSE(compilerSettings({"-fvk-use-scalar-layout", "t.slang"}).ok());  // changes layouts: refused
 }
 
 TEST(RunOptionsParsing, HarnessOptionsAsSlangsTestsPassThem) {
