@@ -1,6 +1,6 @@
 // facet-run: compiles a compute .slang file with the Facet compiler for one backend, fills its parameters from
-// the file's //TEST_INPUT comments, dispatches one thread group of the entry point and prints every `out`
-// buffer, one 32-bit word per line (docs of the directives: TestDirectives.h). Every failure is a message on
+// the file's //TEST_INPUT comments (and follows its //TEST line, as Slang's harness does), dispatches the entry
+// point and prints every `out` buffer (samples/facet-run/README.md has every form). Every failure is a message on
 // stderr and exit status 1; validation messages from the backend (Vulkan validation layer, GL debug output)
 // count as failures too, so a clean run is a correct one.
 #include <cstdio>

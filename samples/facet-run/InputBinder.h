@@ -1,7 +1,8 @@
 #pragma once
 // Puts the values of a test's //TEST_INPUT directives where the program's reflected layout says they go, before
 // anything exists on a device: plain data as bytes at field offsets (a block's uniform data, or a uniform
-// buffer's contents), buffers as the words of the slot element they fill. Names are resolved like the shader
+// buffer's contents), buffers as the words of the slot element they fill, textures and samplers as the
+// descriptions of the ones the device half makes. Names are resolved like the shader
 // resolves them: a ParameterBlock parameter and its fields, a loose global (the `$Globals` block: uniforms,
 // buffers, cbuffers, ConstantBuffer<T>), or a member of a cbuffer (cbuffer members are globals).
 #include <cstdint>

@@ -1,7 +1,8 @@
 #pragma once
 // The device half of facet-run: a compiled compute program and the inputs the directives gave it become RHI
-// objects (block layouts from reflection, parameter blocks, buffers, a compute pipeline); one thread group is
-// dispatched and every `out` buffer is read back.
+// objects (block layouts from reflection, parameter blocks, buffers, textures with Slang's content, samplers, a
+// compute pipeline); the thread groups asked for (one by default) are dispatched and every `out` buffer is
+// read back.
 #include <array>
 #include <cstdint>
 #include <string>
