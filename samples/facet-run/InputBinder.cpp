@@ -378,6 +378,7 @@ Status InputBinder::writeSampler(const Place& place, const InputValue& value) {
     contents.set = true;
     contents.sampler = true;
     contents.depthCompare = slotLayout.comparison;
+    contents.pointFiltering = value.pointFiltering;
     contents.location = value.location.text();
     return {};
 }

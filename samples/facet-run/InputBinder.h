@@ -29,6 +29,7 @@ struct SlotContents {
     /// A sampler: Slang's harness default (linear filtering, wrap addressing), or a comparison sampler.
     bool sampler = false;
     bool depthCompare = false;
+    bool pointFiltering = false;
     std::string location;  // the directive's file:line:col, for errors found on the device
 };
 

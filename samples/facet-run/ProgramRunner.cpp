@@ -88,10 +88,11 @@ Result<rhi::Ref<rhi::Texture>> makeTexture(rhi::Device& device, const SlotConten
     return created;
 }
 
-/// Slang's harness sampler: linear filtering, wrap addressing; `depthCompare` compares with Less.
+/// Slang's harness sampler: linear filtering (point with filteringMode=point), wrap addressing; a comparison
+/// sampler compares with Less.
 Result<rhi::Ref<rhi::Sampler>> makeSampler(rhi::Device& device, const SlotContents& contents, const std::string& label) {
     rhi::SamplerDesc desc;
-    desc.minFilter = desc.magFilter = desc.mipFilter = rhi::Filter::Linear;
+    desc.minFilter = desc.magFilter = desc.mipFilter = contents.pointFiltering ? rhi::Filter::Nearest : rhi::Filter::Linear;
     desc.addressU = desc.addressV = desc.addressW = rhi::AddressMode::Repeat;
     desc.compareEnable = contents.depthCompare;
     desc.compareOp = rhi::CompareOp::Less;

@@ -22,6 +22,9 @@ Result<uint32_t> parseDataWord(std::string_view token) {
     if (isFloat) {
         std::string text(token);
         if (text.back() == 'f' || text.back() == 'F') text.pop_back();  // 1.5f, as shaders write it
+        if (text.back() == 'h' || text.back() == 'H')
+            return makeError("'" + std::string(token) + "': half literals are not supported by facet-run (give the "
+                             "bits as an integer: 1.0h is 0x3C00)");
         char* end = nullptr;
         float value = std::strtof(text.c_str(), &end);
         if (end != text.c_str() + text.size() || !std::isfinite(value))

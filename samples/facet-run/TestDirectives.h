@@ -80,6 +80,7 @@ struct InputValue {
     std::vector<InputValue> fields;  // Object: fields; Array: elements
     TextureInput texture;            // Texture
     bool depthCompare = false;       // Sampler: `depthCompare`, a comparison sampler
+    bool pointFiltering = false;     // Sampler: `filteringMode=point` (linear is Slang's default)
 };
 
 /// One `//TEST_INPUT` line that gives a value: a value for the shader parameter (or field path) `name`.

@@ -87,9 +87,9 @@ Status parseBufferOption(DirectiveReader& in, std::string_view option, const Dir
         FACET_TRY(in.expect('=', "after option 'stride'"));
         Result<uint32_t> stride = parseCount(in, option);
         if (!stride.ok()) return stride.error();
-        if (stride.value() == 0 || stride.value() % 4 != 0)
-            return errorAt(at, "stride " + std::to_string(stride.value()) + " is not a positive multiple of 4 bytes");
-        value.stride = stride.value();
+        if (stride.value() % 4 != 0)
+            return errorAt(at, "stride " + std::to_string(stride.value()) + " is not a multiple of 4 bytes");
+        value.stride = stride.value();  // 0: an unstructured buffer (Slang's harness); the data is words either way
         return {};
     }
     if (option == "count") {
@@ -190,8 +190,14 @@ Result<InputValue> parseKindValue(DirectiveReader& in, std::string_view kindName
                 FACET_TRY(parseTextureOption(in, option, optionAt, value.texture));
             } else if (kind->kindClass == KindClass::Sampler && option == "depthCompare") {
                 value.depthCompare = true;
+            } else if (kind->kindClass == KindClass::Sampler && option == "filteringMode") {
+                FACET_TRY(in.expect('=', "after option 'filteringMode'"));
+                std::string_view mode = in.word();
+                if (mode != "point" && mode != "linear")
+                    return errorAt(optionAt, "filteringMode must be point or linear, found '" + std::string(mode) + "'");
+                value.pointFiltering = mode == "point";
             } else {
-                const char* supported = kind->kindClass == KindClass::Sampler ? "depthCompare" : "data";
+                const char* supported = kind->kindClass == KindClass::Sampler ? "depthCompare, filteringMode" : "data";
                 return errorAt(optionAt, "unknown option '" + std::string(option) + "' of " + std::string(kindName) +
                                              " (supported: " + supported + ")");
             }
@@ -202,6 +208,7 @@ Result<InputValue> parseKindValue(DirectiveReader& in, std::string_view kindName
     if (value.kind == InputValue::Kind::Texture && value.texture.size == 0)
         return errorAt(at, std::string(kindName) + " needs size=N (N > 0)");
     if (value.kind == InputValue::Kind::StorageBuffer) {
+        if (count && value.stride == 0) return errorAt(at, "count=N needs a stride: the elements of stride=0 have no size");
         if (count) {  // count elements: the data, then zeros
             uint64_t wanted = uint64_t(*count) * value.stride / 4;
             if (value.words.size() > wanted)

@@ -176,8 +176,11 @@ TEST(Directives, SampledTexturesAndSamplers) {
         "//TEST_INPUT: TextureCube(content=gradient, arrayLength=2):name=c\n"
         "//TEST_INPUT: Texture3D(size=2, depth):name=v\n"
         "//TEST_INPUT: Sampler:name=s\n"
-        "//TEST_INPUT: set cs = Sampler(depthCompare)\n");
-    ASSERT_EQ(d.inputs.size(), 5u);
+        "//TEST_INPUT: set cs = Sampler(depthCompare)\n"
+        "//TEST_INPUT: Sampler(filteringMode=point):name=p\n");
+    ASSERT_EQ(d.inputs.size(), 6u);
+    EXPECT_TRUE(d.inputs[5].value.pointFiltering);
+    EXPECT_FALSE(d.inputs[3].value.pointFiltering);
     const TextureInput& t = d.inputs[0].value.texture;
     EXPECT_EQ(t.dimension, 2u);
     EXPECT_EQ(t.size, 8u);
@@ -314,6 +317,16 @@ TEST(DirectiveErrors, MalformedText) {
     EXPECT_NE(parseError("//TEST_INPUT:cbuffer(data=[1]):out,name=b\n").find("only a ubuffer can be 'out'"),
               std::string::npos);
     EXPECT_NE(parseError("//TEST_INPUT: set b = out new T{}\n").find("'out' applies to a ubuffer"), std::string::npos);
+}
+
+TEST(DirectiveErrors, HalfLiteralsAndUnstructuredCounts) {
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1.0h]):name=b\n").find("half literals are not supported"),
+              std::string::npos);
+    EXPECT_EQ(parseOk("//TEST_INPUT:ubuffer(data=[1 2], stride=0):name=b\n").inputs[0].value.stride, 0u);
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(stride=0, count=4):name=b\n").find("count=N needs a stride"),
+              std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: Sampler(filteringMode=cubic):name=s\n").find("point or linear"),
+              std::string::npos);
 }
 
 TEST(DirectiveErrors, StrideAndCountAreChecked) {

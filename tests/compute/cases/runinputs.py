@@ -170,3 +170,9 @@ def case_runinputs_comparison_sampler():
     depth = [_rgba_float('gradient', x, 0, 4)[0] for x in range(4)]  # the red channel along x
     less = lambda reference, texel: 1 if reference < texel else 0
     return [less(0.5, d) + 10 * less(0.2, d) for d in depth]
+
+
+def case_runinputs_texture_array_point():
+    grad = [_rgba_float('gradient', x, 0, 4)[0] for x in range(4)]
+    scaled = lambda v: int(round(v * 510.0))
+    return [scaled(grad[1]), scaled(grad[1]), scaled(grad[2]), scaled((grad[1] + grad[2]) / 2), 0, scaled(grad[3])]

@@ -1,4 +1,4 @@
-// EXPECT_ERROR: stride 6 is not a positive multiple of 4 bytes
+// EXPECT_ERROR: stride 6 is not a multiple of 4 bytes
 // A ubuffer's stride is a whole number of 32-bit words. (A stride smaller than the element's is no error: the
 // data is raw words, as in Slang's harness.)
 //TEST_INPUT:ubuffer(data=[0 0 0 0], stride=6):out,name=outputBuffer
