@@ -139,11 +139,9 @@ Result<HarnessSettings> harnessSettingsOf(const TestCommandLine& command) {
         if (argument.starts_with("filecheck-buffer=")) {
             settings.fileCheckPrefix = std::string(argument.substr(17));
             if (settings.fileCheckPrefix.empty()) return fail("filecheck-buffer= needs a prefix");
-        } else if (argument.starts_with("filecheck=")) {
-            // Checks the compiler's own messages in Slang's runner; facet-run has none to check on success.
-        } else if (!argument.empty()) {
-            return fail("unknown argument '" + std::string(argument) + "' (supported: filecheck-buffer=PREFIX)");
         }
+        // Others (filecheck=, which checks a tool's own output, diag=, non-exhaustive, ...) are ignored, as
+        // Slang's runner ignores the command options a command does not use.
         arguments = comma == std::string_view::npos ? std::string_view() : arguments.substr(comma + 1);
     }
     for (size_t i = 0; i < command.options.size(); ++i) {

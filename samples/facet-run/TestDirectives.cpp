@@ -220,6 +220,7 @@ Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_vi
     constexpr std::string_view kInput = "//TEST_INPUT";
     constexpr std::string_view kTest = "//TEST";
     TestDirectives result;
+    bool ignoreFile = false;
     uint32_t lineNumber = 0;
     size_t lineStart = 0;
     while (lineStart <= source.size()) {
@@ -237,6 +238,8 @@ Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_vi
                 return errorAt(location, "expected ':' after //TEST_INPUT");
             location.column += 1;
             FACET_TRY(parseInputLine(line.substr(after + 1), location, result));
+        } else if (text.starts_with("//TEST_IGNORE_FILE")) {
+            ignoreFile = true;  // Slang's runner then runs none of the file's tests
         } else if (text.starts_with(kTest) && text.size() > kTest.size() &&
                    (text[kTest.size()] == '(' || text[kTest.size()] == ':')) {
             DirectiveLocation location{std::string(path), lineNumber, uint32_t(indent + 1)};
@@ -246,6 +249,7 @@ Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_vi
         }
         lineStart = lineEnd + 1;
     }
+    if (ignoreFile) result.commands.clear();
     return result;
 }
 
