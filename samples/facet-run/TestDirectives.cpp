@@ -51,7 +51,7 @@ Error errorAt(const DirectiveLocation& at, const std::string& message) {
 
 /// `KIND(options):out,name=X` — the classic form: a value, then flags after a colon. Returns false in `keep`
 /// for a line Slang's harness drops on GPU targets (`onlyCPULikeBinding`).
-Result<InputDirective> parseClassicForm(DirectiveReader& in, InputDirective directive, bool& keep) {
+Result<InputDirective> parseClassicForm(DirectiveReader& in, InputDirective directive, bool& keep, bool nameRequired) {
     DirectiveLocation at = in.here();
     std::string_view kindName = in.word();
     if (kindName.empty())
@@ -84,7 +84,7 @@ Result<InputDirective> parseClassicForm(DirectiveReader& in, InputDirective dire
     } else if (!in.atEnd()) {
         return in.errorHere("expected ':' before the flags" + in.found());
     }
-    if (directive.name.empty() && keep)
+    if (directive.name.empty() && keep && nameRequired)
         return errorAt(directive.location, "the input has no name=: facet-run binds inputs by parameter name only");
     return directive;
 }
@@ -181,6 +181,48 @@ Result<InputDirective> parseInputDirective(std::string_view text, const Directiv
     return parsed.inputs[0];
 }
 
+namespace {
+
+/// A finished value: a child of the innermost open begin_object/begin_array, or a directive of its own.
+void emitInput(TestDirectives& into, InputDirective directive) {
+    if (into.openParents.empty()) {
+        into.inputs.push_back(std::move(directive));
+        return;
+    }
+    InputValue& parent = into.openParents.back().value;
+    if (parent.kind == InputValue::Kind::Object) directive.value.fieldName = directive.name;
+    parent.fields.push_back(std::move(directive.value));
+}
+
+/// `begin_object(type=T):name=PATH` or `begin_array:name=PATH` (Slang's hierarchical form).
+Status parseBegin(DirectiveReader& in, InputDirective directive, bool object, TestDirectives& into) {
+    directive.value.kind = object ? InputValue::Kind::Object : InputValue::Kind::Array;
+    directive.value.location = directive.location;
+    if (object && in.accept('(')) {
+        while (!in.accept(')')) {
+            DirectiveLocation at = in.here();
+            if (in.atEnd()) return in.errorHere("'begin_object(' has no closing ')'");
+            if (in.word() != "type") return errorAt(at, "unknown option of begin_object (supported: type)");
+            FACET_TRY(in.expect('=', "after option 'type'"));
+            directive.value.typeName = in.typeName();
+            if (in.peek() != ')') FACET_TRY(in.expect(',', "between options"));
+        }
+    }
+    if (in.accept(':')) {
+        DirectiveLocation at = in.here();
+        if (in.word() != "name") return errorAt(at, "expected name=PATH after ':'");
+        in.accept('=');
+        directive.name = std::string(in.path());
+    }
+    if (!in.atEnd()) return in.errorHere("unexpected text after the begin line" + in.found());
+    if (directive.name.empty() && into.openParents.empty())
+        return errorAt(directive.location, "the begin line has no name=: facet-run binds inputs by parameter name only");
+    into.openParents.push_back(std::move(directive));
+    return {};
+}
+
+}  // namespace
+
 Status parseInputLine(std::string_view text, const DirectiveLocation& location, TestDirectives& into) {
     DirectiveReader in(text, location);
     in.skipSpace();
@@ -188,6 +230,15 @@ Status parseInputLine(std::string_view text, const DirectiveLocation& location, 
     directive.location = in.here();
     size_t saved = in.position();
     std::string_view keyword = in.word();
+    if (keyword == "begin_object" || keyword == "begin_array")
+        return parseBegin(in, std::move(directive), keyword == "begin_object", into);
+    if (keyword == "end" && in.atEnd()) {
+        if (into.openParents.empty()) return errorAt(directive.location, "'end' without a begin_object or begin_array");
+        InputDirective closed = std::move(into.openParents.back());
+        into.openParents.pop_back();
+        emitInput(into, std::move(closed));
+        return {};
+    }
     if (keyword == "entryPointSpecializationArg" || keyword == "type" || keyword == "entryPointExistentialType" ||
         keyword == "globalSpecializationArg" || keyword == "global_type" || keyword == "globalExistentialType") {
         Result<SpecializationDirective> argument = parseSpecialization(in, directive.location);
@@ -205,14 +256,15 @@ Status parseInputLine(std::string_view text, const DirectiveLocation& location, 
     if (keyword == "set") {
         Result<InputDirective> set = parseSetForm(in, std::move(directive));
         if (!set.ok()) return set.error();
-        into.inputs.push_back(std::move(set.value()));
+        emitInput(into, std::move(set.value()));
         return {};
     }
     in.rewind(saved);
     bool keep = true;
-    Result<InputDirective> classic = parseClassicForm(in, std::move(directive), keep);
+    // Inside begin_array (or an object filled in order) a child needs no name.
+    Result<InputDirective> classic = parseClassicForm(in, std::move(directive), keep, into.openParents.empty());
     if (!classic.ok()) return classic.error();
-    if (keep) into.inputs.push_back(std::move(classic.value()));
+    if (keep) emitInput(into, std::move(classic.value()));
     return {};
 }
 
@@ -249,6 +301,8 @@ Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_vi
         }
         lineStart = lineEnd + 1;
     }
+    if (!result.openParents.empty())
+        return errorAt(result.openParents.back().location, "this begin_object or begin_array has no 'end'");
     if (ignoreFile) result.commands.clear();
     return result;
 }

@@ -121,6 +121,9 @@ struct TestDirectives {
     std::vector<SpecializationDirective> entryPointSpecializationArgs;
     std::vector<ConformanceDirective> conformances;
     std::vector<TestCommandLine> commands;  // //TEST lines; //TEST_DISABLED lines are not run and not kept
+    /// While parsing: the `begin_object` / `begin_array` values not yet closed by `end`, outermost first. The
+    /// lines between fill them (an object's children by their `name=`, an array's in order).
+    std::vector<InputDirective> openParents;
 };
 
 /// Parses every `//TEST_INPUT` and `//TEST` comment of `source` (the text of file `path`). A `//TEST_INPUT`

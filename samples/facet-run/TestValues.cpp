@@ -68,7 +68,7 @@ const KindInfo* findKind(std::string_view word) {
 // Kinds Slang's harness has that facet-run does not make: named in the error so the test's author knows.
 constexpr const char* kUnsupportedKinds[] = {"TextureSampler1D", "TextureSampler2D", "TextureSampler3D",
                                              "TextureSamplerCube", "AccelerationStructure", "RWTextureBuffer",
-                                             "begin_array", "begin_object", "end", "array", "specialize", "dynamic",
+                                             "array", "specialize", "dynamic",
                                              "render_targets"};
 
 Error unsupportedKind(std::string_view word, const DirectiveLocation& at) {

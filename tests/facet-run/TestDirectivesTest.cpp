@@ -216,6 +216,25 @@ TEST(Directives, NamedFieldsArraysAndTrailingSemicolon) {
     EXPECT_EQ(parseOk("//TEST_INPUT: set gCount = 4;\n").inputs[0].value.words, std::vector<uint32_t>{4});
 }
 
+TEST(Directives, HierarchicalBeginEnd) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: begin_object(type=Params):name=gParams\n"
+        "//TEST_INPUT: uniform(data=[5]):name=count\n"
+        "//TEST_INPUT: begin_array:name=values\n"
+        "//TEST_INPUT: uniform(data=[10])\n"
+        "//TEST_INPUT: end\n"
+        "//TEST_INPUT: end\n");
+    ASSERT_EQ(d.inputs.size(), 1u);
+    EXPECT_EQ(d.inputs[0].name, "gParams");
+    EXPECT_EQ(d.inputs[0].value.typeName, "Params");
+    ASSERT_EQ(d.inputs[0].value.fields.size(), 2u);
+    EXPECT_EQ(d.inputs[0].value.fields[0].fieldName, "count");
+    EXPECT_EQ(d.inputs[0].value.fields[1].kind, Kind::Array);
+    EXPECT_EQ(d.inputs[0].value.fields[1].fieldName, "values");
+    EXPECT_EQ(d.inputs[0].value.fields[1].fields.size(), 1u);
+    EXPECT_NE(parseError("//TEST_INPUT: end\n").find("'end' without a begin_object"), std::string::npos);
+}
+
 TEST(Directives, SpecializationArgumentsAndConformances) {
     TestDirectives d = parseOk(
         "//TEST_INPUT: globalSpecializationArg MyImpl\n"

@@ -176,3 +176,8 @@ def case_runinputs_texture_array_point():
     grad = [_rgba_float('gradient', x, 0, 4)[0] for x in range(4)]
     scaled = lambda v: int(round(v * 510.0))
     return [scaled(grad[1]), scaled(grad[1]), scaled(grad[2]), scaled((grad[1] + grad[2]) / 2), 0, scaled(grad[3])]
+
+
+def case_runinputs_hierarchical():
+    params = {'count': 5, 'inner': {'a': 7, 'b': 1.5}, 'values': [10, 20, 0]}
+    return ints([params['count'], params['inner']['a'], int(params['inner']['b'] * 2)] + params['values'])
