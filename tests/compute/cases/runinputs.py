@@ -181,3 +181,8 @@ def case_runinputs_texture_array_point():
 def case_runinputs_hierarchical():
     params = {'count': 5, 'inner': {'a': 7, 'b': 1.5}, 'values': [10, 20, 0]}
     return ints([params['count'], params['inner']['a'], int(params['inner']['b'] * 2)] + params['values'])
+
+
+def case_runinputs_block_textures():
+    texel3 = _rgba_float('gradient', 3, 0, 4)[0]  # u = 0.9 falls in texel 3 (point sampling)
+    return [int(round(texel3 * 2.0 * 255.0)), 0, 1]  # content zero and one in R32_FLOAT: 0.0 and 1.0
