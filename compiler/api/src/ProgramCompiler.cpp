@@ -208,7 +208,8 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         for (const auto* list : {&globals, &entryParams})
             for (const layout::ShaderParameter& p : *list) {
                 const bool named = message.rfind("'" + p.name + "'", 0) == 0 || message.rfind("'" + p.name + ".", 0) == 0 ||
-                                   message.rfind("'" + p.name + "[", 0) == 0 || message.rfind("parameter '" + p.name + "'", 0) == 0;
+                                   message.rfind("'" + p.name + "[", 0) == 0 || message.rfind("parameter '" + p.name + "'", 0) == 0 ||
+                                   message.rfind("cbuffer '" + p.name + "'", 0) == 0;
                 if (!named || p.span.length == 0) continue;
                 m_impl->diagnostics.report(DiagCode::NotAvailableYet, p.span, message);
                 return m_impl->failure("a shader parameter cannot be laid out");

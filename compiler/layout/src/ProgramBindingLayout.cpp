@@ -35,7 +35,7 @@ Result<BlockBindingLayout> layoutLoose(const std::vector<const ShaderParameter*>
         Result<TypeLayout> members = builder.layoutOfFields(p->cbufferFields, LayoutRules::std140(), p->name);
         if (!members) return makeError("cbuffer '" + p->name + "': " + members.error().message);
         if (members->hasResources)
-            return makeError("cbuffer '" + p->name + "' holds resources: declare them outside it");
+            return makeError("cbuffer '" + p->name + "' holds resources, which is not supported: declare them outside it");
         TypeLayout cb;
         cb.name = p->name;
         cb.kind = LayoutKind::ConstantBuffer;

@@ -54,6 +54,8 @@ TEST(GlslDiagnostics, LayoutRefusalsAreLocatedAtTheParameter) {
     const std::pair<const char*, const char*> cases[] = {
         {"unsized-resources", "Texture2D textures[];\nSamplerState s;\n"
                               "[numthreads(1,1,1)] void main() { outputBuffer[0] = textures[1].SampleLevel(s, float2(0), 0).x; }\n"},
+        {"cbuffer-resources", "cbuffer Constants { float4 k; Texture2D t; SamplerState s; };\n"
+                              "[numthreads(1,1,1)] void main() { outputBuffer[0] = k.x + t.SampleLevel(s, float2(0), 0).x; }\n"},
         {"parameter-block-array", "struct M { float4 c; }; ParameterBlock<M> blocks[2];\n"
                                   "[numthreads(1,1,1)] void main() { outputBuffer[0] = blocks[1].c.x; }\n"},
     };
