@@ -184,6 +184,20 @@ TEST_F(InputBinderTest, ParameterBlockObjectFillsDataAndSlots) {
     EXPECT_EQ(m_binder.outputs()[0].name, "gBlock.buf");
 }
 
+TEST_F(InputBinderTest, NamedFieldsAndShortArrays) {
+    // Slang's harness: `name: value` fills that field (any subset, in any order); [...] fills the first elements.
+    applyOk("set gBlock = new { buf: ubuffer(data=[5], stride=4), weights: [ { 1.0, 2.0 } ], count: 7 }");
+    const std::vector<uint8_t>& data = m_binder.blocks()[1].uniformData;
+    EXPECT_EQ(wordAt(data, 0), 7u);
+    EXPECT_EQ(wordAt(data, 16), 0x3F800000u);
+    EXPECT_EQ(wordAt(data, 20), 0x40000000u);
+    EXPECT_EQ(wordAt(data, 32), 0u);  // weights[1] keeps zero
+    EXPECT_EQ(m_binder.blocks()[1].slots[0][0].words, std::vector<uint32_t>{5});
+    EXPECT_NE(applyError("set gBlock = new { nope: 1 }").find("has no field 'nope'"), std::string::npos);
+    EXPECT_NE(applyError("set gBlock.weights = [ {1.0, 2.0}, {1.0, 2.0}, {1.0, 2.0} ]").find("3 elements"),
+              std::string::npos);
+}
+
 TEST_F(InputBinderTest, FieldPathIntoParameterBlock) {
     applyOk("uniform(data=[1.5 2.5]):name=gBlock.weights[1]");
     EXPECT_EQ(wordAt(m_binder.blocks()[1].uniformData, 32), 0x3FC00000u);
@@ -211,7 +225,6 @@ TEST_F(InputBinderTest, Errors) {
     EXPECT_NE(applyError("ubuffer(data=[1]):name=nothing").find("unknown name 'nothing'"), std::string::npos);
     EXPECT_NE(applyError("ubuffer(data=[1]):name=nothing").find("gScale, Params, gA, gB, outputBuffer, gBlock"),
               std::string::npos);
-    EXPECT_NE(applyError("ubuffer(data=[1 2], stride=8):name=outputBuffer").find("size mismatch"), std::string::npos);
     EXPECT_NE(applyError("uniform(data=[1 2]):name=gScale").find("size mismatch: 2 words (8 bytes)"),
               std::string::npos);
     EXPECT_NE(applyError("uniform(data=[1]):name=gBlock.weights[2]").find("index 2 is out of range"),
@@ -242,6 +255,51 @@ TEST(FieldPath, SegmentsAndErrors) {
     EXPECT_FALSE(parseFieldPath("a[1").ok());
     EXPECT_FALSE(parseFieldPath("a..b").ok());
     EXPECT_FALSE(parseFieldPath(".a").ok());
+}
+
+TEST(InputBinderWidths, LiteralsFillFieldsAtTheirWidth) {
+    // uniform half h; uniform half2 v; uniform double d; as a loose block with the types' widths.
+    compiler::ast::TypeContext types;
+    auto field = [](std::string name, uint32_t offset, uint32_t size, compiler::ast::Type* type, LayoutKind kind) {
+        TypeLayout node;
+        node.name = std::move(name);
+        node.kind = kind;
+        node.offset = offset;
+        node.size = node.alignment = size;
+        node.hasData = true;
+        node.type = type;
+        return node;
+    };
+    ProgramBindingLayout program;
+    ProgramBlock globals;
+    globals.parameterName = kLooseBlockName;
+    globals.loose = true;
+    globals.layout.name = kLooseBlockName;
+    globals.layout.uniformSize = 16;
+    globals.layout.data = structOf(
+        kLooseBlockName,
+        {field("h", 0, 2, types.scalar(compiler::ast::ScalarKind::Half), LayoutKind::Scalar),
+         field("v", 4, 4, types.vector(compiler::ast::ScalarKind::Half, 2), LayoutKind::Vector),
+         field("d", 8, 8, types.scalar(compiler::ast::ScalarKind::Double), LayoutKind::Scalar)},
+        16);
+    program.blocks.push_back(globals);
+    InputBinder binder(program);
+    ASSERT_TRUE(binder.apply(directive("set h = 0x3C00")).ok());
+    Status vector = binder.apply(directive("set v = { 0x4000, 0x4200 }"));
+    ASSERT_TRUE(vector.ok()) << vector.message();
+    ASSERT_TRUE(binder.apply(directive("set d = 0.1")).ok());
+    const std::vector<uint8_t>& data = binder.blocks()[0].uniformData;
+    EXPECT_EQ(wordAt(data, 0) & 0xFFFF, 0x3C00u);
+    EXPECT_EQ(wordAt(data, 4), 0x42004000u);
+    double d;
+    std::memcpy(&d, data.data() + 8, 8);
+    EXPECT_EQ(d, 0.1);  // the double nearest 0.1, not a float widened
+    Status floating = binder.apply(directive("set h = 1.5"));
+    ASSERT_FALSE(floating.ok());
+    EXPECT_NE(floating.message().find("takes its bits as an integer"), std::string::npos) << floating.message();
+    Status wide = binder.apply(directive("set h = 0x10000"));
+    ASSERT_FALSE(wide.ok());
+    EXPECT_NE(wide.message().find("does not fit"), std::string::npos) << wide.message();
 }
 
 }  // namespace
