@@ -59,6 +59,61 @@ ast::ModuleDecl* ModuleFinder::load(std::string_view name) {
     return module;
 }
 
+namespace {
+
+/// The relative paths an import may name, in the order tried (see locate).
+std::vector<std::string> importCandidates(const ModuleRequest& request) {
+    std::vector<std::string> out;
+    std::string name(request.name);
+    if (request.isFileName) {
+        if (!name.ends_with(".slang")) out.push_back(name + ".slang");
+        out.push_back(name);
+        return out;
+    }
+    std::replace(name.begin(), name.end(), '.', '/');
+    std::string hyphenated = name;
+    std::replace(hyphenated.begin(), hyphenated.end(), '_', '-');  // Slang's file-name rule for identifiers
+    out.push_back(hyphenated + ".slang");
+    if (hyphenated != name) out.push_back(name + ".slang");
+    return out;
+}
+
+}  // namespace
+
+ModuleLookup ModuleFinder::locate(const ModuleRequest& request) {
+    std::vector<fs::path> folders;
+    if (const SourceFile* importer = m_sources.fileOf(request.from))
+        if (!importer->path.empty()) folders.push_back(fs::path(importer->path).parent_path());
+    for (const fs::path& dir : m_searchPath)
+        if (std::find(folders.begin(), folders.end(), dir) == folders.end()) folders.push_back(dir);
+    std::string key = (folders.empty() ? std::string() : folders.front().string()) + '\n' +
+                      (request.isFileName ? "\"" : "") + std::string(request.name);
+    auto cached = m_located.find(key);
+    if (cached != m_located.end()) return cached->second;
+
+    const std::vector<std::string> candidates = importCandidates(request);
+    ModuleLookup found;
+    // An in-memory module (loadSource) is found by the path it was registered under.
+    for (size_t c = 0; found.module == nullptr && c < candidates.size(); ++c) {
+        auto inMemory = m_byPath.find(candidates[c]);
+        if (inMemory != m_byPath.end()) found.module = inMemory->second;
+    }
+    bool absolute = request.isFileName && fs::path(std::string(request.name)).is_absolute();
+    for (size_t f = 0; found.module == nullptr && f < (absolute ? 1 : folders.size()); ++f)
+        for (size_t c = 0; found.module == nullptr && c < candidates.size(); ++c) {
+            fs::path candidate = absolute ? fs::path(candidates[c]) : folders[f] / candidates[c];
+            if (fs::is_regular_file(candidate)) found.module = loadFile(candidate);
+        }
+    if (found.module == nullptr) {
+        std::string tried, searched;
+        for (const std::string& c : candidates) tried += (tried.empty() ? "'" : ", '") + c + "'";
+        for (const fs::path& f : folders) searched += (searched.empty() ? "'" : ", '") + (f.empty() ? "." : f.string()) + "'";
+        found.searched = "looked for " + tried + (absolute ? "" : " in " + (searched.empty() ? "no folder" : searched));
+    }
+    m_located.emplace(std::move(key), found);
+    return found;
+}
+
 ast::ModuleDecl* ModuleFinder::loadPart(std::string_view path, SourceLoc from) {
     std::vector<fs::path> candidates;
     if (const SourceFile* includer = m_sources.fileOf(from))
@@ -70,6 +125,9 @@ ast::ModuleDecl* ModuleFinder::loadPart(std::string_view path, SourceLoc from) {
         std::string key = canonicalKey(candidate);
         auto cached = m_parts.find(key);
         if (cached != m_parts.end()) return cached->second;
+        // A module's own primary file (`__include m;` in m.slang): the module itself, not a second copy.
+        auto module = m_byPath.find(key);
+        if (module != m_byPath.end()) return module->second;
         ast::ModuleDecl* part = parseFile(candidate);
         m_parts.emplace(key, part);
         return part;
@@ -93,28 +151,15 @@ ast::ModuleDecl* ModuleFinder::loadSource(std::string_view path, std::string_vie
     return remember(std::string(path), parseTokens(file));
 }
 
-namespace {
-
-std::string referenceName(const ast::ModuleReferenceDecl& ref) {
-    std::string name(ref.fileName);
-    for (const ast::Identifier& part : ref.path) name += (name.empty() ? "" : ".") + std::string(part.text());
-    return name;
-}
-
-}  // namespace
-
 std::vector<ast::ModuleDecl*> ModuleFinder::filesOf(ast::ModuleDecl& module) {
     std::vector<ast::ModuleDecl*> files{&module};
     for (size_t i = 0; i < files.size(); ++i)
         for (ast::Decl* m : files[i]->members) {
             auto* inc = m->as<ast::IncludeDecl>();
             if (!inc) continue;
-            std::string path(inc->fileName);
-            if (path.empty()) {
-                for (const ast::Identifier& part : inc->path) path += (path.empty() ? "" : "/") + std::string(part.text());
-                path += ".slang";
-            }
-            ast::ModuleDecl* part = loadPart(path, inc->span.begin);
+            ast::ModuleDecl* part = nullptr;
+            for (const std::string& path : includePathCandidates(*inc))
+                if (part == nullptr) part = loadPart(path, inc->span.begin);
             if (part && std::find(files.begin(), files.end(), part) == files.end()) files.push_back(part);
         }
     return files;
@@ -128,7 +173,10 @@ std::vector<ast::ModuleDecl*> ModuleFinder::dependencyOrder(ast::ModuleDecl& roo
         std::vector<ast::ModuleDecl*> files = filesOf(*module);
         for (ast::ModuleDecl* file : files)
             for (ast::Decl* m : file->members)
-                if (auto* imp = m->as<ast::ImportDecl>()) visit(load(referenceName(*imp)));
+                if (auto* imp = m->as<ast::ImportDecl>()) {
+                    std::string name = moduleReferenceName(*imp);
+                    visit(locate(ModuleRequest{name, !imp->fileName.empty(), imp->span.begin}).module);
+                }
         order.insert(order.end(), files.begin(), files.end());
     };
     visit(&root);

@@ -82,6 +82,7 @@ Session::Impl::Impl(SessionDesc d) : desc(std::move(d)) {
     finder = std::make_unique<ModuleFinder>(sources, diagnostics, context, preprocessorOptions, std::move(searchPath));
     checker = std::make_unique<SemanticChecker>(context, sources, diagnostics);
     checker->setModuleLoader([this](std::string_view name) { return finder->load(name); });
+    checker->setModuleLocator([this](const ModuleRequest& request) { return finder->locate(request); });
     checker->setIncludeLoader([this](std::string_view path, SourceLoc from) { return finder->loadPart(path, from); });
 }
 
@@ -198,7 +199,13 @@ Result<Module*> Session::loadModuleFromFile(const std::string& path) {
 }
 
 Result<Module*> Session::loadModule(std::string_view name) {
-    return m_impl->adopt(m_impl->finder->load(name), std::string(name));
+    // Slang's loadModule takes a module name (`a.b`, underscores for hyphens) or a file's path.
+    bool isPath = name.find('/') != std::string_view::npos || name.ends_with(".slang");
+    ModuleLookup found = m_impl->finder->locate(ModuleRequest{name, isPath, SourceLoc{}});
+    if (found.module == nullptr)
+        return makeError("error " + diagCodeName(DiagCode::ModuleNotFound) + ": cannot find module '" + std::string(name) +
+                         "' (" + found.searched + ")");
+    return m_impl->adopt(found.module, std::string(name));
 }
 
 Result<Module*> Session::loadModuleFromSource(std::string_view path, std::string_view source) {

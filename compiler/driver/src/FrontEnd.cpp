@@ -69,7 +69,7 @@ FrontEndResult runFrontEnd(const Options& options) {
         searchPath.insert(searchPath.end(), options.includePaths.begin(), options.includePaths.end());
         ModuleFinder modules(sources, diagnostics, context, preprocessorOptions, std::move(searchPath));
         SemanticChecker checker(context, sources, diagnostics);
-        checker.setModuleLoader([&modules](std::string_view name) { return modules.load(name); });
+        checker.setModuleLocator([&modules](const ModuleRequest& request) { return modules.locate(request); });
         checker.setIncludeLoader([&modules](std::string_view path, SourceLoc from) { return modules.loadPart(path, from); });
         checker.checkModule(*module);
         ast::AstPrintOptions print;

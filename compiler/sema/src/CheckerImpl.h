@@ -22,6 +22,9 @@ using namespace ast;
 /// One level of name visibility: a module, namespace, aggregate body, generic parameter list, function or
 /// block. Aggregate scopes (selfType set) find their names through member lookup on that type, so members
 /// added by extensions and requirements inherited from bounds are visible unqualified too.
+/// A declaration's visibility (Slang's access modifiers).
+enum class Access : uint8_t { Private, Internal, Public };
+
 struct Scope {
     Scope* parent = nullptr;
     /// Each name's declarations in declaration order. A map of lists, not a multimap: a multimap walks every
@@ -61,6 +64,7 @@ public:
 
     void checkModule(ModuleDecl& module);
     ModuleLoader loader;
+    ModuleLocator locator;
     IncludeLoader includeLoader;
     // ---- Modules.cpp -----------------------------------------------------------------------------
     /// The files of the module whose primary file is `primary`: it and those it `__include`s (transitively,
@@ -69,12 +73,36 @@ public:
     /// Checks the modules the files of `module` import (each once) and returns a scope holding their
     /// declarations (null when there are none).
     Scope* importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files);
+    /// The module an import names (through the locator or the loader), diagnosing one not found and a file
+    /// that is a part of another module; null then.
+    ModuleDecl* findImported(const ImportDecl* imp);
+    // ---- Access.cpp: public / internal / private ----------------------------------------------------
+    /// Records which module the files and root scope belong to, whether it is a legacy module (everything
+    /// public), and diagnoses misplaced access modifiers.
+    void noteModuleFiles(ModuleDecl& primary, const std::vector<ModuleDecl*>& files, Scope* root);
+    ModuleDecl* moduleOfDecl(const Decl* decl) const;
+    ModuleDecl* moduleOfScope(const Scope* at) const;
+    Access accessOf(const Decl* decl) const;
+    /// The type whose code sees a private member (for an extension's member, the extended type).
+    const Decl* privateOwner(const Decl* member);
+    /// Whether `decl` may be named from the current scope.
+    bool isAccessible(const Decl* decl);
+    /// Diagnoses a use of `decl` at `at` that its access does not allow (once per expression).
+    void checkAccess(const Expr& at, Decl* decl);
+    std::string moduleName(const ModuleDecl* module) const;
 
     TypeContext types;
     /// Where the checker records what an expression resolved to: the expression's own slot.
+    /// Recording a resolution also checks that the declaration is accessible there (Access.cpp).
+    struct ResolvedSlot {
+        Checker* checker;
+        Expr* expr;
+        void operator=(Decl* decl);
+    };
     struct ResolvedSlots {
-        Decl*& operator[](const Expr* e) { return const_cast<Expr*>(e)->resolvedDecl; }
-    } resolved;
+        Checker* checker;
+        ResolvedSlot operator[](const Expr* e) { return {checker, const_cast<Expr*>(e)}; }
+    } resolved{this};
     std::unordered_map<const CallExpr*, std::vector<GenericArg>> callGenericArgs;
     std::unordered_map<const CallExpr*, const Intrinsic*> callIntrinsics;
 
@@ -328,8 +356,13 @@ private:
         Scope* root = nullptr;
         bool checking = false;
     };
-    std::unordered_map<std::string, LoadedModule> m_modules;  // by import name
+    std::unordered_map<const ModuleDecl*, LoadedModule> m_modules;  // by primary file (one per file, however named)
     std::unordered_map<const ModuleDecl*, Scope*> m_moduleRoots;
+    std::unordered_map<std::string, ModuleDecl*> m_loadedByName;  // what a plain ModuleLoader returned
+    std::unordered_map<const ModuleDecl*, ModuleDecl*> m_primaryOf;  // each file -> its module's primary file
+    std::unordered_map<const Scope*, ModuleDecl*> m_moduleOfRoot;    // each module's root scope -> its primary file
+    std::unordered_set<const ModuleDecl*> m_legacyModules;           // written without access modifiers
+    std::unordered_set<const Expr*> m_accessReported;
     /// The one scope all blocks of a namespace share, by (enclosing scope, name): a reopened block sees what
     /// the earlier ones declared.
     std::map<std::pair<Scope*, std::string_view>, Scope*> m_namespaceScopes;

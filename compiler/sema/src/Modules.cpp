@@ -9,15 +9,57 @@
 
 #include "CheckerImpl.h"
 
+namespace facet::compiler {
+
+std::string moduleReferenceName(const ast::ModuleReferenceDecl& ref) {
+    std::string name(ref.fileName);
+    for (const ast::Identifier& part : ref.path) name += (name.empty() ? "" : ".") + std::string(part.text());
+    return name;
+}
+
+std::vector<std::string> includePathCandidates(const ast::IncludeDecl& include) {
+    std::vector<std::string> out;
+    if (!include.fileName.empty()) {
+        std::string path(include.fileName);
+        if (!path.ends_with(".slang")) out.push_back(path + ".slang");
+        out.push_back(path);
+        return out;
+    }
+    std::string literal;
+    for (const ast::Identifier& part : include.path) literal += (literal.empty() ? "" : "/") + std::string(part.text());
+    std::string hyphenated = literal;
+    std::replace(hyphenated.begin(), hyphenated.end(), '_', '-');
+    out.push_back(hyphenated + ".slang");
+    if (hyphenated != literal) out.push_back(literal + ".slang");
+    return out;
+}
+
+}  // namespace facet::compiler
+
 namespace facet::compiler::sema {
 
 namespace {
 
-/// `a.b` as "a.b", or the string of the `"file"` form.
-std::string referenceName(const ModuleReferenceDecl* ref) {
-    std::string name(ref->fileName);
-    for (const Identifier& part : ref->path) name += (name.empty() ? "" : ".") + std::string(part.text());
-    return name;
+std::string referenceName(const ModuleReferenceDecl* ref) { return moduleReferenceName(*ref); }
+
+/// A module's name as `module` and `implementing` may spell it, for comparing the two: `implementing m;`,
+/// `implementing "m";` and `implementing "m.slang";` all name module m, and an identifier's underscores are
+/// the file name's hyphens (`shader_toy` is the module of shader-toy.slang).
+std::string comparableName(const ModuleReferenceDecl* ref) {
+    std::string name = ref->fileName.empty() ? referenceName(ref) : std::string(ref->fileName);
+    if (!ref->fileName.empty()) {
+        if (name.size() > 6 && name.ends_with(".slang")) name.resize(name.size() - 6);
+        std::replace(name.begin(), name.end(), '\\', '/');
+        std::replace(name.begin(), name.end(), '/', '.');
+    }
+    std::replace(name.begin(), name.end(), '_', '-');
+    return name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1);
+}
+
+std::string quotedList(const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& item : items) out += (out.empty() ? "'" : ", '") + item + "'";
+    return out;
 }
 
 template <typename T>
@@ -39,25 +81,24 @@ std::vector<ModuleDecl*> Checker::moduleFiles(ModuleDecl& primary) {
         for (Decl* m : files[i]->members) {
             auto* inc = m->as<IncludeDecl>();
             if (!inc) continue;
-            // `__include "part.slang";` names a file; `__include a.b;` the file a/b.slang.
-            std::string path(inc->fileName);
-            if (path.empty()) {
-                for (const Identifier& part : inc->path) path += (path.empty() ? "" : "/") + std::string(part.text());
-                path += ".slang";
-            }
-            ModuleDecl* part = includeLoader ? includeLoader(path, inc->span.begin) : nullptr;
+            std::vector<std::string> candidates = includePathCandidates(*inc);
+            ModuleDecl* part = nullptr;
+            for (size_t c = 0; part == nullptr && c < candidates.size(); ++c)
+                part = includeLoader ? includeLoader(candidates[c], inc->span.begin) : nullptr;
             if (part == nullptr) {
                 error(DiagCode::ModuleFileNotFound, inc->span,
-                      "cannot find '" + path + "' (looked next to the including file and on the search path)");
+                      "cannot find " + quotedList(candidates) + " (looked next to the including file and on the search path)");
                 continue;
             }
-            if (std::find(files.begin(), files.end(), part) != files.end()) continue;  // included twice: once
+            // Included twice, or a file including itself (`__include m;` in m.slang): part of the module once.
+            if (std::find(files.begin(), files.end(), part) != files.end()) continue;
+            const std::string& path = candidates.front();
             auto* impl = firstOf<ImplementingDecl>(*part);
             if (impl == nullptr) {
                 error(DiagCode::WrongImplementing, inc->span,
                       "'" + path + "' is included as a part of module" + (moduleName.empty() ? "" : " '" + moduleName + "'") +
                           " but does not begin with 'implementing " + (moduleName.empty() ? "<module>" : moduleName) + ";'");
-            } else if (!moduleName.empty() && referenceName(impl) != moduleName) {
+            } else if (named && comparableName(impl) != comparableName(named)) {
                 error(DiagCode::WrongImplementing, impl->span,
                       "this file implements module '" + referenceName(impl) + "', but module '" + moduleName + "' includes it")
                     .note(inc->span, "included here");
@@ -69,6 +110,33 @@ std::vector<ModuleDecl*> Checker::moduleFiles(ModuleDecl& primary) {
     return files;
 }
 
+ModuleDecl* Checker::findImported(const ImportDecl* imp) {
+    std::string name = referenceName(imp);
+    ModuleLookup found;
+    if (locator) {
+        found = locator(ModuleRequest{name, !imp->fileName.empty(), imp->span.begin});
+    } else if (loader) {
+        // A plain loader may parse anew each time it is asked: ask once per name.
+        auto cached = m_loadedByName.find(name);
+        found.module = cached != m_loadedByName.end() ? cached->second : (m_loadedByName[name] = loader(name));
+    }
+    if (found.module == nullptr) {
+        error(DiagCode::ModuleNotFound, imp->span,
+              "cannot find module '" + name + "'" + (found.searched.empty() ? "" : " (" + found.searched + ")"));
+        return nullptr;
+    }
+    // Only a module's primary file is importable (Slang's rule): a part is compiled as part of its module.
+    auto* impl = firstOf<ImplementingDecl>(*found.module);
+    if (impl && !firstOf<ModuleNameDecl>(*found.module)) {
+        error(DiagCode::ImportOfModulePart, imp->span,
+              "'" + name + "' is a file of module '" + referenceName(impl) + "' (it begins with 'implementing " +
+                  referenceName(impl) + ";'): import '" + referenceName(impl) + "' instead")
+            .note(impl->span, "declared a part of that module here");
+        return nullptr;
+    }
+    return found.module;
+}
+
 Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files) {
     Scope* imports = nullptr;
     std::vector<Scope*> added;  // roots already visible: a module reached twice adds its names once
@@ -76,35 +144,27 @@ Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& 
         for (Decl* m : file->members) {
             auto* imp = m->as<ImportDecl>();
             if (!imp) continue;
-            std::string name = referenceName(imp);
             SourceSpan at = imp->span;
-            LoadedModule& loaded = m_modules[name];
-            if (loaded.checking) {
+            ModuleDecl* imported = findImported(imp);
+            if (imported == nullptr) continue;
+            std::string name = referenceName(imp);
+            if (m_modules[imported].checking) {
                 error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
                 continue;
             }
-            if (loaded.module == nullptr) {
+            if (!m_moduleRoots.count(imported)) {
                 if (m_importDepth >= 64) {
                     error(DiagCode::ImportCycle, at, "imports are nested deeper than 64 modules");
                     continue;
                 }
-                ModuleDecl* imported = loader ? loader(name) : nullptr;
-                if (imported == nullptr) {
-                    error(DiagCode::ModuleNotFound, at, "cannot find module '" + name + "'");
-                    m_modules.erase(name);
-                    continue;
-                }
-                loaded.module = imported;
-                loaded.checking = true;
                 ++m_importDepth;
                 Scope* saved = scope;
                 checkModule(*imported);
                 scope = saved;
                 --m_importDepth;
-                m_modules[name].checking = false;
-                m_modules[name].root = m_moduleRoots[imported];
             }
-            const LoadedModule& done = m_modules[name];
+            LoadedModule done = m_modules[imported];
+            done.module = imported;
             if (done.root == nullptr) continue;
             // What the import makes visible: the module's own declarations and what it re-exports.
             std::vector<Scope*> visible{done.root};

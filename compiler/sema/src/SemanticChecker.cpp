@@ -18,6 +18,7 @@ SemanticChecker::SemanticChecker(ast::AstContext& context, const SourceManager& 
 SemanticChecker::~SemanticChecker() = default;
 void SemanticChecker::checkModule(ast::ModuleDecl& module) { m_impl->checkModule(module); }
 void SemanticChecker::setModuleLoader(ModuleLoader loader) { m_impl->loader = std::move(loader); }
+void SemanticChecker::setModuleLocator(ModuleLocator locator) { m_impl->locator = std::move(locator); }
 void SemanticChecker::setIncludeLoader(IncludeLoader loader) { m_impl->includeLoader = std::move(loader); }
 ast::TypeContext& SemanticChecker::types() { return m_impl->types; }
 const std::vector<ast::GenericArg>& SemanticChecker::genericArguments(const ast::CallExpr* call) const {
@@ -176,9 +177,13 @@ void Checker::checkModule(ModuleDecl& module) {
     if (m_moduleRoots.count(&module)) return;  // already checked (imported twice, or checked directly)
     // The side tables grow with the AST; sized up front they do not rehash (measurable on large modules).
     m_moduleRoots[&module] = nullptr;  // an include cycle back to this file is not checked again
+    m_modules[&module].checking = true;  // an import of it from what it imports is a cycle
     std::vector<ModuleDecl*> files = moduleFiles(module);
     scope = importScope(module, files);
     Scope* root = pushScope();
+    m_modules[&module].checking = false;
+    m_modules[&module].root = root;
+    noteModuleFiles(module, files, root);
     size_t firstExtension = m_allExtensions.size();
     size_t firstAggregate = m_aggregates.size();
     // The files of one module share one scope: a part sees the primary file's declarations and vice versa.

@@ -15,6 +15,7 @@
 #include "facet/compiler/Preprocessor.h"
 #include "facet/compiler/SourceManager.h"
 #include "facet/compiler/ast/AstContext.h"
+#include "facet/compiler/sema/SemanticChecker.h"
 
 namespace facet::compiler {
 
@@ -31,6 +32,10 @@ public:
     void addFileFolder(const std::filesystem::path& dir);
     /// The module `import name;` names; null when no file matches (remembered: one lookup per name).
     ast::ModuleDecl* load(std::string_view name);
+    /// The module an import names, searched as Slang does: the importing file's folder, then the search
+    /// path; in each folder `import a.shader_toy;` tries a/shader-toy.slang then a/shader_toy.slang, and
+    /// `import "dir/file";` dir/file.slang then dir/file. Not found: what was tried, for the error.
+    ModuleLookup locate(const ModuleRequest& request);
     /// The file `__include "path";` at `from` names; null when there is none.
     ast::ModuleDecl* loadPart(std::string_view path, SourceLoc from);
     /// A module given by its file path (the file facetc or Session::loadModuleFromFile is asked for).
@@ -64,6 +69,7 @@ private:
     std::vector<std::filesystem::path> m_searchPath;
     size_t m_fileFolders = 0;  // the first entries of m_searchPath that addFileFolder put there
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_byName;
+    std::map<std::string, ModuleLookup, std::less<>> m_located;  // by importing folder and request
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_parts;   // by canonical path
     std::map<std::string, ast::ModuleDecl*, std::less<>> m_byPath;  // modules by canonical path
     std::vector<ast::ModuleDecl*> m_loadOrder;

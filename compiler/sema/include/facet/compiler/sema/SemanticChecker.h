@@ -5,6 +5,7 @@
 // something was diagnosed) and every declaration a DeclInfo.
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -60,6 +61,28 @@ using ModuleLoader = std::function<ast::ModuleDecl*(std::string_view name)>;
 /// when there is none. A loader may return the same ModuleDecl for the same file; each is collected once.
 using IncludeLoader = std::function<ast::ModuleDecl*(std::string_view path, SourceLoc from)>;
 
+/// What an `import` asks for, as a ModuleLocator sees it.
+struct ModuleRequest {
+    std::string_view name;    // `a.b` as "a.b"; the string of `import "dir/file.slang";`
+    bool isFileName = false;  // the string form (a path, perhaps without its .slang)
+    SourceLoc from;           // the import: the importing file's folder is searched first
+};
+/// What a ModuleLocator found: the module, or null and, for the error, what it tried ("looked for x.slang,
+/// y.slang in: dirA, dirB").
+struct ModuleLookup {
+    ast::ModuleDecl* module = nullptr;
+    std::string searched;
+};
+/// The full form of ModuleLoader (the driver's and the Session's): one lookup per request; the same file
+/// reached by two spellings must be the same ModuleDecl (the checker checks it once).
+using ModuleLocator = std::function<ModuleLookup(const ModuleRequest& request)>;
+
+/// `a.b` as "a.b", or the string of the `"file"` form.
+std::string moduleReferenceName(const ast::ModuleReferenceDecl& ref);
+/// The files an `__include` may name, in the order tried: `__include a.b_c;` is a/b-c.slang (Slang maps an
+/// identifier's underscores to hyphens), then a/b_c.slang; `__include "part";` is part.slang, then part.
+std::vector<std::string> includePathCandidates(const ast::IncludeDecl& include);
+
 /// One data member of a concrete struct type, as the layout stage needs it: its type with the struct's generic
 /// arguments substituted and associated types normalised. The declaration belongs to the AST.
 struct FieldInfo {
@@ -81,6 +104,9 @@ public:
     void checkModule(ast::ModuleDecl& module);
     /// How `import` finds modules; without one, every import is diagnosed as not found.
     void setModuleLoader(ModuleLoader loader);
+    /// The same with the request's form and place and a description of what was searched (used over the
+    /// plain loader when both are set).
+    void setModuleLocator(ModuleLocator locator);
     /// How `__include` finds the other files of a module; without one, every include is diagnosed.
     void setIncludeLoader(IncludeLoader loader);
 
