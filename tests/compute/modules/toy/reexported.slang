@@ -1,0 +1,2 @@
+// Re-exported by toy-all.slang.
+int exported(int x) { return x * x * x; }
