@@ -83,7 +83,7 @@ std::vector<std::string> importCandidates(const ModuleRequest& request) {
 ModuleLookup ModuleFinder::locate(const ModuleRequest& request) {
     std::vector<fs::path> folders;
     if (const SourceFile* importer = m_sources.fileOf(request.from))
-        if (!importer->path.empty()) folders.push_back(fs::path(importer->path).parent_path());
+        if (fs::path(importer->path).has_parent_path()) folders.push_back(fs::path(importer->path).parent_path());
     for (const fs::path& dir : m_searchPath)
         if (std::find(folders.begin(), folders.end(), dir) == folders.end()) folders.push_back(dir);
     std::string key = (folders.empty() ? std::string() : folders.front().string()) + '\n' +

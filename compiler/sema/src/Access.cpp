@@ -62,7 +62,8 @@ void Checker::noteModuleFiles(ModuleDecl& primary, const std::vector<ModuleDecl*
                       "interface requirement '" + std::string(decl->name.text()) + "' cannot be private");
         });
     }
-    if (!controlled) m_legacyModules.insert(&primary);
+    if (controlled) m_anyAccessControl = true;
+    else m_legacyModules.insert(&primary);
 }
 
 ModuleDecl* Checker::moduleOfDecl(const Decl* decl) const {
@@ -103,7 +104,7 @@ const Decl* Checker::privateOwner(const Decl* member) {
 }
 
 bool Checker::isAccessible(const Decl* decl) {
-    if (!isAccessControlled(*decl)) return true;
+    if (!m_anyAccessControl || !isAccessControlled(*decl)) return true;  // no modifier anywhere: all public
     Access access = accessOf(decl);
     if (access == Access::Public) return true;
     if (access == Access::Private) {
@@ -120,7 +121,7 @@ bool Checker::isAccessible(const Decl* decl) {
 }
 
 void Checker::checkAccess(const Expr& at, Decl* decl) {
-    if (isAccessible(decl) || !m_accessReported.insert(&at).second) return;
+    if (isAccessible(decl) || !m_accessReported.insert({uint64_t(at.span.begin.raw), decl}).second) return;
     std::string name(decl->name.text());
     Access access = accessOf(decl);
     std::string message;

@@ -5,6 +5,7 @@
 // CheckStmts.cpp.
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -362,7 +363,9 @@ private:
     std::unordered_map<const ModuleDecl*, ModuleDecl*> m_primaryOf;  // each file -> its module's primary file
     std::unordered_map<const Scope*, ModuleDecl*> m_moduleOfRoot;    // each module's root scope -> its primary file
     std::unordered_set<const ModuleDecl*> m_legacyModules;           // written without access modifiers
-    std::unordered_set<const Expr*> m_accessReported;
+    /// Uses already diagnosed, by (where, what): a call and its callee name resolve to the same declaration.
+    std::set<std::pair<uint64_t, const Decl*>> m_accessReported;
+    bool m_anyAccessControl = false;  // some module checked so far writes an access modifier
     /// The one scope all blocks of a namespace share, by (enclosing scope, name): a reopened block sees what
     /// the earlier ones declared.
     std::map<std::pair<Scope*, std::string_view>, Scope*> m_namespaceScopes;
