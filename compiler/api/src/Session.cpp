@@ -320,6 +320,7 @@ Result<TypeRef> Session::findType(const Module& module, std::string_view typeExp
     ast::ModuleDecl* query = m_impl->finder->loadSource(name, text);
     if (!query) return m_impl->failure("cannot parse the type '" + std::string(typeExpression) + "'");
     m_impl->typeQueries.insert(query);
+    m_impl->checker->ignoreAccessIn(*query);  // names resolve as inside the module: its internal types too
     m_impl->checker->checkModule(*query);
     if (m_impl->diagnostics.hasErrors()) return m_impl->failure("unknown type '" + std::string(typeExpression) + "'");
     m_impl->keepWarnings();

@@ -117,7 +117,7 @@ bool Checker::isAccessible(const Decl* decl) {
     }
     ModuleDecl* from = moduleOfScope(scope);
     ModuleDecl* owner = moduleOfDecl(decl);
-    return from == nullptr || owner == nullptr || from == owner;
+    return from == nullptr || owner == nullptr || from == owner || m_unrestricted.count(from);
 }
 
 void Checker::checkAccess(const Expr& at, Decl* decl) {

@@ -66,6 +66,7 @@ public:
     void checkModule(ModuleDecl& module);
     ModuleLoader loader;
     ModuleLocator locator;
+    void ignoreAccessIn(const ModuleDecl& module) { m_unrestricted.insert(&module); }
     IncludeLoader includeLoader;
     // ---- Modules.cpp -----------------------------------------------------------------------------
     /// The files of the module whose primary file is `primary`: it and those it `__include`s (transitively,
@@ -365,6 +366,7 @@ private:
     std::unordered_set<const ModuleDecl*> m_legacyModules;           // written without access modifiers
     /// Uses already diagnosed, by (where, what): a call and its callee name resolve to the same declaration.
     std::set<std::pair<uint64_t, const Decl*>> m_accessReported;
+    std::unordered_set<const ModuleDecl*> m_unrestricted;  // SemanticChecker::ignoreAccessIn
     bool m_anyAccessControl = false;  // some module checked so far writes an access modifier
     /// The one scope all blocks of a namespace share, by (enclosing scope, name): a reopened block sees what
     /// the earlier ones declared.

@@ -18,6 +18,7 @@ SemanticChecker::SemanticChecker(ast::AstContext& context, const SourceManager& 
 SemanticChecker::~SemanticChecker() = default;
 void SemanticChecker::checkModule(ast::ModuleDecl& module) { m_impl->checkModule(module); }
 void SemanticChecker::setModuleLoader(ModuleLoader loader) { m_impl->loader = std::move(loader); }
+void SemanticChecker::ignoreAccessIn(const ast::ModuleDecl& module) { m_impl->ignoreAccessIn(module); }
 void SemanticChecker::setModuleLocator(ModuleLocator locator) { m_impl->locator = std::move(locator); }
 void SemanticChecker::setIncludeLoader(IncludeLoader loader) { m_impl->includeLoader = std::move(loader); }
 ast::TypeContext& SemanticChecker::types() { return m_impl->types; }

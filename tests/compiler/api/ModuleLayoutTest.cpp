@@ -172,5 +172,16 @@ TEST(ModuleLayout, PrivateIsVisibleInTheTypeItsNestedTypesAndExtensions) {
     EXPECT_EQ(errors.find("E0506"), errors.rfind("E0506")) << errors;
 }
 
+TEST(ModuleLayout, TypeQueriesSeeTheModulesInternalTypes) {
+    // Session::findType resolves a type as inside the module: its internal types are found.
+    Tree tree({{"lib.slang", "module lib;\npublic struct Shown { public float x; };\nstruct Inner { float y; };\n"},
+               {"unused.slang", ""}});
+    Session session;
+    auto module = session.loadModuleFromFile(tree.path("lib.slang"));
+    ASSERT_TRUE(module.ok()) << module.message();
+    EXPECT_TRUE(session.findType(*module.value(), "Inner").ok());
+    EXPECT_TRUE(session.findType(*module.value(), "Shown").ok());
+}
+
 }  // namespace
 }  // namespace facet::compiler::testing

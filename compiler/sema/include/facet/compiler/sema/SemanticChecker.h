@@ -107,6 +107,9 @@ public:
     /// The same with the request's form and place and a description of what was searched (used over the
     /// plain loader when both are set).
     void setModuleLocator(ModuleLocator locator);
+    /// Code in `module` may name every declaration of what it imports, whatever its access (the Session's type
+    /// queries, which resolve names as inside the module they query). Call before checking it.
+    void ignoreAccessIn(const ast::ModuleDecl& module);
     /// How `__include` finds the other files of a module; without one, every include is diagnosed.
     void setIncludeLoader(IncludeLoader loader);
 
