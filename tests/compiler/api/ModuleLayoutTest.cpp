@@ -183,5 +183,20 @@ TEST(ModuleLayout, TypeQueriesSeeTheModulesInternalTypes) {
     EXPECT_TRUE(session.findType(*module.value(), "Shown").ok());
 }
 
+TEST(ModuleLayout, SessionLoadModuleTakesAModuleName) {
+    Tree tree({{"lib/shader-toy.slang", "float toy() { return 1; }\n"}, {"lib/sub/deep_one.slang", ""}});
+    SessionDesc desc;
+    desc.searchPaths = {tree.path("lib")};
+    Session session(desc);
+    auto toy = session.loadModule("shader_toy");
+    ASSERT_TRUE(toy.ok()) << toy.message();
+    EXPECT_TRUE(session.loadModule("sub.deep_one").ok());
+    EXPECT_EQ(session.loadModule("shader-toy.slang").value(), toy.value());  // one file, one module
+    auto missing = session.loadModule("no_such");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_TRUE(has(missing.message(), "E0501") && has(missing.message(), "'no-such.slang', 'no_such.slang'"))
+        << missing.message();
+}
+
 }  // namespace
 }  // namespace facet::compiler::testing
