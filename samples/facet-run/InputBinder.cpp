@@ -1,6 +1,7 @@
 #include "InputBinder.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string_view>
@@ -62,6 +63,31 @@ bool isCbufferNode(const TypeLayout& node) {
 uint32_t uniformBufferBytes(const TypeLayout& constantBuffer) {
     uint32_t size = constantBuffer.element.empty() ? 0 : constantBuffer.element[0].size;
     return std::max<uint32_t>(16, roundUp(size, 16));
+}
+
+/// Bytes of one scalar (or vector component) of the node: its scalar type's width, 4 when it has none.
+uint32_t scalarBytes(const TypeLayout& node) {
+    using compiler::ast::ScalarKind;
+    if (!node.type) return 4;
+    switch (node.type->scalar) {
+        case ScalarKind::Int8:
+        case ScalarKind::UInt8:
+            return 1;
+        case ScalarKind::Int16:
+        case ScalarKind::UInt16:
+        case ScalarKind::Half:
+            return 2;
+        case ScalarKind::Int64:
+        case ScalarKind::UInt64:
+        case ScalarKind::Double:
+            return 8;
+        default:
+            return 4;
+    }
+}
+
+bool isFloatingNode(const TypeLayout& node) {
+    return node.type && compiler::ast::isFloatScalar(node.type->scalar);
 }
 
 Error at(const DirectiveLocation& location, const std::string& message) {
@@ -130,9 +156,10 @@ Result<InputBinder::Place> InputBinder::enterField(const Place& at, const std::s
         // One component of a vector, named as the shader names it (x, y, z, w or r, g, b, a).
         size_t component = std::string_view("xyzw").find(field[0]);
         if (component == std::string_view::npos) component = std::string_view("rgba").find(field[0]);
-        if (component != std::string_view::npos && component * 4 < from.node->size) {
+        const uint32_t width = scalarBytes(*from.node);
+        if (component != std::string_view::npos && component * width < from.node->size) {
             Place next = from;
-            next.offset = from.offset + uint32_t(component) * 4;
+            next.offset = from.offset + uint32_t(component) * width;
             next.component = uint32_t(component);
             next.name = join(from.name, field);
             return next;
@@ -263,8 +290,14 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
         case InputValue::Kind::Object:
             status = writeObject(place, value);
             break;
-        case InputValue::Kind::StorageTexture:
+        case InputValue::Kind::Array:
+            status = writeArray(place, value);
+            break;
+        case InputValue::Kind::Texture:
             status = writeTexture(place, value);
+            break;
+        case InputValue::Kind::Sampler:
+            status = writeSampler(place, value);
             break;
     }
     if (status.ok() || status.message().find(": error: ") != std::string::npos) return status;
@@ -277,35 +310,96 @@ Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
         return makeError(describe(place.name, node) + " is not a storage buffer: a ubuffer cannot fill it");
     Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageBuffer);
     if (!slot.ok()) return slot.error();
-    if (!node.element.empty()) {  // structured buffers: the directive's stride must be the element's std430 stride
-        const TypeLayout& element = node.element[0];
-        uint32_t stride = roundUp(element.size, element.alignment);
-        if (value.stride != stride)
-            return makeError("size mismatch: the ubuffer's stride is " + std::to_string(value.stride) + " bytes but " +
-                             describe(place.name, node) + " has " + std::to_string(stride) + "-byte elements (std430)");
-    }
     if (value.words.empty()) return makeError("the ubuffer for " + describe(place.name, node) + " has no data");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a buffer twice");
     contents.set = true;
     contents.output = value.output;
+    // The data is raw words whatever the stride says (as in Slang's harness, where a structured buffer of a
+    // larger element is filled from a stride-4 word list); the buffer is padded with zeros to whole elements.
     contents.words = value.words;
-    if (value.output) m_outputs.push_back({place.block, slot.value(), place.element, place.name});
+    contents.givenWords = value.words.size();
+    if (!node.element.empty()) {
+        const TypeLayout& element = node.element[0];
+        const uint32_t strideWords = roundUp(element.size, element.alignment) / 4;
+        if (strideWords > 0 && contents.words.size() % strideWords != 0)
+            contents.words.resize((contents.words.size() / strideWords + 1) * strideWords, 0u);
+    }
+    contents.location = value.location.text();
+    if (value.output) m_outputs.push_back({place.block, slot.value(), place.element, place.name, place.node});
     return {};
 }
 
 Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
-    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageImage);
-    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a storage image: a RWTexture2D cannot fill it");
+    const TextureInput& texture = value.texture;
+    const layout::SlotKind kind = texture.writable ? layout::SlotKind::StorageImage : layout::SlotKind::SampledTexture;
+    Result<uint32_t> slot = slotAt(place, kind);
+    if (!slot.ok())
+        return makeError(describe(place.name, node) + " is not a " +
+                         (texture.writable ? "storage image" : "sampled texture") + ": a " + texture.kindName +
+                         " cannot fill it");
+    const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
+    using layout::TextureShape;
+    const bool arrayed = texture.arrayLength > 0;
+    TextureShape wanted = texture.cube    ? (arrayed ? TextureShape::TextureCubeArray : TextureShape::TextureCube)
+                          : texture.dimension == 1 ? TextureShape::Texture1D
+                          : texture.dimension == 3 ? TextureShape::Texture3D
+                          : arrayed                ? TextureShape::Texture2DArray
+                                                   : TextureShape::Texture2D;
+    if (slotLayout.textureShape != wanted)
+        return makeError("shape mismatch: a " + texture.kindName + (arrayed ? " with arrayLength" : "") + " for " +
+                         describe(place.name, node) + ", a " + layout::textureShapeName(slotLayout.textureShape) +
+                         " slot");
+    // The RHI's textures are 2D and cube maps (rhi/Types.h): anything else is named here, at the directive.
+    if (texture.dimension != 2 || arrayed)
+        return makeError(texture.kindName + (arrayed ? " with arrayLength" : "") +
+                         ": the RHI makes 2D and cube textures only");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a texture twice");
     contents.set = true;
     contents.texture = true;
-    contents.textureSize = value.textureSize;
-    contents.textureFormat = value.textureFormat;
-    contents.contentOne = value.contentOne;
+    contents.textureInput = texture;
     contents.location = value.location.text();
+    return {};
+}
+
+Status InputBinder::writeSampler(const Place& place, const InputValue& value) {
+    const TypeLayout& node = *place.node;
+    Result<uint32_t> slot = slotAt(place, layout::SlotKind::Sampler);
+    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a sampler: a Sampler cannot fill it");
+    const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
+    // Slang's tests give a SamplerComparisonState a plain `Sampler` as often as `Sampler(depthCompare)`: the
+    // slot decides, so the sampler always compares where the shader compares (and never where it does not).
+    if (value.depthCompare && !slotLayout.comparison)
+        return makeError(describe(place.name, node) + " is a SamplerState: a Sampler(depthCompare) cannot fill it");
+    SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
+    if (contents.set) return makeError(describe(place.name, node) + " is given a sampler twice");
+    contents.set = true;
+    contents.sampler = true;
+    contents.depthCompare = slotLayout.comparison;
+    contents.pointFiltering = value.pointFiltering;
+    contents.location = value.location.text();
+    return {};
+}
+
+Status InputBinder::writeArray(const Place& place, const InputValue& value) {
+    Result<Place> inside = enterContainer(place);
+    if (!inside.ok()) return inside.error();
+    const Place& target = inside.value();
+    const TypeLayout& node = *target.node;
+    if (node.kind != LayoutKind::Array || node.unsized)
+        return makeError(describe(place.name, node) + " is not a sized array: a [...] value cannot fill it");
+    // Slang's harness fills the elements given; the others keep zero (a resource element left out is reported
+    // by checkComplete).
+    if (value.fields.size() > node.arrayCount)
+        return makeError("size mismatch: " + std::to_string(value.fields.size()) + " elements for " +
+                         describe(place.name, node) + ", which has " + std::to_string(node.arrayCount));
+    for (size_t i = 0; i < value.fields.size(); ++i) {
+        Result<Place> element = enterIndex(target, uint32_t(i));
+        if (!element.ok()) return at(value.fields[i].location, element.error().message);
+        FACET_TRY(write(element.value(), value.fields[i]));
+    }
     return {};
 }
 
@@ -317,9 +411,12 @@ Status InputBinder::writeUniformBlock(const Place& place, const InputValue& valu
         const char* what = value.kind == InputValue::Kind::UniformBlock ? "a cbuffer(...)" : "uniform data";
         return makeError(describe(place.name, *place.node) + " holds no plain data for " + std::string(what));
     }
+    const bool scalarPlace = node.kind == LayoutKind::Scalar || inside.value().component != ~0u;
+    if (!value.literal.empty() && scalarPlace)
+        return writeLiteral(inside.value(), value, scalarBytes(node), isFloatingNode(node));
     // Raw words for a whole uniform buffer may run into its final padding (the buffer is rounded to 16 bytes).
     uint32_t room = place.node->kind == LayoutKind::ConstantBuffer ? uniformBufferBytes(*place.node)
-                    : inside.value().component != ~0u              ? 4
+                    : inside.value().component != ~0u              ? scalarBytes(node)
                                                                    : node.size;
     return writeData(inside.value(), value.words, room);
 }
@@ -332,40 +429,106 @@ Status InputBinder::writeObject(const Place& place, const InputValue& value) {
     if (!value.typeName.empty() && node.type &&
         withoutSpaces(value.typeName) != withoutSpaces(compiler::ast::typeName(node.type)))
         return makeError("type mismatch: 'new " + value.typeName + "' for " + describe(place.name, node));
+    const uint32_t componentBytes = scalarBytes(node);
     size_t expected = node.kind == LayoutKind::Struct   ? node.fields.size()
                       : node.kind == LayoutKind::Array  ? node.arrayCount
-                      : node.kind == LayoutKind::Vector ? node.size / 4
+                      : node.kind == LayoutKind::Vector ? node.size / componentBytes
                                                         : 0;
     if (node.kind != LayoutKind::Struct && node.kind != LayoutKind::Array && node.kind != LayoutKind::Vector)
         return makeError(describe(place.name, node) + " cannot take a {...} value (give its words with uniform(...))");
-    if (value.fields.size() != expected)
+    const bool named = std::any_of(value.fields.begin(), value.fields.end(),
+                                   [](const InputValue& field) { return !field.fieldName.empty(); });
+    // Fields in order must all be given (a missing one is a mistake facet-run names); fields by name may be
+    // any subset, as in Slang's harness, the others keeping zero.
+    if (!named && value.fields.size() != expected)
         return makeError("size mismatch: " + std::to_string(value.fields.size()) + " values for " +
                          describe(place.name, node) + ", which has " + std::to_string(expected) +
                          (node.kind == LayoutKind::Struct ? " fields" : " elements"));
-    for (size_t i = 0; i < expected; ++i) {
+    if (named && node.kind != LayoutKind::Struct)
+        return makeError(describe(place.name, node) + " has no fields: 'name: value' fills struct fields only");
+    size_t nextInOrder = 0;
+    for (size_t i = 0; i < value.fields.size(); ++i) {
         const InputValue& field = value.fields[i];
-        if (node.kind == LayoutKind::Vector) {  // a vector's components: one word each, 4 bytes apart
+        if (node.kind == LayoutKind::Vector) {  // a vector's components: one number each, at the scalar's width
             if (field.kind != InputValue::Kind::UniformWords || field.words.size() != 1)
                 return at(field.location, "a vector's components are single numbers");
             Place component = target;
-            component.offset += uint32_t(i) * 4;
+            component.offset += uint32_t(i) * componentBytes;
             component.name += "[" + std::to_string(i) + "]";
-            FACET_TRY(writeData(component, field.words, 4));
+            FACET_TRY(field.literal.empty() ? writeData(component, field.words, componentBytes)
+                                            : writeLiteral(component, field, componentBytes, isFloatingNode(node)));
             continue;
         }
-        Result<Place> part =
-            node.kind == LayoutKind::Struct ? enterField(target, node.fields[i].name) : enterIndex(target, uint32_t(i));
+        Result<Place> part = makeError("");
+        if (node.kind == LayoutKind::Array) {
+            part = enterIndex(target, uint32_t(i));
+        } else {
+            size_t index = nextInOrder;
+            if (!field.fieldName.empty()) {
+                index = node.fields.size();
+                for (size_t f = 0; f < node.fields.size(); ++f)
+                    if (node.fields[f].name == field.fieldName) index = f;
+                if (index == node.fields.size())
+                    return at(field.location, describe(target.name, node) + " has no field '" + field.fieldName + "'");
+            }
+            if (index >= node.fields.size())
+                return at(field.location, "size mismatch: more values than " + describe(target.name, node) +
+                                              " has fields (" + std::to_string(node.fields.size()) + ")");
+            nextInOrder = index + 1;
+            part = enterField(target, node.fields[index].name);
+        }
         if (!part.ok()) return at(field.location, part.error().message);
         FACET_TRY(write(part.value(), field));
     }
     return {};
 }
 
+Status InputBinder::writeLiteral(const Place& place, const InputValue& value, uint32_t bytes, bool floating) {
+    const std::string& text = value.literal;
+    const bool hex = text.find("0x") != std::string::npos || text.find("0X") != std::string::npos;
+    const bool floatText = !hex && text.find_first_of(".eE") != std::string::npos;
+    uint8_t data[8] = {};
+    if (bytes != 8) {  // a literal kept for a 64-bit field (TestValues.cpp) must fit in 32 bits here
+        Result<uint32_t> word = parseDataWord(text);
+        if (!word.ok()) return makeError(word.error().message + " (" + describe(place.name, *place.node) + ")");
+    }
+    if (bytes == 4) return writeData(place, value.words, 4);
+    if (bytes == 8) {
+        std::string digits = text;
+        if (!digits.empty() && (digits.back() == 'f' || digits.back() == 'F')) digits.pop_back();
+        if (floatText || (floating && !hex)) {
+            double number = std::strtod(digits.c_str(), nullptr);  // the literal at double precision
+            std::memcpy(data, &number, 8);
+        } else {
+            int64_t number = text[0] == '-' ? std::strtoll(digits.c_str(), nullptr, 0)
+                                            : int64_t(std::strtoull(digits.c_str(), nullptr, 0));
+            std::memcpy(data, &number, 8);
+        }
+        return writeBytes(place, data, 8, 8);
+    }
+    // 1- and 2-byte scalars take an integer literal that fits (half bits written as 0x3C00, as Slang's tests do).
+    if (floatText)
+        return makeError("'" + text + "' for " + describe(place.name, *place.node) + ": a " + std::to_string(bytes * 8) +
+                         "-bit field takes its bits as an integer (a half 1.0 is 0x3C00)");
+    const uint32_t word = value.words[0];
+    const uint32_t bits = bytes * 8;
+    const uint32_t high = word >> bits;
+    const bool negative = (word >> (bits - 1)) == (0xFFFFFFFFu >> (bits - 1));  // sign-extended
+    if (high != 0 && !negative)
+        return makeError("'" + text + "' does not fit in " + describe(place.name, *place.node) + " (" +
+                         std::to_string(bits) + " bits)");
+    std::memcpy(data, &word, bytes);  // the low bytes (little-endian)
+    return writeBytes(place, data, bytes, bytes);
+}
+
 Status InputBinder::writeData(const Place& place, const std::vector<uint32_t>& words, uint32_t room) {
-    uint64_t bytes = uint64_t(words.size()) * 4;
+    return writeBytes(place, words.data(), uint64_t(words.size()) * 4, room);
+}
+
+Status InputBinder::writeBytes(const Place& place, const void* source, uint64_t bytes, uint32_t room) {
     const TypeLayout& node = *place.node;
     if (bytes > room)
-        return makeError("size mismatch: " + std::to_string(words.size()) + " words (" + std::to_string(bytes) +
+        return makeError("size mismatch: " + std::to_string(bytes / 4) + " words (" + std::to_string(bytes) +
                          " bytes) for " + describe(place.name, node) + " of " + std::to_string(room) + " bytes");
     uint8_t* target = nullptr;
     size_t targetSize = 0;
@@ -382,7 +545,7 @@ Status InputBinder::writeData(const Place& place, const std::vector<uint32_t>& w
     if (place.offset + bytes > targetSize)
         return makeError("internal: " + describe(place.name, node) + " at offset " + std::to_string(place.offset) +
                          " lies outside its uniform data (" + std::to_string(targetSize) + " bytes)");
-    if (bytes) std::memcpy(target + place.offset, words.data(), bytes);
+    if (bytes) std::memcpy(target + place.offset, source, bytes);
     return {};
 }
 
@@ -393,10 +556,8 @@ Status InputBinder::checkComplete() const {
             const layout::SlotLayout& slot = block.slots[s];
             std::string where = "'" + slot.name + "' (a " + layout::slotKindName(slot.kind) + " slot of block '" +
                                 contents.block->parameterName + "')";
-            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer &&
-                !(slot.kind == layout::SlotKind::StorageImage && slot.textureShape == layout::TextureShape::Texture2D))
-                return makeError("unsupported parameter " + where +
-                                 ": facet-run fills buffers, uniform data and RWTexture2D only");
+            if (slot.kind == layout::SlotKind::CombinedTextureSampler)
+                return makeError("unsupported parameter " + where + ": facet-run fills no combined texture-samplers");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)
                 if (!contents.slots[s][e].set)
                     return makeError("shader parameter " + where +
