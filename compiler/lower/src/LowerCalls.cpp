@@ -3,6 +3,8 @@
 // bound (WitnessCall, resolved by specialization).
 #include "LowererImpl.h"
 
+#include "facet/compiler/sema/CoreMethods.h"
+
 namespace facet::compiler::lower {
 
 namespace {
@@ -26,6 +28,8 @@ bool isByReference(const ir::Param& p) { return p.direction != ir::ParamDirectio
 }  // namespace
 
 ir::Expr* Lowerer::lowerCall(CallExpr* call) {
+    if (sema::CoreMethod method = m_checker.coreMethod(call); method != sema::CoreMethod::None)
+        return lowerCoreMethod(call, method);
     std::vector<ir::Expr*> args;
     for (Expr* a : call->args) args.push_back(lowerExpr(a));
     std::vector<Type*> argTypes;

@@ -47,6 +47,8 @@ public:
     ir::Expr* lowerName(Expr* expr, Decl* decl);
     ir::Expr* lowerMember(Expr* expr, Expr* base, Identifier member);
     ir::Expr* lowerCall(CallExpr* call);
+    /// LowerCoreMethods.cpp: `a.add(b)`, `i.toInt()` ... (a core interface's requirement) as the builtin operation.
+    ir::Expr* lowerCoreMethod(CallExpr* call, sema::CoreMethod method);
     ir::Expr* lowerBinary(BinaryExpr* expr);
     ir::Expr* lowerUnary(UnaryExpr* expr, bool discarded);
     ir::Expr* lowerAssign(AssignExpr* expr, bool discarded);

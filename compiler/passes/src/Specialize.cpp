@@ -318,10 +318,37 @@ private:
                     break;
                 }
                 case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
-                case ExprOp::Binary: checkGenericComparison(*out); break;
+                case ExprOp::Binary:
+                    if (out->index != 0) readComparisonAsSlang(*out);
+                    if (out->op == ExprOp::Binary) checkGenericComparison(*out);
+                    break;
                 default: break;
             }
             return out;
+        }
+
+        /// `a.lessThan(b)` / `a.equals(b)` written on a generic T (Ir.h's kCompare*), now that T is known: on
+        /// a vector, Slang's core module compares the first elements, or all of them (`all(a == b)`).
+        void readComparisonAsSlang(ir::Expr& e) {
+            const uint32_t how = e.index;
+            e.index = 0;
+            if (e.operands.size() != 2 || !e.operands[0]->type || e.operands[0]->type->kind != TypeKind::Vector) return;
+            Type* vector = e.operands[0]->type;
+            if (how == ir::kCompareAllElements) {
+                ir::Expr* equal = s.m_out->newExpr(ExprOp::Binary, s.m_types.withElement(vector, ScalarKind::Bool), e.loc);
+                equal->binaryOp = e.binaryOp;
+                equal->operands = e.operands;
+                e.op = ExprOp::Intrinsic;
+                e.name = "all";
+                e.operands = {equal};
+                return;
+            }
+            for (ir::Expr*& operand : e.operands) {
+                ir::Expr* first = s.m_out->newExpr(ExprOp::Index, s.m_types.scalar(vector->scalar), e.loc);
+                ir::Expr* zero = s.m_out->newExpr(ExprOp::ConstInt, s.m_types.scalar(ScalarKind::Int), e.loc);
+                first->operands = {operand, zero};
+                operand = first;
+            }
         }
 
         /// A comparison written on a generic `T : IComparable` gives one bool; specialized with a vector it

@@ -52,6 +52,7 @@ Type* Checker::checkCall(CallExpr* expr) {
         case Callee::Kind::Functions: return callFunctions(expr, callee, args);
         case Callee::Kind::Intrinsic: return callIntrinsic(expr, callee, args);
         case Callee::Kind::Construct: return construct(expr, callee.type, args);
+        case Callee::Kind::CoreMethod: return callCoreMethod(expr, callee, args);
         case Callee::Kind::ResourceMethod: {
             for (Type* a : args)
                 if (a->isError()) return types.errorType();
@@ -174,6 +175,10 @@ Callee Checker::resolveCallee(Expr* expr) {
                 return c;
             }
             Found f = lookupMember(owner, member.text());
+            if (f.decls.empty() && base->kind != TypeKind::TypeOf && coreMethodCallee(owner, member.text(), c)) {
+                expr->type = types.overloads();  // `a.add(b)`: a core interface's requirement
+                return c;
+            }
             if (f.decls.empty()) {
                 expr->type = memberType(base, member, *expr);  // diagnoses the missing member
                 return c;

@@ -12,6 +12,7 @@
 
 #include "facet/compiler/sema/Builtins.h"
 #include "facet/compiler/sema/Conversions.h"
+#include "facet/compiler/sema/CoreMethods.h"
 #include "facet/compiler/sema/SemanticChecker.h"
 #include "CoreInterfaces.h"
 
@@ -43,12 +44,12 @@ struct Found {
 
 /// What the callee of a call denotes.
 struct Callee {
-    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct };
+    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct, CoreMethod };
     Kind kind = Kind::Error;
     std::vector<Decl*> functions;
     Substitution subst;
     const Intrinsic* intrinsic = nullptr;
-    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed
+    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed; CoreMethod: `this`
     std::string_view name;
     std::vector<GenericArg> explicitArgs;
     bool hasExplicitArgs = false;
@@ -271,6 +272,11 @@ public:
     Type* genericIntrinsic(const Intrinsic& intrinsic, const std::vector<Type*>& args);
     /// `T.maxValue` / `T.minValue` (IRangedValue): the type of the value, or null.
     Type* rangedValue(Type* owner, std::string_view member);
+    // ---- CoreMethodCalls.cpp: `a.add(b)`, `t.toInt()` (the core interfaces' requirement methods) ----------
+    /// True (and `c` set) when `name` is a requirement method of a core interface that `owner` conforms to.
+    bool coreMethodCallee(Type* owner, std::string_view name, Callee& c);
+    Type* callCoreMethod(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args);
+    std::unordered_map<const CallExpr*, CoreMethod> coreMethodCalls;
     /// E0350 when a struct or extension declares a core interface that only builtin types can conform to.
     void checkCoreConformance(AggregateDecl* agg, uint32_t baseIndex, InterfaceDecl* iface);
     /// E0352 when `name` (undeclared) is one of the autodiff operators that request a derivative

@@ -15,13 +15,57 @@ using ast::TypeKind;
 
 namespace {
 
-// Scalar to scalar: widening along bool < int < uint < int64 < uint64 < half < float < double is cheap and
-// ordered so that the nearest wider type wins; narrowing is allowed (HLSL does) but costs more than any
-// widening, so an exact or widening overload is always preferred.
+// Scalar to scalar, ranked as Slang ranks its builtin conversions (its kConversionCost table): a promotion
+// within a kind (int -> int64, half -> float) is cheapest, then unsigned -> wider signed, signed -> unsigned,
+// same-size unsigned -> signed, then integer -> float and integer -> half; every narrowing (float -> int,
+// int64 -> int, double -> float) is allowed, as HLSL does, but dearer than any of these, so an exact or
+// lossless overload always wins, and `uint` picks an `int` overload over a `float` one. Within a class the
+// nearer type wins by a few points.
+enum class NumberKind : uint8_t { Bool, Signed, Unsigned, Float };
+
+NumberKind numberKind(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::Bool: return NumberKind::Bool;
+        case ScalarKind::Int8:
+        case ScalarKind::Int16:
+        case ScalarKind::Int:
+        case ScalarKind::Int64: return NumberKind::Signed;
+        case ScalarKind::UInt8:
+        case ScalarKind::UInt16:
+        case ScalarKind::UInt:
+        case ScalarKind::UInt64: return NumberKind::Unsigned;
+        default: return NumberKind::Float;
+    }
+}
+
+int scalarBits(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::Bool: return 1;
+        case ScalarKind::Int8:
+        case ScalarKind::UInt8: return 8;
+        case ScalarKind::Int16:
+        case ScalarKind::UInt16:
+        case ScalarKind::Half: return 16;
+        case ScalarKind::Int64:
+        case ScalarKind::UInt64:
+        case ScalarKind::Double: return 64;
+        default: return 32;
+    }
+}
+
 int scalarCost(ScalarKind from, ScalarKind to) {
     if (from == to) return 0;
-    int f = int(from), t = int(to);
-    return t > f ? 10 + (t - f) : 100 + (f - t);
+    constexpr int kNarrowing = 900;
+    const NumberKind fk = numberKind(from), tk = numberKind(to);
+    const int fb = scalarBits(from), tb = scalarBits(to);
+    const int step = (tb > fb ? tb - fb : fb - tb) / 8;  // the nearer of two wider types wins
+    if (fk == NumberKind::Bool) return (tk == NumberKind::Float ? 400 : 120) + step;
+    if (tk == NumberKind::Bool) return kNarrowing;
+    if (fk == NumberKind::Float) return tk == NumberKind::Float && tb > fb ? 150 + step : kNarrowing + step;
+    if (tk == NumberKind::Float) return (tb >= 32 ? 400 : 500) + step;
+    if (fk == tk) return tb > fb ? 150 + step : kNarrowing + step;
+    if (fk == NumberKind::Unsigned) return tb > fb ? 200 + step : tb == fb ? 300 : kNarrowing + step;
+    return tb >= fb ? 250 + step : kNarrowing + step;  // signed -> unsigned
 }
 
 // True when `base`, the base struct of `derived`'s declaration (written with its generic parameters: the
@@ -48,6 +92,8 @@ bool isBaseSeenAs(const Type* base, const Type* derived, const Type* to) {
 }  // namespace
 
 int conversionCost(const Type* from, const Type* to) {
+    // Dropping vector or matrix elements costs more than any element conversion, narrowing included.
+    constexpr int kTruncation = 2000;
     if (from == to) return 0;
     if (from->isError() || to->isError()) return 0;
     if (from->isNumericShape() && to->isNumericShape()) {
@@ -58,12 +104,12 @@ int conversionCost(const Type* from, const Type* to) {
         if (from->kind == TypeKind::Scalar) return to->kind == TypeKind::Scalar ? elem : elem + 20;  // splat
         if (from->kind == TypeKind::Vector && to->kind == TypeKind::Vector) {
             if (from->cols == to->cols) return elem;
-            return from->cols > to->cols ? elem + 500 : kNoConversion;  // truncation only
+            return from->cols > to->cols ? elem + kTruncation : kNoConversion;  // truncation only
         }
-        if (from->kind == TypeKind::Vector && to->kind == TypeKind::Scalar) return from->cols == 1 ? elem + 1 : elem + 500;
+        if (from->kind == TypeKind::Vector && to->kind == TypeKind::Scalar) return from->cols == 1 ? elem + 1 : elem + kTruncation;
         if (from->kind == TypeKind::Matrix && to->kind == TypeKind::Matrix) {
             if (from->rows == to->rows && from->cols == to->cols) return elem;
-            return from->rows >= to->rows && from->cols >= to->cols ? elem + 500 : kNoConversion;
+            return from->rows >= to->rows && from->cols >= to->cols ? elem + kTruncation : kNoConversion;
         }
         return kNoConversion;
     }

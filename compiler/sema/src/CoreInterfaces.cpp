@@ -81,6 +81,16 @@ std::string_view coreInterfaceName(CoreInterface c) { return kCore[uint32_t(c)].
 CoreSet coreInterfaceBases(CoreInterface c) { return kCore[uint32_t(c)].bases; }
 
 CoreSet builtinTypeConformances(const ast::Type* type) {
+    if (type->kind == TypeKind::Matrix) {
+        // As Slang's `extension matrix<T, R, C> : IFloat` for floating-point elements: arithmetic
+        // elementwise (`*` is componentwise, as HLSL's), so `add<T : IArithmetic>` takes a float3x3. Integer
+        // matrices have the same elementwise arithmetic; bool matrices only their default value.
+        if (type->hasSymbolicDims()) return 0;
+        CoreSet direct = coreBit(C::IDefaultInitializable);
+        if (ast::isFloatScalar(type->scalar)) direct |= coreBit(C::IFloat);
+        else if (type->scalar != ScalarKind::Bool) direct |= coreBit(C::IArithmetic);
+        return closure(direct);
+    }
     if (type->kind != TypeKind::Scalar && type->kind != TypeKind::Vector) return 0;
     const ScalarKind k = type->scalar;
     if (type->kind == TypeKind::Scalar) {

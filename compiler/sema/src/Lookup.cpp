@@ -187,8 +187,8 @@ void Checker::conformances(Type* type, std::vector<InterfaceDecl*>& out) {
         case TypeKind::Scalar:
         case TypeKind::Vector:
         case TypeKind::Matrix:
-            // The core module's conformances of builtin scalars and vectors, then what extensions add.
-            if (type->kind != TypeKind::Matrix) addBuiltinConformances(type, out);
+            // The core module's conformances of builtin scalars, vectors and matrices, then what extensions add.
+            addBuiltinConformances(type, out);
             for (const AppliedExtension& a : extensionsFor(type)) {
                 resolveHeader(a.ext);
                 bases.insert(bases.end(), info(a.ext).bases.begin(), info(a.ext).bases.end());

@@ -33,6 +33,10 @@ const ast::CallExpr* SemanticChecker::operatorCall(const ast::Expr* expr) const 
     auto it = m_impl->operatorCalls.find(expr);
     return it == m_impl->operatorCalls.end() ? nullptr : it->second;
 }
+sema::CoreMethod SemanticChecker::coreMethod(const ast::CallExpr* call) const {
+    auto it = m_impl->coreMethodCalls.find(call);
+    return it == m_impl->coreMethodCalls.end() ? sema::CoreMethod::None : it->second;
+}
 ast::Decl* SemanticChecker::resolvedDecl(const ast::Expr* expr) const {
     return expr->resolvedDecl;
 }

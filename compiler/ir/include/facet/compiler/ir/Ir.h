@@ -66,6 +66,12 @@ enum class ExprOp : uint8_t {
 };
 const char* exprOpName(ExprOp op);
 
+/// Binary comparisons written through a core requirement method on a generic `T : IComparable`
+/// (`a.lessThan(b)`, `a.equals(b)`) carry in `index` how Slang defines them once T is a vector: by the first
+/// elements, or by all of them; specialization rewrites them so (the operators themselves carry 0).
+constexpr uint32_t kCompareFirstElements = 1;
+constexpr uint32_t kCompareAllElements = 2;
+
 /// One IR expression. Payload fields are used as the op says; unused ones stay at their defaults.
 struct Expr {
     ExprOp op = ExprOp::ConstInt;

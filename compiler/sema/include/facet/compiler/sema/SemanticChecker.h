@@ -14,6 +14,7 @@
 
 namespace facet::compiler::sema {
 struct Scope;
+enum class CoreMethod : uint8_t;
 }
 
 namespace facet::compiler::ast {
@@ -95,6 +96,9 @@ public:
     /// operands are the call's arguments, or its callee's base and arguments for an instance operator); null
     /// for builtin operators. A compound assignment's call is to `operator+=` itself or to `operator+`.
     const ast::CallExpr* operatorCall(const ast::Expr* expr) const;
+    /// The core interface requirement a method call resolved to (`a.add(b)` on an int, `t.toInt()` on a
+    /// `T : IInteger`: sema/CoreMethods.h); CoreMethod::None for other calls.
+    sema::CoreMethod coreMethod(const ast::CallExpr* call) const;
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
