@@ -94,6 +94,9 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         // `T(x)` on a generic T (the core interfaces' conversion): one argument, converted.
         if (type && namesType && args.size() == 1 && (isSymbolicType(type) || isSymbolicType(args[0]->type)))
             return coerce(args[0], type);
+        // `T()` with T : IDefaultInitializable: the default of whatever type T becomes.
+        if (type && namesType && args.empty() && isTypeParameter(type) && m_checker.isDefaultInitializable(type))
+            return genericDefault(type, call->span.begin);
         if (!type || !namesType || !type->isNumericShape())
             return unsupported(*call, "this call", call->type);
         if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);

@@ -356,6 +356,7 @@ std::unique_ptr<ir::Module> Lowerer::run(const std::vector<ModuleDecl*>& modules
     buildWitnessTables();
     for (size_t i = 0; i < m_module->functions.size(); ++i)
         if (!m_module->functions[i]->body) lowerBody(*m_module->functions[i]);  // thunks come with their body
+    buildDefaultInitializers();
     return std::move(m_module);
 }
 

@@ -37,6 +37,8 @@ void Lowerer::lowerLocalDecl(Decl* decl, std::vector<ir::Stmt*>& out) {
         e->ifaceArgs = m_checker.interfaceArgsOf(type, e->iface);
         s->expr = e;
     }
+    else if (isTypeParameter(type) && m_checker.isDefaultInitializable(type))
+        s->expr = genericDefault(type, var->span.begin);  // `T t;` with T : IDefaultInitializable
     else if (needsDefaultInit(type)) s->expr = defaultValue(type, var->span.begin);  // `S s;` runs S's `__init()`
     out.push_back(s);
 }

@@ -115,6 +115,15 @@ public:
     /// The value a variable of `type` declared without an initializer starts with when Slang initializes it:
     /// a call of the struct's `__init()` (one callable without arguments), else its members' defaults.
     ir::Expr* defaultValue(Type* type, SourceLoc loc);
+    // ---- LowerGenericDefaults.cpp: `T t;` and `T()` with T : IDefaultInitializable -------------------
+    static bool isTypeParameter(const Type* t) {
+        return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This);
+    }
+    /// The default of type parameter `type` (a Construct typed T without operands: Ir.h's defaultInitOf).
+    ir::Expr* genericDefault(Type* type, SourceLoc loc);
+    /// When generic code asked for a default: every struct's default as a function (defaultInitOf).
+    void buildDefaultInitializers();
+    bool m_usesGenericDefaults = false;
     /// A struct's members each at its default (its field initializer, or its type's defaultValue), the base
     /// part by the base's defaultValue: what a constructor starts from and what `S()`, `{}` build.
     ir::Expr* memberDefaults(Type* structType, SourceLoc loc);

@@ -318,6 +318,9 @@ private:
                     break;
                 }
                 case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
+                case ExprOp::Construct:
+                    if (in->operands.empty() && isTypeParameter(in->type)) defaultOf(*out);
+                    break;
                 case ExprOp::Binary:
                     if (out->index != 0) readComparisonAsSlang(*out);
                     if (out->op == ExprOp::Binary) checkGenericComparison(*out);
@@ -325,6 +328,39 @@ private:
                 default: break;
             }
             return out;
+        }
+
+        static bool isTypeParameter(const Type* t) {
+            return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This);
+        }
+
+        /// The default of a type parameter (`T t;`, `T()` with T : IDefaultInitializable; ir::Module's
+        /// defaultInitOf), now that T is known: zero for a builtin type, the struct's default function.
+        void defaultOf(ir::Expr& e) {
+            Type* t = e.type;
+            if (!t) return;
+            if (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector || t->kind == TypeKind::Matrix) {
+                ir::Expr* zero = s.m_out->newExpr(isFloatScalar(t->scalar) ? ExprOp::ConstFloat : ExprOp::ConstInt,
+                                                  s.m_types.scalar(t->scalar), e.loc);
+                if (t->kind == TypeKind::Scalar) {
+                    e = *zero;
+                    return;
+                }
+                e.op = ExprOp::Splat;
+                e.operands = {zero};
+                return;
+            }
+            if (t->kind == TypeKind::Struct) {
+                auto it = s.m_source.defaultInitOf.find(t->decl);
+                if (it != s.m_source.defaultInitOf.end()) {
+                    e.op = ExprOp::Call;
+                    e.callee = s.specialize(*it->second, t->args, depth + 1);
+                    return;
+                }
+            }
+            s.m_diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{e.loc, 0},
+                                   "the default value of a type parameter that is '" + typeName(t) + "' is not supported yet");
+            s.m_failed = true;
         }
 
         /// `a.lessThan(b)` / `a.equals(b)` written on a generic T (Ir.h's kCompare*), now that T is known: on

@@ -37,6 +37,9 @@ sema::CoreMethod SemanticChecker::coreMethod(const ast::CallExpr* call) const {
     auto it = m_impl->coreMethodCalls.find(call);
     return it == m_impl->coreMethodCalls.end() ? sema::CoreMethod::None : it->second;
 }
+bool SemanticChecker::isDefaultInitializable(ast::Type* type) {
+    return (m_impl->coreSetOf(type) & sema::coreBit(sema::CoreInterface::IDefaultInitializable)) != 0;
+}
 ast::Decl* SemanticChecker::resolvedDecl(const ast::Expr* expr) const {
     return expr->resolvedDecl;
 }

@@ -119,7 +119,7 @@ static float e = pick(1u);
     EXPECT_EQ(initType(*c, "a"), "int");
     EXPECT_EQ(initType(*c, "b"), "float");
     EXPECT_EQ(initType(*c, "d"), "float3");
-    EXPECT_EQ(initType(*c, "e"), "float");  // uint widens to float before narrowing to int
+    EXPECT_EQ(initType(*c, "e"), "int");  // as Slang: same-size uint -> int (300) is cheaper than int -> float (400)
 }
 
 TEST(Checker, OverloadTiesAreAmbiguousUnlessOneIsMoreSpecific) {

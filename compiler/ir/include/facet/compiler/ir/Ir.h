@@ -289,6 +289,11 @@ public:
     std::map<const ast::Decl*, Function*> functionOf;
     std::map<const ast::Decl*, Global*> globalOf;
     std::map<const ast::Decl*, StructDef*> structOf;
+    /// Each struct's default value as a function (`S_default()`, generic over the struct's parameters), made
+    /// when generic code asks for the default of a type parameter: a Construct typed T without operands
+    /// (`T t;`, `T()` with T : IDefaultInitializable), which specialization replaces with a call of it (or a
+    /// zero, for a builtin type).
+    std::map<const ast::Decl*, Function*> defaultInitOf;
     /// A specialized module: the instance of each concrete struct type (structs lists them so that every
     /// struct comes after the structs its fields use).
     std::map<const Type*, StructDef*> instanceOf;

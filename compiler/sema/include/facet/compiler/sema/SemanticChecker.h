@@ -99,6 +99,8 @@ public:
     /// The core interface requirement a method call resolved to (`a.add(b)` on an int, `t.toInt()` on a
     /// `T : IInteger`: sema/CoreMethods.h); CoreMethod::None for other calls.
     sema::CoreMethod coreMethod(const ast::CallExpr* call) const;
+    /// True when type parameter `type` conforms to IDefaultInitializable (through its bounds).
+    bool isDefaultInitializable(ast::Type* type);
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
