@@ -2,6 +2,7 @@
 # statements, generics and conformance).
 add_library(facet_compiler_sema STATIC
   src/Type.cpp
+  src/IntExprs.cpp
   src/BuiltinTypes.cpp
   src/Intrinsics.cpp
   src/Conversions.cpp

@@ -23,11 +23,11 @@ bool isSymbolic(const Type* t, int depth = 0) {
         case TypeKind::This: return true;
         case TypeKind::Vector:
         case TypeKind::Matrix: return t->hasSymbolicDims();
-        case TypeKind::Array: return t->count.kind == IntVal::Kind::Param || isSymbolic(t->element, depth + 1);
+        case TypeKind::Array: return t->count.isSymbolic() || isSymbolic(t->element, depth + 1);
         case TypeKind::Resource: return isSymbolic(t->element, depth + 1);
         case TypeKind::Struct:
             for (const GenericArg& a : t->args)
-                if ((a.type && isSymbolic(a.type, depth + 1)) || a.value.kind == IntVal::Kind::Param) return true;
+                if ((a.type && isSymbolic(a.type, depth + 1)) || a.value.isSymbolic()) return true;
             return false;
         default: return false;
     }

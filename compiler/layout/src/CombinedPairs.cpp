@@ -37,7 +37,7 @@ bool ownerMatches(const ast::Type* at, const ast::Type* owner) {
     if (at->decl != owner->decl || at->args.size() != owner->args.size()) return false;
     for (size_t i = 0; i < at->args.size(); ++i) {
         const ast::GenericArg& a = owner->args[i];
-        const bool open = a.type ? a.type->kind == ast::TypeKind::GenericParam : a.value.kind == ast::IntVal::Kind::Param;
+        const bool open = a.type ? a.type->kind == ast::TypeKind::GenericParam : a.value.isSymbolic();
         if (!open && !(a == at->args[i])) return false;
     }
     return true;

@@ -158,7 +158,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutNode(Type* type, const LayoutRules& 
             return node;
         }
         case TypeKind::Array: {
-            if (type->count.kind == IntVal::Kind::Param) return notConcrete(type, "its length is a generic parameter");
+            if (type->count.isSymbolic()) return notConcrete(type, "its length is a generic parameter");
             if (type->count.isConst() && type->count.value <= 0)
                 return makeError("array type '" + typeName(type) + "' has no elements");
             Result<TypeLayout> elem = layoutNode(type->element, rules, matrixLayout, depth + 1);

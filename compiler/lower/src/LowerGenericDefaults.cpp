@@ -10,7 +10,9 @@ namespace facet::compiler::lower {
 
 ir::Expr* Lowerer::genericDefault(Type* type, SourceLoc loc) {
     m_usesGenericDefaults = true;
-    return m_module->newExpr(ExprOp::Construct, type, loc);
+    ir::Expr* e = m_module->newExpr(ExprOp::Construct, type, loc);
+    e->index = ir::kDefaultOfTypeParameter;
+    return e;
 }
 
 void Lowerer::buildDefaultInitializers() {

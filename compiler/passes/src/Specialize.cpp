@@ -130,11 +130,7 @@ private:
         return best;
     }
 
-    static IntVal substituteValue(const IntVal& v, const Substitution& s) {
-        if (v.kind != IntVal::Kind::Param) return v;
-        const GenericArg* a = s.find(v.param);
-        return a ? v.applied(a->value) : v;
-    }
+    IntVal substituteValue(const IntVal& v, const Substitution& s) { return m_types.substituteInt(v, s); }
 
     /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
     using Key = std::pair<const ir::Function*, std::vector<std::pair<const void*, int64_t>>>;
@@ -319,7 +315,8 @@ private:
                 }
                 case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
                 case ExprOp::Construct:
-                    if (in->operands.empty() && isTypeParameter(in->type)) defaultOf(*out);
+                    if (in->operands.empty() && in->index == ir::kDefaultOfTypeParameter && isTypeParameter(in->type))
+                        defaultOf(*out);
                     break;
                 case ExprOp::Binary:
                     if (out->index != 0) readComparisonAsSlang(*out);
@@ -342,6 +339,7 @@ private:
             if (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector || t->kind == TypeKind::Matrix) {
                 ir::Expr* zero = s.m_out->newExpr(isFloatScalar(t->scalar) ? ExprOp::ConstFloat : ExprOp::ConstInt,
                                                   s.m_types.scalar(t->scalar), e.loc);
+                e.index = 0;
                 if (t->kind == TypeKind::Scalar) {
                     e = *zero;
                     return;
@@ -354,6 +352,7 @@ private:
                 auto it = s.m_source.defaultInitOf.find(t->decl);
                 if (it != s.m_source.defaultInitOf.end()) {
                     e.op = ExprOp::Call;
+                    e.index = 0;
                     e.callee = s.specialize(*it->second, t->args, depth + 1);
                     return;
                 }
@@ -464,10 +463,7 @@ private:
             for (const GenericArg& a : args) {
                 GenericArg b = a;
                 if (a.type) b.type = s.type(a.type, subst);
-                else if (a.value.kind == IntVal::Kind::Param) {
-                    const GenericArg* v = subst.find(a.value.param);
-                    if (v) b.value = a.value.applied(v->value);
-                }
+                else b.value = s.m_types.substituteInt(a.value, subst);
                 out.push_back(b);
             }
             return out;
@@ -508,7 +504,7 @@ private:
             for (const GenericArg& a : entry->second.args) {
                 GenericArg b = a;
                 if (a.type) b.type = s.type(s.m_checker.substitute(a.type, tableSubst), subst);
-                else b.value = substituteValue(a.value, tableSubst);
+                else b.value = s.substituteValue(a.value, tableSubst);
                 args.push_back(b);
             }
             for (const GenericArg& a : substituteArgs(in.genericArgs)) args.push_back(a);

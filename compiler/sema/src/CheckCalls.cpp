@@ -256,9 +256,9 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
                 a.value = value;
                 subst.map.push_back({dim.param, a});
             };
-            bind(param->symCols, arg->symCols.kind == IntVal::Kind::Param ? arg->symCols : IntVal::constant(arg->cols));
+            bind(param->symCols, arg->symCols.isSymbolic() ? arg->symCols : IntVal::constant(arg->cols));
             if (param->kind == TypeKind::Matrix)
-                bind(param->symRows, arg->symRows.kind == IntVal::Kind::Param ? arg->symRows : IntVal::constant(arg->rows));
+                bind(param->symRows, arg->symRows.isSymbolic() ? arg->symRows : IntVal::constant(arg->rows));
             return true;
         }
         case TypeKind::Resource:

@@ -83,6 +83,7 @@ bool isBaseSeenAs(const Type* base, const Type* derived, const Type* to) {
     for (size_t i = 0; i < base->args.size(); ++i) {
         ast::GenericArg seen = base->args[i];
         if (seen.type && seen.type->kind == TypeKind::GenericParam && !argumentFor(seen.type->decl, seen)) return false;
+        if (!seen.type && seen.value.kind == ast::IntVal::Kind::Expr) return false;  // not followed: no conversion
         if (!seen.type && seen.value.kind == ast::IntVal::Kind::Param && !argumentFor(seen.value.param, seen)) return false;
         if (!(seen == to->args[i])) return false;
     }

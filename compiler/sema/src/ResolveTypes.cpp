@@ -248,7 +248,7 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                     if (!evalInt(app->args[i], dims[i - 1], true)) return expr->type = types.errorType();
                 // A generic value parameter (`vector<float, N>`) stays symbolic until specialization.
                 for (size_t i = 0; i + 1 < want; ++i)
-                    if (dims[i].kind != IntVal::Kind::Param && (!dims[i].isConst() || dims[i].value < 1 || dims[i].value > 4)) {
+                    if (!dims[i].isSymbolic() && (!dims[i].isConst() || dims[i].value < 1 || dims[i].value > 4)) {
                         error(DiagCode::NotConstant, *app->args[i + 1],
                               "a vector or matrix dimension must be a constant from 1 to 4 or a generic value parameter");
                         return expr->type = types.errorType();
@@ -396,6 +396,35 @@ bool Checker::checkBounds(GenericParamList* generics, const Substitution& subst,
     return true;
 }
 
+namespace {
+
+bool intExprOp(BinaryOp op, IntExpr::Op& out) {
+    using O = IntExpr::Op;
+    switch (op) {
+        case BinaryOp::Add: out = O::Add; return true;
+        case BinaryOp::Sub: out = O::Sub; return true;
+        case BinaryOp::Mul: out = O::Mul; return true;
+        case BinaryOp::Div: out = O::Div; return true;
+        case BinaryOp::Mod: out = O::Mod; return true;
+        case BinaryOp::Shl: out = O::Shl; return true;
+        case BinaryOp::Shr: out = O::Shr; return true;
+        case BinaryOp::BitAnd: out = O::BitAnd; return true;
+        case BinaryOp::BitOr: out = O::BitOr; return true;
+        case BinaryOp::BitXor: out = O::BitXor; return true;
+        case BinaryOp::Less: out = O::Less; return true;
+        case BinaryOp::LessEqual: out = O::LessEqual; return true;
+        case BinaryOp::Greater: out = O::Greater; return true;
+        case BinaryOp::GreaterEqual: out = O::GreaterEqual; return true;
+        case BinaryOp::Equal: out = O::Equal; return true;
+        case BinaryOp::NotEqual: out = O::NotEqual; return true;
+        case BinaryOp::LogicalAnd: out = O::LogicalAnd; return true;
+        case BinaryOp::LogicalOr: out = O::LogicalOr; return true;
+        default: return false;
+    }
+}
+
+}  // namespace
+
 bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
     auto fail = [&]() {
         if (expr->type == nullptr) checkExpr(expr);  // not a constant, but still a typed expression
@@ -444,12 +473,12 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
                 return false;
             }
             expr->type = types.intType();
-            if (!v.isConst()) return fail();
-            if (u->op == UnaryOp::Minus) out = IntVal::constant(int64_t(0 - uint64_t(v.value)));  // wraps
-            else if (u->op == UnaryOp::Plus) out = v;
-            else if (u->op == UnaryOp::BitNot) out = IntVal::constant(~v.value);
-            else return fail();
-            return true;
+            if (u->op == UnaryOp::Plus) return out = v, true;
+            const IntExpr::Op op = u->op == UnaryOp::Minus ? IntExpr::Op::Neg
+                                   : u->op == UnaryOp::BitNot ? IntExpr::Op::BitNot
+                                                              : IntExpr::Op::Not;
+            if (u->op != UnaryOp::Minus && u->op != UnaryOp::BitNot && u->op != UnaryOp::Not) return fail();
+            return types.intOp(op, v, {}, {}, out) || fail();  // Minus wraps
         }
         case NodeKind::BinaryExpr: {
             // A left-deep chain (`1 + 2 + 3 + ...`) is evaluated along its spine in a loop, as checkBinary
@@ -471,59 +500,57 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
                     if (diagnose) error(DiagCode::NotConstant, *b, "expression is not a compile-time integer constant");
                     ok = false;
                 };
-                if (!l.isConst() || !r.isConst()) {
-                    // A generic value parameter in an affine expression (`N * 2`, `N + 1`, `2 * N - 1`) stays
-                    // symbolic until specialization; anything else of a parameter is not a constant here.
-                    const IntVal& p = l.isConst() ? r : l;
-                    const IntVal& c = l.isConst() ? l : r;
-                    const bool affine = p.kind == IntVal::Kind::Param && c.isConst() &&
-                                        (b->op == BinaryOp::Add || b->op == BinaryOp::Mul || (b->op == BinaryOp::Sub && r.isConst()));
-                    if (!affine) {
-                        failHere();
-                        continue;
-                    }
-                    IntVal f = p;
-                    const uint64_t k = uint64_t(c.value);
-                    if (b->op == BinaryOp::Add) f.value = int64_t(uint64_t(p.value) + k);
-                    else if (b->op == BinaryOp::Sub) f.value = int64_t(uint64_t(p.value) - k);
-                    else {
-                        f.value = int64_t(uint64_t(p.value) * k);
-                        f.scale = int64_t(uint64_t(p.scale) * k);
-                    }
-                    if (f.scale == 0) f = IntVal::constant(f.value);
-                    l = f;
+                // Constants fold; an expression of generic value parameters (`N * 2`, `N * M`, `N / 2 + 1`)
+                // stays symbolic until specialization (IntExprs.cpp).
+                IntExpr::Op op;
+                IntVal v;
+                if (op = IntExpr::Op::Add; intExprOp(b->op, op) && op >= IntExpr::Op::Less) b->type = types.boolType();
+                if (!intExprOp(b->op, op) || !types.intOp(op, l, r, {}, v)) {
+                    failHere();
                     continue;
                 }
-                const int64_t x = l.value, y = r.value;
-                const uint64_t ux = uint64_t(x), uy = uint64_t(y);
-                const bool overflowingDivision = y == -1 && x == std::numeric_limits<int64_t>::min();
-                int64_t v = 0;
-                switch (b->op) {
-                    case BinaryOp::Add: v = int64_t(ux + uy); break;
-                    case BinaryOp::Sub: v = int64_t(ux - uy); break;
-                    case BinaryOp::Mul: v = int64_t(ux * uy); break;
-                    case BinaryOp::Div:
-                        if (y == 0) { failHere(); continue; }
-                        v = overflowingDivision ? x : x / y;
-                        break;
-                    case BinaryOp::Mod:
-                        if (y == 0) { failHere(); continue; }
-                        v = overflowingDivision ? 0 : x % y;
-                        break;
-                    case BinaryOp::Shl: v = (y < 0 || y > 62) ? 0 : int64_t(ux << y); break;
-                    case BinaryOp::Shr: v = (y < 0 || y > 62) ? 0 : x >> y; break;
-                    case BinaryOp::BitAnd: v = x & y; break;
-                    case BinaryOp::BitOr: v = x | y; break;
-                    case BinaryOp::BitXor: v = x ^ y; break;
-                    default: failHere(); continue;
-                }
-                l = IntVal::constant(v);
+                l = v;
             }
             if (!ok) {
                 if (expr->type == nullptr) checkExpr(expr);  // typed, though not constant
                 return false;
             }
             out = l;
+            return true;
+        }
+        case NodeKind::ConditionalExpr: {
+            // `N > 4 ? 2 : 1`: all three compile-time integers.
+            auto* c = static_cast<ConditionalExpr*>(expr);
+            IntVal cond, yes, no;
+            const bool ok = evalInt(c->condition, cond, diagnose) & evalInt(c->thenExpr, yes, diagnose) &
+                            evalInt(c->elseExpr, no, diagnose);
+            if (!ok) {
+                if (expr->type == nullptr) checkExpr(expr);
+                return false;
+            }
+            expr->type = types.intType();
+            return types.intOp(IntExpr::Op::Select, cond, yes, no, out) || fail();
+        }
+        case NodeKind::CastExpr:
+        case NodeKind::CallExpr: {
+            // `(int)N`, `int(N)`, `uint(N * 2)`: a compile-time integer converted to a 32- or 64-bit integer
+            // type keeps its value (sizes and generic arguments are small); other conversions are not constants.
+            Expr* typeExpr = nullptr;
+            Expr* operand = nullptr;
+            if (auto* cast = expr->as<CastExpr>()) typeExpr = cast->targetType, operand = cast->operand;
+            else if (auto* call = expr->as<CallExpr>(); call->args.size() == 1) typeExpr = call->callee, operand = call->args[0];
+            Type* target = typeExpr ? tryResolveType(typeExpr) : nullptr;
+            const bool integer = target && target->kind == TypeKind::Scalar &&
+                                 (target->scalar == ScalarKind::Int || target->scalar == ScalarKind::UInt ||
+                                  target->scalar == ScalarKind::Int64 || target->scalar == ScalarKind::UInt64);
+            if (!integer) return fail();
+            if (expr->type == nullptr) checkExpr(expr);  // typed as any conversion is
+            if (expr->type->isError()) return false;
+            IntVal v;
+            if (!evalInt(operand, v, false)) return fail();
+            if (v.isConst() && target->scalar == ScalarKind::UInt) v.value = int64_t(uint32_t(v.value));
+            if (v.isConst() && target->scalar == ScalarKind::Int) v.value = int64_t(int32_t(v.value));
+            out = v;
             return true;
         }
         case NodeKind::MemberExpr:

@@ -21,6 +21,7 @@ size_t hashIntVal(size_t h, const IntVal& v) {
     h = mix(h, size_t(v.kind));
     h = mix(h, size_t(v.value));
     h = mix(h, size_t(v.scale));
+    h = mix(h, reinterpret_cast<size_t>(v.expr));
     return mix(h, reinterpret_cast<size_t>(v.param));
 }
 
@@ -114,7 +115,7 @@ Type* TypeContext::matrix(ScalarKind element, uint32_t rows, uint32_t cols) {
 }
 
 Type* TypeContext::vectorOf(ScalarKind element, IntVal size) {
-    if (size.kind != IntVal::Kind::Param) return vector(element, uint32_t(size.value));
+    if (!size.isSymbolic()) return vector(element, uint32_t(size.value));
     Type t;
     t.kind = TypeKind::Vector;
     t.scalar = element;
@@ -124,27 +125,21 @@ Type* TypeContext::vectorOf(ScalarKind element, IntVal size) {
 }
 
 Type* TypeContext::matrixOf(ScalarKind element, IntVal rows, IntVal cols) {
-    if (rows.kind != IntVal::Kind::Param && cols.kind != IntVal::Kind::Param)
-        return matrix(element, uint32_t(rows.value), uint32_t(cols.value));
+    if (!rows.isSymbolic() && !cols.isSymbolic()) return matrix(element, uint32_t(rows.value), uint32_t(cols.value));
     Type t;
     t.kind = TypeKind::Matrix;
     t.scalar = element;
-    if (rows.kind == IntVal::Kind::Param) t.symRows = rows;
+    if (rows.isSymbolic()) t.symRows = rows;
     else t.rows = uint32_t(rows.value);
-    if (cols.kind == IntVal::Kind::Param) t.symCols = cols;
+    if (cols.isSymbolic()) t.symCols = cols;
     else t.cols = uint32_t(cols.value);
     t.element = scalar(element);
     return intern(t);
 }
 
 namespace {
-IntVal rowsOf(const Type* t) { return t->symRows.kind == IntVal::Kind::Param ? t->symRows : IntVal::constant(t->rows); }
-IntVal colsOf(const Type* t) { return t->symCols.kind == IntVal::Kind::Param ? t->symCols : IntVal::constant(t->cols); }
-IntVal substituteVal(IntVal v, const Substitution& subst) {
-    if (v.kind == IntVal::Kind::Param)
-        if (const GenericArg* arg = subst.find(v.param); arg && arg->value.kind != IntVal::Kind::None) return v.applied(arg->value);
-    return v;
-}
+IntVal rowsOf(const Type* t) { return t->symRows.isSymbolic() ? t->symRows : IntVal::constant(t->rows); }
+IntVal colsOf(const Type* t) { return t->symCols.isSymbolic() ? t->symCols : IntVal::constant(t->cols); }
 }  // namespace
 
 Type* TypeContext::array(Type* element, IntVal count) {
@@ -228,14 +223,14 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
         }
         case TypeKind::This: result = subst.thisType ? subst.thisType : type; break;
         case TypeKind::Vector:
-            if (type->hasSymbolicDims()) result = vectorOf(type->scalar, substituteVal(type->symCols, subst));
+            if (type->hasSymbolicDims()) result = vectorOf(type->scalar, substituteInt(type->symCols, subst));
             break;
         case TypeKind::Matrix:
             if (type->hasSymbolicDims())
-                result = matrixOf(type->scalar, substituteVal(rowsOf(type), subst), substituteVal(colsOf(type), subst));
+                result = matrixOf(type->scalar, substituteInt(rowsOf(type), subst), substituteInt(colsOf(type), subst));
             break;
         case TypeKind::Array: {
-            result = array(substituteShared(type->element, subst, done), substituteVal(type->count, subst));
+            result = array(substituteShared(type->element, subst, done), substituteInt(type->count, subst));
             break;
         }
         case TypeKind::Associated:
@@ -250,7 +245,7 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
             for (const GenericArg& a : type->args) {
                 GenericArg out = a;
                 if (a.type) out.type = substituteShared(a.type, subst, done);
-                out.value = substituteVal(a.value, subst);
+                out.value = substituteInt(a.value, subst);
                 args.push_back(out);
             }
             result = declType(type->kind, type->decl, std::move(args));
@@ -264,6 +259,21 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
 
 namespace {
 
+std::string intValName(const IntVal& v);
+
+std::string intExprName(const IntExpr& e) {
+    using Op = IntExpr::Op;
+    static const char* const spellings[] = {"+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^",
+                                            "<", "<=", ">", ">=", "==", "!=", "&&", "||"};
+    switch (e.op) {
+        case Op::Neg: return "(-" + intValName(e.a) + ")";
+        case Op::BitNot: return "(~" + intValName(e.a) + ")";
+        case Op::Not: return "(!" + intValName(e.a) + ")";
+        case Op::Select: return "(" + intValName(e.a) + " ? " + intValName(e.b) + " : " + intValName(e.c) + ")";
+        default: return "(" + intValName(e.a) + " " + spellings[unsigned(e.op)] + " " + intValName(e.b) + ")";
+    }
+}
+
 std::string intValName(const IntVal& v) {
     if (v.kind == IntVal::Kind::Const) return std::to_string(v.value);
     if (v.kind == IntVal::Kind::Param) {
@@ -273,6 +283,7 @@ std::string intValName(const IntVal& v) {
         if (v.value < 0) s += std::to_string(v.value);
         return s;
     }
+    if (v.kind == IntVal::Kind::Expr) return intExprName(*v.expr);
     return "";
 }
 

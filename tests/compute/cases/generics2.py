@@ -69,3 +69,10 @@ def case_generics2_uint_overload():
     # (uint, int) -> (int, int) 300 < (float, float) 800; uint3 -> int3 elementwise as uint -> int.
     pick_u, pick_b, pick_f, sel_i, two, vec = 1, 1, 2, 3, 5, 7
     return ints([pick_u, pick_b, pick_f, sel_i, two, vec, pick_u * 10 + 1])
+
+
+def case_generics2_value_expressions():
+    def grid_fill(n, m):
+        return (n * m) * 100 + (n // 2 + 1)
+    return ints([grid_fill(2, 3), 3 << 1, (1 if 1 > 2 else 2) * 10 + (5 if 5 > 2 else 2), 4 * 2 + 1, 2 * 2 - 2,
+                 grid_fill(3, 4), 7 % 3 + 3, 5])

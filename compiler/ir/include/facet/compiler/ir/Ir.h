@@ -71,6 +71,9 @@ const char* exprOpName(ExprOp op);
 /// elements, or by all of them; specialization rewrites them so (the operators themselves carry 0).
 constexpr uint32_t kCompareFirstElements = 1;
 constexpr uint32_t kCompareAllElements = 2;
+/// A Construct typed a type parameter, without operands, with this `index`: the default of that type (`T t;`,
+/// `T()` with T : IDefaultInitializable), made concrete by specialization (Module::defaultInitOf).
+constexpr uint32_t kDefaultOfTypeParameter = 1;
 
 /// One IR expression. Payload fields are used as the op says; unused ones stay at their defaults.
 struct Expr {

@@ -49,19 +49,25 @@ enum class ResourceKind : uint8_t {
     String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
 };
 
+struct IntExpr;
+
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
 /// generic value parameter (`let N : int`) whose value is only known at specialization, or an affine function
-/// of one (`N * 2`, `N + 1`, `2 * N - 1`): scale * N + value.
+/// of one (`N * 2`, `N + 1`, `2 * N - 1`): scale * N + value, or any other integer expression of them
+/// (`N * M`, `N / 2 + 1`, `N << 1`, `N > 4 ? 2 : 1`): an IntExpr, interned by the TypeContext.
 struct IntVal {
-    enum class Kind : uint8_t { None, Const, Param };
+    enum class Kind : uint8_t { None, Const, Param, Expr };
     Kind kind = Kind::None;
     int64_t value = 0;  // Const: the value; Param: the offset added to scale * param
     const GenericValueParamDecl* param = nullptr;
     int64_t scale = 1;  // Param only
+    const IntExpr* expr = nullptr;  // Expr only (one object per distinct expression: compared by address)
 
     static IntVal constant(int64_t v) { return {Kind::Const, v, nullptr, 1}; }
     static IntVal ofParam(const GenericValueParamDecl* p) { return {Kind::Param, 0, p, 1}; }
     bool isConst() const { return kind == Kind::Const; }
+    /// Known only at specialization: a parameter, an affine function of one, or an expression of several.
+    bool isSymbolic() const { return kind == Kind::Param || kind == Kind::Expr; }
     /// The parameter itself (`N`), not a function of it.
     bool isPlainParam() const { return kind == Kind::Param && scale == 1 && value == 0; }
     /// This value once its parameter is known to be `arg` (a constant, or another parameter's affine value).
@@ -72,8 +78,20 @@ struct IntVal {
                 int64_t(uint64_t(scale) * uint64_t(arg.scale))};
     }
     bool operator==(const IntVal& o) const {
-        return kind == o.kind && value == o.value && param == o.param && scale == o.scale;
+        return kind == o.kind && value == o.value && param == o.param && scale == o.scale && expr == o.expr;
     }
+};
+
+/// An integer expression of generic value parameters that is not affine in one of them; its operands are
+/// IntVals (b and c unused by the unary operators; c is the else value of Select, a the condition).
+struct IntExpr {
+    enum class Op : uint8_t {
+        Add, Sub, Mul, Div, Mod, Shl, Shr, BitAnd, BitOr, BitXor,
+        Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, LogicalAnd, LogicalOr,
+        Neg, BitNot, Not, Select,
+    };
+    Op op = Op::Add;
+    IntVal a, b, c;
 };
 
 /// One argument of a generic application: a type, or a value.
@@ -104,7 +122,7 @@ public:
     bool isError() const { return kind == TypeKind::Error; }
     bool isNumericShape() const { return kind == TypeKind::Scalar || kind == TypeKind::Vector || kind == TypeKind::Matrix; }
     /// A vector or matrix with a dimension only known at specialization.
-    bool hasSymbolicDims() const { return symRows.kind == IntVal::Kind::Param || symCols.kind == IntVal::Kind::Param; }
+    bool hasSymbolicDims() const { return symRows.isSymbolic() || symCols.isSymbolic(); }
     /// Same vector/matrix shape (kind and dimensions, symbolic ones included), whatever the element.
     bool sameShape(const Type* o) const {
         return kind == o->kind && rows == o->rows && cols == o->cols && symRows == o->symRows && symCols == o->symCols;
@@ -165,6 +183,13 @@ public:
     /// A scalar, vector or matrix with `shape`'s shape and `element`'s scalar kind.
     Type* withElement(Type* shape, ScalarKind element);
 
+    /// `op` applied to compile-time integers: folded when they are constants, kept affine in one parameter
+    /// where it is (`N * 2 + 1`), an interned IntExpr otherwise. False when it has no value (a constant
+    /// division by zero).
+    bool intOp(IntExpr::Op op, const IntVal& a, const IntVal& b, const IntVal& c, IntVal& out);
+    /// `v` with its generic value parameters replaced as `subst` says (and folded).
+    IntVal substituteInt(const IntVal& v, const Substitution& subst);
+
     /// `type` with generic parameters and `This` replaced as `subst` says. Associated types of a base that
     /// becomes concrete stay Associated here; the checker resolves them (it knows the member types).
     Type* substitute(Type* type, const Substitution& subst);
@@ -197,6 +222,16 @@ private:
     Type* substituteShared(Type* type, const Substitution& subst, SubstitutionMemo& done);
 
     std::deque<Type> m_types;
+    std::deque<IntExpr> m_intExprs;
+    struct IntExprHash {
+        size_t operator()(const IntExpr* e) const;
+    };
+    struct IntExprEqual {
+        bool operator()(const IntExpr* a, const IntExpr* b) const {
+            return a->op == b->op && a->a == b->a && a->b == b->b && a->c == b->c;
+        }
+    };
+    std::unordered_set<const IntExpr*, IntExprHash, IntExprEqual> m_intExprSet;
     struct IdentityHash {
         size_t operator()(const Type* t) const;
     };
