@@ -1,7 +1,7 @@
 // Generic value parameters in any compile-time integer expression: products and quotients of several
 // parameters, shifts, `?:`, casts, in array sizes, vector sizes and generic arguments, and inference of a
 // value parameter from an array whose size is such an expression.
-//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
+//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
 RWStructuredBuffer<int> outputBuffer;
 
 int countOf<let K : int>(int a[K]) { return K; }
@@ -28,6 +28,11 @@ int nested<let N : int>() {
     return g.fill();
 }
 int modded<let N : int, let M : int>() { int a[N % M + M]; return countOf(a); }
+int counted<let N : int, let M : int>() {
+    int a[N * M + (N > M ? 1 : 0)];
+    int b[N * 2 + 1];
+    return a.getCount() * 100 + b.getCount();
+}
 
 [numthreads(1, 1, 1)]
 void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
@@ -40,4 +45,5 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     outputBuffer[5] = nested<3>();
     outputBuffer[6] = modded<7, 3>();
     outputBuffer[7] = g.cells[5];
+    outputBuffer[8] = counted<3, 2>();
 }

@@ -59,15 +59,11 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     auto* staticCallee = named->as<StaticMemberExpr>();
     Expr* baseExpr = memberCallee ? memberCallee->base : staticCallee ? staticCallee->base : nullptr;
 
-    // `arr.getCount()`: the array type's element count (the checker admits constants and plain parameters).
+    // `arr.getCount()`: the array type's element count (a constant, or an expression of generic value
+    // parameters that specialization folds).
     if (!decl && memberCallee && baseExpr->type && baseExpr->type->kind == TypeKind::Array &&
-        memberCallee->member.text() == "getCount") {
-        const IntVal& count = baseExpr->type->count;
-        if (count.isConst()) return constInt(count.value, call->type, call->span.begin);
-        ir::Expr* e = newExpr(ExprOp::GenericValue, call->type, *call);
-        e->decl = count.param;
-        return e;
-    }
+        memberCallee->member.text() == "getCount")
+        return lowerIntVal(baseExpr->type->count, call->type, call->span.begin);
 
     if (!decl && baseExpr) {
         if (Type* t = typedByteAddressType(call, "Load")) return lowerTypedByteAddressLoad(call, t);

@@ -51,3 +51,60 @@ void Lowerer::buildDefaultInitializers() {
 }
 
 }  // namespace facet::compiler::lower
+
+namespace facet::compiler::lower {
+
+ir::Expr* Lowerer::lowerIntVal(const IntVal& v, Type* type, SourceLoc loc) {
+    auto binary = [&](BinaryOp op, ir::Expr* a, ir::Expr* b, Type* t) {
+        ir::Expr* e = m_module->newExpr(ExprOp::Binary, t, loc);
+        e->binaryOp = op;
+        e->operands = {a, b};
+        return e;
+    };
+    if (v.kind == IntVal::Kind::Param) {
+        ir::Expr* e = m_module->newExpr(ExprOp::GenericValue, type, loc);
+        e->decl = v.param;
+        if (v.scale != 1) e = binary(BinaryOp::Mul, constInt(v.scale, type, loc), e, type);
+        if (v.value != 0) e = binary(BinaryOp::Add, e, constInt(v.value, type, loc), type);
+        return e;
+    }
+    if (v.kind != IntVal::Kind::Expr) return constInt(v.isConst() ? v.value : 0, type, loc);
+    using Op = IntExpr::Op;
+    const IntExpr& x = *v.expr;
+    Type* boolType = m_types.boolType();
+    auto asBool = [&](const IntVal& operand) { return binary(BinaryOp::NotEqual, lowerIntVal(operand, type, loc), constInt(0, type, loc), boolType); };
+    auto fromBool = [&](ir::Expr* b) {
+        ir::Expr* e = m_module->newExpr(ExprOp::Select, type, loc);
+        e->operands = {b, constInt(1, type, loc), constInt(0, type, loc)};
+        return e;
+    };
+    switch (x.op) {
+        case Op::Neg:
+        case Op::BitNot: {
+            ir::Expr* e = m_module->newExpr(ExprOp::Unary, type, loc);
+            e->unaryOp = x.op == Op::Neg ? UnaryOp::Minus : UnaryOp::BitNot;
+            e->operands = {lowerIntVal(x.a, type, loc)};
+            return e;
+        }
+        case Op::Not: return fromBool(binary(BinaryOp::Equal, lowerIntVal(x.a, type, loc), constInt(0, type, loc), boolType));
+        case Op::Select: {
+            ir::Expr* e = m_module->newExpr(ExprOp::Select, type, loc);
+            e->operands = {asBool(x.a), lowerIntVal(x.b, type, loc), lowerIntVal(x.c, type, loc)};
+            return e;
+        }
+        case Op::LogicalAnd:
+        case Op::LogicalOr:
+            return fromBool(binary(x.op == Op::LogicalAnd ? BinaryOp::LogicalAnd : BinaryOp::LogicalOr, asBool(x.a), asBool(x.b), boolType));
+        default: break;
+    }
+    static constexpr BinaryOp kBinary[] = {BinaryOp::Add,    BinaryOp::Sub,       BinaryOp::Mul,     BinaryOp::Div,
+                                           BinaryOp::Mod,    BinaryOp::Shl,       BinaryOp::Shr,     BinaryOp::BitAnd,
+                                           BinaryOp::BitOr,  BinaryOp::BitXor,    BinaryOp::Less,    BinaryOp::LessEqual,
+                                           BinaryOp::Greater, BinaryOp::GreaterEqual, BinaryOp::Equal, BinaryOp::NotEqual};
+    const BinaryOp op = kBinary[unsigned(x.op)];
+    const bool comparison = x.op >= Op::Less;
+    ir::Expr* e = binary(op, lowerIntVal(x.a, type, loc), lowerIntVal(x.b, type, loc), comparison ? boolType : type);
+    return comparison ? fromBool(e) : e;
+}
+
+}  // namespace facet::compiler::lower

@@ -64,6 +64,9 @@ public:
     }
     ir::Expr* thisRef(SourceLoc loc);
     ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
+    /// A compile-time integer as an IR value of `type`: a constant, or the arithmetic of GenericValues of an
+    /// affine or IntExpr value (folded by specialization).
+    ir::Expr* lowerIntVal(const IntVal& v, Type* type, SourceLoc loc);
     bool constantValue(Expr* expr, int64_t& value);
 
     // ---- LowerMembers.cpp: properties, subscripts (their accessors as member functions) ------------

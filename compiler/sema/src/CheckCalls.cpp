@@ -542,11 +542,6 @@ Type* Checker::callArrayCount(CallExpr* expr, Type* array) {
               "getCount() of an unsized array is not supported yet: its length is known only at run time");
         return types.errorType();
     }
-    if (count.isSymbolic() && !count.isPlainParam()) {
-        error(DiagCode::NotAvailableYet, *expr,
-              "getCount() of an array whose size is an expression of generic parameters is not supported yet");
-        return types.errorType();
-    }
     return types.intType();
 }
 

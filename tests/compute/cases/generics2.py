@@ -75,4 +75,4 @@ def case_generics2_value_expressions():
     def grid_fill(n, m):
         return (n * m) * 100 + (n // 2 + 1)
     return ints([grid_fill(2, 3), 3 << 1, (1 if 1 > 2 else 2) * 10 + (5 if 5 > 2 else 2), 4 * 2 + 1, 2 * 2 - 2,
-                 grid_fill(3, 4), 7 % 3 + 3, 5])
+                 grid_fill(3, 4), 7 % 3 + 3, 5, (3 * 2 + (1 if 3 > 2 else 0)) * 100 + (3 * 2 + 1)])
