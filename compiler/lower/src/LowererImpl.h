@@ -55,6 +55,8 @@ public:
     ir::Expr* lowerName(Expr* expr, Decl* decl);
     ir::Expr* lowerMember(Expr* expr, Expr* base, Identifier member);
     ir::Expr* lowerCall(CallExpr* call);
+    /// LowerCoreMethods.cpp: `a.add(b)`, `i.toInt()` ... (a core interface's requirement) as the builtin operation.
+    ir::Expr* lowerCoreMethod(CallExpr* call, sema::CoreMethod method);
     ir::Expr* lowerBinary(BinaryExpr* expr);
     ir::Expr* lowerUnary(UnaryExpr* expr, bool discarded);
     ir::Expr* lowerAssign(AssignExpr* expr, bool discarded);
@@ -70,6 +72,9 @@ public:
     }
     ir::Expr* thisRef(SourceLoc loc);
     ir::Expr* constInt(int64_t value, Type* type, SourceLoc loc);
+    /// A compile-time integer as an IR value of `type`: a constant, or the arithmetic of GenericValues of an
+    /// affine or IntExpr value (folded by specialization).
+    ir::Expr* lowerIntVal(const IntVal& v, Type* type, SourceLoc loc);
     bool constantValue(Expr* expr, int64_t& value);
 
     // ---- LowerMembers.cpp: properties, subscripts (their accessors as member functions) ------------
@@ -132,6 +137,15 @@ public:
     /// The value a variable of `type` declared without an initializer starts with when Slang initializes it:
     /// a call of the struct's `__init()` (one callable without arguments), else its members' defaults.
     ir::Expr* defaultValue(Type* type, SourceLoc loc);
+    // ---- LowerGenericDefaults.cpp: `T t;` and `T()` with T : IDefaultInitializable -------------------
+    static bool isTypeParameter(const Type* t) {
+        return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This);
+    }
+    /// The default of type parameter `type` (a Construct typed T without operands: Ir.h's defaultInitOf).
+    ir::Expr* genericDefault(Type* type, SourceLoc loc);
+    /// When generic code asked for a default: every struct's default as a function (defaultInitOf).
+    void buildDefaultInitializers();
+    bool m_usesGenericDefaults = false;
     /// A struct's members each at its default (its field initializer, or its type's defaultValue), the base
     /// part by the base's defaultValue: what a constructor starts from and what `S()`, `{}` build.
     ir::Expr* memberDefaults(Type* structType, SourceLoc loc);

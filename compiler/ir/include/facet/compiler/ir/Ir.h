@@ -66,6 +66,15 @@ enum class ExprOp : uint8_t {
 };
 const char* exprOpName(ExprOp op);
 
+/// Binary comparisons written through a core requirement method on a generic `T : IComparable`
+/// (`a.lessThan(b)`, `a.equals(b)`) carry in `index` how Slang defines them once T is a vector: by the first
+/// elements, or by all of them; specialization rewrites them so (the operators themselves carry 0).
+constexpr uint32_t kCompareFirstElements = 1;
+constexpr uint32_t kCompareAllElements = 2;
+/// A Construct typed a type parameter, without operands, with this `index`: the default of that type (`T t;`,
+/// `T()` with T : IDefaultInitializable), made concrete by specialization (Module::defaultInitOf).
+constexpr uint32_t kDefaultOfTypeParameter = 1;
+
 /// One IR expression. Payload fields are used as the op says; unused ones stay at their defaults.
 struct Expr {
     ExprOp op = ExprOp::ConstInt;
@@ -283,6 +292,11 @@ public:
     std::map<const ast::Decl*, Function*> functionOf;
     std::map<const ast::Decl*, Global*> globalOf;
     std::map<const ast::Decl*, StructDef*> structOf;
+    /// Each struct's default value as a function (`S_default()`, generic over the struct's parameters), made
+    /// when generic code asks for the default of a type parameter: a Construct typed T without operands
+    /// (`T t;`, `T()` with T : IDefaultInitializable), which specialization replaces with a call of it (or a
+    /// zero, for a builtin type).
+    std::map<const ast::Decl*, Function*> defaultInitOf;
     /// A specialized module: the instance of each concrete struct type (structs lists them so that every
     /// struct comes after the structs its fields use).
     std::map<const Type*, StructDef*> instanceOf;
