@@ -2,6 +2,7 @@
 # limits.
 add_library(facet_compiler_parser STATIC
   src/Parser.cpp
+  src/ParserBlockDecls.cpp
   src/ParserDecls.cpp
   src/ParserDeclarators.cpp
   src/ParserExprs.cpp

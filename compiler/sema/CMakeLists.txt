@@ -23,6 +23,7 @@ add_library(facet_compiler_sema STATIC
   src/FieldQuery.cpp
   src/ControlFlow.cpp
   src/CoreInterfaces.cpp
-  src/GenericMath.cpp)
+  src/GenericMath.cpp
+  src/UserAttributes.cpp)
 target_include_directories(facet_compiler_sema PUBLIC include)
 target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

@@ -51,6 +51,7 @@ void ParserImpl::parseDeclarationAfterPrefix(const Container& container, Prefix&
         errorExpected(DiagCode::ExpectedDeclaration, "a declaration");
         return;
     }
+    if (prefix.empty() && parseBlockDeclaration(container)) return;
     Keyword keyword = keywordOf(t.text);
     Decl* decl = nullptr;
     switch (keyword) {

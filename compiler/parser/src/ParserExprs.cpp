@@ -361,7 +361,16 @@ Expr* ParserImpl::parsePostfix(Expr* base) {
                 } else {
                     MemberExpr* member = make<MemberExpr>(begin);
                     member->base = base;
-                    member->member = takeName();
+                    if (peek().text == "operator" && peekAt(1).is(TokenKind::LParen) &&
+                        peekAt(2).is(TokenKind::RParen)) {
+                        // `f.operator()(args)`: the explicit call of a member `operator()`, named "()".
+                        SourceLoc at = advance().loc;
+                        advance();
+                        advance();
+                        member->member = Identifier("()", at);
+                    } else {
+                        member->member = takeName();
+                    }
                     base = finish(member);
                 }
                 afterName = true;

@@ -253,6 +253,9 @@ public:
     /// `float a, b;`) on the scratch stack.
     void parseDeclaration(const Container& container);
     void parseDeclarationAfterPrefix(const Container& container, Prefix& prefix);
+    /// `__ignored_block`, `__transparent_block` or `__file_decl` followed by `{`: parses the block (members
+    /// joining `container`) and returns true; otherwise consumes nothing and returns false.
+    bool parseBlockDeclaration(const Container& container);
     /// Members up to the closing brace (consumed); `openBrace` was consumed already.
     ArenaSpan<Decl*> parseMembers(const Container& container, const Token& openBrace);
     Decl* parseStruct(const Container& container, Prefix& prefix);

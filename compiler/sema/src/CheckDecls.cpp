@@ -238,19 +238,21 @@ void Checker::checkVarDecl(VarDeclBase* var) {
     }
 }
 
-void Checker::checkAttributes(ArenaSpan<Attribute*> attributes) {
-    for (Attribute* a : attributes)
+void Checker::checkAttributes(ArenaSpan<Attribute*> attributes, const Decl* target) {
+    for (Attribute* a : attributes) {
+        if (checkAttributeUsage(a) || checkUserAttribute(a, target)) continue;
         for (Expr* arg : a->args) {
             auto* name = arg->as<NameExpr>();
             if (name && lookupName(name->name.text()).empty()) arg->type = types.errorType();
             else checkExpr(arg);
         }
+    }
 }
 
 void Checker::checkDecl(Decl* decl) {
     if (info(decl).bodyChecked) return;
     info(decl).bodyChecked = true;
-    checkAttributes(decl->attributes);
+    checkAttributes(decl->attributes, decl);
     resolveHeader(decl);
     switch (decl->kind) {
         case NodeKind::VarDecl: {
@@ -344,7 +346,7 @@ void Checker::checkCallableBody(CallableDecl* fn) {
     for (uint32_t i = 0; i < fn->params.size(); ++i) {
         ParamDecl* p = fn->params[i];
         declare(scope, p);
-        checkAttributes(p->attributes);  // `[[vk::location(1)]] float3 position`
+        checkAttributes(p->attributes, p);  // `[[vk::location(1)]] float3 position`
         if (p->init) checkExprAs(p->init, di.paramTypes[i], "default argument");
     }
     if (fn->body) {

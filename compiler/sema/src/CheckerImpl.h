@@ -166,7 +166,14 @@ public:
     void checkDecl(Decl* decl);
     /// Attribute arguments are literals or free-standing words (`[domain("tri")]`, `[numthreads(8, 8, 1)]`):
     /// they are typed, but a word that names nothing is no error.
-    void checkAttributes(ArenaSpan<Attribute*> attributes);
+    /// `target` is the declaration the attributes are written on (null for a statement's).
+    void checkAttributes(ArenaSpan<Attribute*> attributes, const Decl* target = nullptr);
+    // ---- UserAttributes.cpp ------------------------------------------------------------------------
+    /// `[__AttributeUsage(_AttributeTargets.X)]`: checks its argument (E0342); false for other attributes.
+    bool checkAttributeUsage(Attribute* usage);
+    /// `[Name(args)]` where `NameAttribute` is a user attribute struct: checks where it is written (E0344) and
+    /// its arguments against the struct's fields (E0343). False when no such struct is in scope.
+    bool checkUserAttribute(Attribute* attribute, const Decl* target);
     void checkVarDecl(VarDeclBase* var);
     void checkCallableBody(CallableDecl* callable);
     /// The bodies of a property's or subscript's accessors: `get` returns the value type, `set` sees the
