@@ -24,6 +24,8 @@ add_library(facet_compiler_sema STATIC
   src/ControlFlow.cpp
   src/CoreInterfaces.cpp
   src/GenericMath.cpp
-  src/UserAttributes.cpp)
+  src/UserAttributes.cpp
+  src/UnsupportedNames.cpp
+  src/Reinterpret.cpp)
 target_include_directories(facet_compiler_sema PUBLIC include)
 target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

@@ -26,6 +26,7 @@ bool isByReference(const ir::Param& p) { return p.direction != ir::ParamDirectio
 }  // namespace
 
 ir::Expr* Lowerer::lowerCall(CallExpr* call) {
+    if (Expr* expansion = m_checker.reinterpretExpansion(call)) return lowerInit(expansion, call->type);
     std::vector<ir::Expr*> args;
     for (Expr* a : call->args) args.push_back(lowerExpr(a));
     std::vector<Type*> argTypes;

@@ -1,7 +1,8 @@
-// Slang's brace-delimited declaration groups that declare no entity of their own: `__ignored_block { ... }`
-// (its tokens are skipped, nested braces balanced), `__transparent_block { ... }` (its members belong to the
-// enclosing scope) and `__file_decl { ... }` (members visible in the file that declares them; within one file
-// that is the enclosing scope, so they join it as a transparent block does).
+// Slang syntax outside the ordinary declaration grammar: the brace-delimited declaration groups that declare
+// no entity of their own, `__ignored_block { ... }` (its tokens are skipped, nested braces balanced),
+// `__transparent_block { ... }` (its members belong to the enclosing scope) and `__file_decl { ... }`
+// (members visible in the file that declares them; within one file that is the enclosing scope, so they join
+// it as a transparent block does); and the test that tells a pointer declarator `T* p` from a product.
 #include "ParserImpl.h"
 
 namespace facet::compiler::detail {
@@ -33,6 +34,23 @@ bool ParserImpl::parseBlockDeclaration(const Container& container) {
     }
     expectClosing(TokenKind::RBrace, open);
     return true;
+}
+
+bool ParserImpl::pointerDeclaratorFollows() const {
+    uint32_t i = 1;
+    while (peekAt(i).is(TokenKind::Star)) ++i;  // `T** p`
+    if (!peekAt(i).is(TokenKind::Identifier)) return false;
+    switch (peekAt(i + 1).kind) {
+        case TokenKind::Comma:
+        case TokenKind::RParen:
+        case TokenKind::Semicolon:
+        case TokenKind::Equal:
+        case TokenKind::Colon:
+        case TokenKind::LBracket:
+            return true;
+        default:
+            return false;
+    }
 }
 
 }  // namespace facet::compiler::detail

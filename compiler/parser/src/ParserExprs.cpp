@@ -345,6 +345,12 @@ Expr* ParserImpl::parsePostfix(Expr* base) {
     SourceLoc begin = base->span.begin;
     for (;;) {
         switch (peekKind()) {
+            case TokenKind::Arrow:
+                // `p->member` dereferences a pointer, which Facet's targets do not have.
+                reportMisuse(DiagCode::NotAvailableYet, peek().span(),
+                             "pointer dereference ('->') is not supported: Slang generates pointers only for "
+                             "SPIR-V, C++ and CUDA, and Facet's targets are GLSL for Vulkan and for OpenGL");
+                [[fallthrough]];
             case TokenKind::Dot:
             case TokenKind::ColonColon: {
                 bool isStatic = at(TokenKind::ColonColon);

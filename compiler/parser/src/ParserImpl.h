@@ -256,6 +256,9 @@ public:
     /// `__ignored_block`, `__transparent_block` or `__file_decl` followed by `{`: parses the block (members
     /// joining `container`) and returns true; otherwise consumes nothing and returns false.
     bool parseBlockDeclaration(const Container& container);
+    /// At `*` after a type: true when a declarator follows (`T* p,` `T* p)` `T* p;` `T* p =` ...), so
+    /// the `*` makes a pointer type rather than a multiplication.
+    bool pointerDeclaratorFollows() const;
     /// Members up to the closing brace (consumed); `openBrace` was consumed already.
     ArenaSpan<Decl*> parseMembers(const Container& container, const Token& openBrace);
     Decl* parseStruct(const Container& container, Prefix& prefix);

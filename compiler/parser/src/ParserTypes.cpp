@@ -61,6 +61,12 @@ Expr* ParserImpl::parseType() {
             }
             expectClosing(TokenKind::RBracket, open);
             type = finish(array);
+        } else if (k == TokenKind::Star && pointerDeclaratorFollows()) {
+            // `T* p`: Slang has pointers only on SPIR-V, C++ and CUDA, none of which Facet targets.
+            Token star = advance();
+            reportMisuse(DiagCode::NotAvailableYet, star.span(),
+                         "pointer types ('T*') are not supported: Slang generates pointers only for SPIR-V, C++ "
+                         "and CUDA, and Facet's targets are GLSL for Vulkan and for OpenGL");
         } else {
             break;
         }

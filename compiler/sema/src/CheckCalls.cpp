@@ -25,6 +25,7 @@ bool isTypeDecl(const Decl* d) {
 }  // namespace
 
 Type* Checker::checkCall(CallExpr* expr) {
+    if (isReinterpretCall(expr)) return checkReinterpret(expr);
     // The callee first, so diagnostics come in source order; its resolution needs no argument types.
     Callee callee = resolveCallee(expr->callee);
     if (callee.value) {

@@ -174,6 +174,23 @@ public:
     /// `[Name(args)]` where `NameAttribute` is a user attribute struct: checks where it is written (E0344) and
     /// its arguments against the struct's fields (E0343). False when no such struct is in scope.
     bool checkUserAttribute(Attribute* attribute, const Decl* target);
+    // ---- UnsupportedNames.cpp ----------------------------------------------------------------------
+    /// An undeclared name that is a Slang core feature Facet lacks (`Ptr`, `Tuple` ...): reports E0002.
+    bool reportUnsupportedName(const Node& at, std::string_view name);
+    // ---- Reinterpret.cpp ---------------------------------------------------------------------------
+    /// One 32-bit scalar leaf of a flattened type: its kind and (for the source value) how to read it.
+    struct Leaf32 {
+        ScalarKind kind;
+        Expr* access = nullptr;
+    };
+    /// `reinterpret<T>(v)` where no user declaration named `reinterpret` is in scope.
+    bool isReinterpretCall(const CallExpr* call);
+    /// Checks the call and records its expansion (reinterpretExpansions); E0345/E0346 for what it cannot do.
+    Type* checkReinterpret(CallExpr* call);
+    bool reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& out, const Node& at, uint32_t depth);
+    Expr* reinterpretExpr(Expr* base, const char* member);
+    Expr* reinterpretCall(const char* function, Expr* arg);
+    std::unordered_map<const CallExpr*, Expr*> reinterpretExpansions;
     void checkVarDecl(VarDeclBase* var);
     void checkCallableBody(CallableDecl* callable);
     /// The bodies of a property's or subscript's accessors: `get` returns the value type, `set` sees the

@@ -150,7 +150,8 @@ bool Checker::reportDerivativeRequest(const Node& at, std::string_view name) {
     // generate.
     static constexpr std::string_view kDerivative[] = {"fwd_diff", "bwd_diff", "__fwd_diff", "__bwd_diff",
                                                        "DifferentialPair", "diffPair", "makePair"};
-    if (std::find(std::begin(kDerivative), std::end(kDerivative), name) == std::end(kDerivative)) return false;
+    if (std::find(std::begin(kDerivative), std::end(kDerivative), name) == std::end(kDerivative))
+        return reportUnsupportedName(at, name);
     error(DiagCode::DerivativeNotSupported, at,
           "automatic differentiation ('" + std::string(name) +
               "') is not supported: Facet accepts the differentiability attributes and modifiers, but cannot "

@@ -29,6 +29,11 @@ const sema::Intrinsic* SemanticChecker::resolvedIntrinsic(const ast::CallExpr* c
     auto it = m_impl->callIntrinsics.find(call);
     return it == m_impl->callIntrinsics.end() ? nullptr : it->second;
 }
+ast::Expr* SemanticChecker::reinterpretExpansion(const ast::CallExpr* call) const {
+    auto it = m_impl->reinterpretExpansions.find(call);
+    return it == m_impl->reinterpretExpansions.end() ? nullptr : it->second;
+}
+
 const ast::CallExpr* SemanticChecker::operatorCall(const ast::Expr* expr) const {
     auto it = m_impl->operatorCalls.find(expr);
     return it == m_impl->operatorCalls.end() ? nullptr : it->second;

@@ -95,6 +95,9 @@ public:
     /// operands are the call's arguments, or its callee's base and arguments for an instance operator); null
     /// for builtin operators. A compound assignment's call is to `operator+=` itself or to `operator+`.
     const ast::CallExpr* operatorCall(const ast::Expr* expr) const;
+    /// `reinterpret<T>(v)`: the expression it expands to (an initializer list of T's leaves, or one leaf for
+    /// a scalar T), to be lowered as an initializer of T; null for other calls.
+    ast::Expr* reinterpretExpansion(const ast::CallExpr* call) const;
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
