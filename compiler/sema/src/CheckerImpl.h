@@ -185,7 +185,7 @@ public:
     };
     /// `reinterpret<T>(v)` where no user declaration named `reinterpret` is in scope.
     bool isReinterpretCall(const CallExpr* call);
-    /// Checks the call and records its expansion (reinterpretExpansions); E0345/E0346 for what it cannot do.
+    /// Checks the call and records its expansion (reinterpretExpansions); E0345 for what it cannot do.
     Type* checkReinterpret(CallExpr* call);
     bool reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& out, const Node& at, uint32_t depth);
     Expr* reinterpretExpr(Expr* base, const char* member);

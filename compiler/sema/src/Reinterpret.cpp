@@ -69,7 +69,7 @@ Expr* Checker::reinterpretCall(const char* function, Expr* arg) {
 }
 
 /// Flattens `type` into 32-bit leaves (with their access paths from `access` when it is not null). Returns
-/// false after reporting E0346 for what cannot be translated exactly.
+/// false after reporting E0345 for what cannot be translated exactly.
 bool Checker::reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& out, const Node& at, uint32_t depth) {
     static const char* kComponents[] = {"x", "y", "z", "w"};
     auto fail = [&](const std::string& why) {
@@ -83,8 +83,8 @@ bool Checker::reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& o
         case TypeKind::Vector: {
             ScalarKind k = type->scalar;
             if (k != ScalarKind::Int && k != ScalarKind::UInt && k != ScalarKind::Float)
-                return fail("'" + typeName(type) + "' values: only 32-bit int, uint and float leaves are "
-                            "translated exactly");
+                return fail("'" + typeName(type) + "' values (only 32-bit int, uint and float leaves are "
+                            "translated exactly)");
             if (type->kind == TypeKind::Scalar) {
                 out.push_back({k, access});
                 return true;

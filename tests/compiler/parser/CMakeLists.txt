@@ -3,6 +3,7 @@
 # FACET_UPDATE_GOLDEN=1 in the environment rewrites the expected files instead of comparing.
 add_executable(facet_compiler_parser_tests
   AstTest.cpp
+  ConvenienceParserTest.cpp
   DeclParserTest.cpp
   DiagnosticFilesTest.cpp
   ExprParserTest.cpp

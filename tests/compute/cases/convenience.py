@@ -25,3 +25,19 @@ def case_convenience_operator_call():
     offset = lambda x: x + 100
     out += [offset(factor), offset(two(1, 1))]
     return ints(out)
+
+
+def case_convenience_reinterpret():
+    import struct as st
+    bits = lambda x: st.unpack('<I', st.pack('<f', x))[0]
+    words = [(-5) & 0xFFFFFFFF, bits(1.5), bits(-2.0), 0xDEADBEEF]
+    out = list(words)
+    out.append(words[1] ^ 1)
+    mixed = words[1:4]                       # x, y[0], y[1]
+    out += [mixed[0], mixed[1], (mixed[2] + 1) & 0xFFFFFFFF]
+    out.append(0 + 0 + 7)                    # Wide's tail is past Mixed's 3 words: zero
+    signed_c = words[3] - (1 << 32)          # 0xDEADBEEF as an int
+    out.append((signed_c >> 28) & 0xFFFFFFFF)
+    out.append(-5 + 100)
+    out.append(int(1.5 * -2.0 * 4.0 + 100.0))
+    return [w & 0xFFFFFFFF for w in out]
