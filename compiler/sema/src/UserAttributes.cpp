@@ -75,6 +75,9 @@ std::string targetWord(uint32_t bit) {
 
 bool Checker::checkAttributeUsage(Attribute* usage) {
     if (usage->scope.text().empty() == false || usage->name.text() != "__AttributeUsage") return false;
+    // `_AttributeTargets.Var` names no declaration in Facet: the arguments are read by their shape, and their
+    // nodes get the error type (every expression is typed; these generate no code).
+    for (Expr* arg : usage->args) typeSubtree(arg);
     if (usage->args.size() != 1 || !targetsOf(usage->args[0]))
         error(DiagCode::AttributeUsageTarget, *usage,
               "'__AttributeUsage' takes one '_AttributeTargets' case (Struct, Var, Function, Param or EnumCase), "
