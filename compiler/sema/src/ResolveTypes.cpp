@@ -186,6 +186,11 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                 if (!f.decls.empty()) return nullptr;  // a value member: not a type
                 if (base->kind == TypeKind::Namespace || base->kind == TypeKind::TypeOf) return nullptr;
                 if (hasErrorBound(base)) return expr->type = types.errorType();
+                if (base->kind == TypeKind::Resource && member.text() == "Handle") {
+                    // `Texture2D.Handle` is Slang's `DescriptorHandle<Texture2D>`.
+                    reportUnsupportedName(*expr, "DescriptorHandle");
+                    return expr->type = types.errorType();
+                }
                 // `T.Name` on a type with no such member type: only report when the base is surely a type.
                 error(base->kind == TypeKind::GenericParam || base->kind == TypeKind::Associated ? DiagCode::MemberNotInBound
                                                                                                : DiagCode::NoSuchMember,
