@@ -84,6 +84,13 @@ void ParserImpl::parseParams(CallableDecl* callable, bool modern) {
     callable->params = popList<ParamDecl>(params);
     for (ParamDecl* param : callable->params) param->parent = callable;
     expectClosing(TokenKind::RParen, open);
+    if (atWord("throws")) {
+        // `int f() throws MyError`: Slang's error handling, which Facet does not lower yet.
+        reportMisuse(DiagCode::NotAvailableYet, peek().span(),
+                     "error handling ('throws', 'throw', 'try', 'do ... catch') is not supported yet");
+        advance();
+        parseType();
+    }
 }
 
 ParamDecl* ParserImpl::parseParam() {
