@@ -14,6 +14,7 @@ const char* const kReserved[] = {
     "varying",
     "buffer",
     "shared",
+    "packed",  // Mesa's GLSL compiler lexes the block-layout qualifier `packed` as a keyword everywhere
     "coherent",
     "volatile",
     "restrict",
