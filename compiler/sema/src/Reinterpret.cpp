@@ -101,7 +101,7 @@ bool Checker::reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& o
                 if (access) {
                     auto* lit = m_context.make<IntLiteralExpr>();
                     lit->span = access->span;
-                    lit->text = "0";  // the text is only for printing; the value is what is checked
+                    lit->text = "0";  // only printed ASTs read the text (they print the source, before this)
                     lit->value = uint64_t(i);
                     auto* index = m_context.make<IndexExpr>();
                     index->span = access->span;
@@ -159,6 +159,7 @@ Type* Checker::checkReinterpret(CallExpr* call) {
     app->base->type = types.overloads();
     if (app->args.size() != 1 || call->args.size() != 1) {
         error(DiagCode::ReinterpretUnsupported, *call, "reinterpret<T>(value) takes one type argument and one value");
+        for (Expr* a : app->args) typeSubtree(a);
         for (Expr* a : call->args) checkExpr(a);
         return types.errorType();
     }

@@ -9,3 +9,4 @@ uint4 tooSmall(Big b) { return reinterpret<uint4>(b); }
 uint boolLeaf(Flag f) { return reinterpret<uint>(f); }
 uint halfLeaves(Half2 h) { return reinterpret<uint>(h); }
 uint4 computed() { return reinterpret<uint4>(makeBig().a); }
+uint4 twoValues(uint a, uint b) { return reinterpret<uint4>(a, b); }
