@@ -30,6 +30,7 @@ bool isByReference(const ir::Param& p) { return p.direction != ir::ParamDirectio
 ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     if (sema::CoreMethod method = m_checker.coreMethod(call); method != sema::CoreMethod::None)
         return lowerCoreMethod(call, method);
+    if (Expr* expansion = m_checker.reinterpretExpansion(call)) return lowerInit(expansion, call->type);
     std::vector<ir::Expr*> args;
     for (Expr* a : call->args) args.push_back(lowerExpr(a));
     std::vector<Type*> argTypes;

@@ -130,6 +130,9 @@ public:
     sema::CoreMethod coreMethod(const ast::CallExpr* call) const;
     /// True when type parameter `type` conforms to IDefaultInitializable (through its bounds).
     bool isDefaultInitializable(ast::Type* type);
+    /// `reinterpret<T>(v)`: the expression it expands to (an initializer list of T's leaves, or one leaf for
+    /// a scalar T), to be lowered as an initializer of T; null for other calls.
+    ast::Expr* reinterpretExpansion(const ast::CallExpr* call) const;
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.
