@@ -288,7 +288,11 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
     }
     const char* shape = "unknown";
     bool array = false;
-    switch (r) {
+    switch (ast::combinedTextureKind(r)) {
+        case ResourceKind::Texture1DArray:
+        case ResourceKind::RWTexture1DArray:
+            array = true;
+            [[fallthrough]];
         case ResourceKind::Texture1D:
         case ResourceKind::RWTexture1D:
             shape = "texture1D";
@@ -329,6 +333,7 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
     json.field("kind", "resource");
     json.field("baseShape", shape);
     if (array) json.field("array", true);
+    if (ast::isCombinedSampler(r)) json.field("combined", true);  // slangc's form for Sampler2D
     if (node.writable) json.field("access", "readWrite");
 }
 

@@ -128,6 +128,9 @@ private:
                 case ResourceClass::StorageImage:
                     slot.kind = SlotKind::StorageImage;
                     break;
+                case ResourceClass::CombinedTextureSampler:
+                    slot.kind = SlotKind::CombinedTextureSampler;
+                    break;
                 case ResourceClass::None:
                     return makeError("'" + path + "' has no resource class");
             }
@@ -217,7 +220,7 @@ Result<BlockBindingLayout> layoutBlockFromData(std::string name, ast::Type* type
     BlockWalker walker(block, builder, uses);
     FACET_TRY(walker.run());
     assignBindings(block);
-    // Combined samplers take texture units after any sampler2D slots (none yet: the language has no such type).
+    // Combined pairs take texture units after the Sampler2D (combined texture-sampler) slots.
     Result<std::vector<CombinedPair>> pairs = detail::combinePairs(block, walker.occurrences(), uses);
     if (!pairs) return makeError("block '" + block.name + "': " + pairs.error().message);
     block.combinedPairs = std::move(pairs.value());

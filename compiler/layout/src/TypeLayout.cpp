@@ -24,10 +24,13 @@ Error inField(std::string_view field, Type* owner, const Error& inner) {
 }
 
 TextureShape shapeOf(ResourceKind kind) {
-    switch (kind) {
+    switch (combinedTextureKind(kind)) {
         case ResourceKind::Texture1D:
         case ResourceKind::RWTexture1D:
             return TextureShape::Texture1D;
+        case ResourceKind::Texture1DArray:
+        case ResourceKind::RWTexture1DArray:
+            return TextureShape::Texture1DArray;
         case ResourceKind::Texture2D:
         case ResourceKind::RWTexture2D:
             return TextureShape::Texture2D;
@@ -76,6 +79,8 @@ const char* textureShapeName(TextureShape shape) {
             return "none";
         case TextureShape::Texture1D:
             return "Texture1D";
+        case TextureShape::Texture1DArray:
+            return "Texture1DArray";
         case TextureShape::Texture2D:
             return "Texture2D";
         case TextureShape::Texture2DArray:
@@ -236,6 +241,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
     node.textureShape = shapeOf(type->resource);
     switch (type->resource) {
         case ResourceKind::Texture1D:
+        case ResourceKind::Texture1DArray:
         case ResourceKind::Texture2D:
         case ResourceKind::Texture2DArray:
         case ResourceKind::Texture3D:
@@ -244,6 +250,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
             node.resourceClass = ResourceClass::SampledTexture;
             return node;
         case ResourceKind::RWTexture1D:
+        case ResourceKind::RWTexture1DArray:
         case ResourceKind::RWTexture2D:
         case ResourceKind::RWTexture2DArray:
         case ResourceKind::RWTexture3D:
@@ -293,6 +300,18 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
                              "': typed buffers have no binding kind in Facet yet (use StructuredBuffer)");
         case ResourceKind::String:
             return makeError("'string' has no layout");
+        case ResourceKind::Sampler1D:
+        case ResourceKind::Sampler1DArray:
+        case ResourceKind::Sampler2D:
+        case ResourceKind::Sampler2DArray:
+        case ResourceKind::Sampler3D:
+        case ResourceKind::SamplerCube:
+        case ResourceKind::SamplerCubeArray:
+            // One binding holding the texture and its sampler (Vulkan COMBINED_IMAGE_SAMPLER, a GL texture unit).
+            node.resourceClass = ResourceClass::CombinedTextureSampler;
+            return node;
+        case ResourceKind::RaytracingAccelerationStructure:
+            return makeError("'RaytracingAccelerationStructure' has no binding on these targets (no ray tracing)");
     }
     return makeError("'" + typeName(type) + "' has no layout");
 }

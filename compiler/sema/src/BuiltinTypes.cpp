@@ -28,17 +28,20 @@ constexpr ScalarSpelling kScalars[] = {
 struct ResourceSpelling {
     std::string_view name;
     ResourceKind kind;
-    bool hasElement;  // takes `<T>` (defaulting to float4 for textures)
+    bool hasElement;     // takes `<T>` (defaulting to float4 for textures)
+    bool depth = false;  // DepthTexture2D...: a texture whose element defaults to float (its depth)
 };
 
 constexpr ResourceSpelling kResources[] = {
     {"Texture1D", ResourceKind::Texture1D, true},
+    {"Texture1DArray", ResourceKind::Texture1DArray, true},
     {"Texture2D", ResourceKind::Texture2D, true},
     {"Texture2DArray", ResourceKind::Texture2DArray, true},
     {"Texture3D", ResourceKind::Texture3D, true},
     {"TextureCube", ResourceKind::TextureCube, true},
     {"TextureCubeArray", ResourceKind::TextureCubeArray, true},
     {"RWTexture1D", ResourceKind::RWTexture1D, true},
+    {"RWTexture1DArray", ResourceKind::RWTexture1DArray, true},
     {"RWTexture2D", ResourceKind::RWTexture2D, true},
     {"RWTexture2DArray", ResourceKind::RWTexture2DArray, true},
     {"RWTexture3D", ResourceKind::RWTexture3D, true},
@@ -53,6 +56,23 @@ constexpr ResourceSpelling kResources[] = {
     {"ConstantBuffer", ResourceKind::ConstantBuffer, true},
     {"ParameterBlock", ResourceKind::ParameterBlock, true},
     {"string", ResourceKind::String, false},
+    // Combined texture-samplers (Slang's Sampler2D<T = float4>: a texture and a sampler in one binding).
+    {"Sampler1D", ResourceKind::Sampler1D, true},
+    {"Sampler1DArray", ResourceKind::Sampler1DArray, true},
+    {"Sampler2D", ResourceKind::Sampler2D, true},
+    {"Sampler2DArray", ResourceKind::Sampler2DArray, true},
+    {"Sampler3D", ResourceKind::Sampler3D, true},
+    {"SamplerCube", ResourceKind::SamplerCube, true},
+    {"SamplerCubeArray", ResourceKind::SamplerCubeArray, true},
+    // Depth textures (Slang's DepthTexture2D<T = float>): sampled textures of depth, compared with
+    // SampleCmp through a SamplerComparisonState; on these targets the texture of the same shape.
+    {"DepthTexture1D", ResourceKind::Texture1D, true, true},
+    {"DepthTexture1DArray", ResourceKind::Texture1DArray, true, true},
+    {"DepthTexture2D", ResourceKind::Texture2D, true, true},
+    {"DepthTexture2DArray", ResourceKind::Texture2DArray, true, true},
+    {"DepthTextureCube", ResourceKind::TextureCube, true, true},
+    {"DepthTextureCubeArray", ResourceKind::TextureCubeArray, true, true},
+    {"RaytracingAccelerationStructure", ResourceKind::RaytracingAccelerationStructure, false},
 };
 
 const ResourceSpelling* findResource(std::string_view name) {
@@ -95,8 +115,9 @@ Type* builtinTypeNamed(TypeContext& types, std::string_view name) {
     if (name == "matrix") return types.matrix(ScalarKind::Float, 4, 4);  // and `matrix` float4x4
     if (const ResourceSpelling* r = findResource(name)) {
         bool texture = r->kind <= ResourceKind::RWTexture3D || r->kind == ResourceKind::Buffer ||
-                       r->kind == ResourceKind::RWBuffer;
+                       r->kind == ResourceKind::RWBuffer || isCombinedSampler(r->kind);
         if (!r->hasElement) return types.resource(r->kind, nullptr);
+        if (r->depth) return types.resource(r->kind, types.floatType());
         if (texture) return types.resource(r->kind, types.vector(ScalarKind::Float, 4));
     }
     return nullptr;  // StructuredBuffer, ConstantBuffer, ParameterBlock need their <T>
@@ -120,6 +141,7 @@ bool isBlockResource(ResourceKind kind) {
 bool isRWResource(ResourceKind kind) {
     switch (kind) {
         case ResourceKind::RWTexture1D:
+        case ResourceKind::RWTexture1DArray:
         case ResourceKind::RWTexture2D:
         case ResourceKind::RWTexture2DArray:
         case ResourceKind::RWTexture3D:

@@ -284,6 +284,8 @@ uint32_t textureDims(ResourceKind kind) {
     switch (kind) {
         case ResourceKind::Texture1D:
         case ResourceKind::RWTexture1D: return 1;
+        case ResourceKind::Texture1DArray:
+        case ResourceKind::RWTexture1DArray:
         case ResourceKind::Texture2D:
         case ResourceKind::RWTexture2D: return 2;
         case ResourceKind::Texture2DArray:
@@ -306,6 +308,20 @@ Type* resolveResourceMethod(TypeContext& types, Type* res, std::string_view m, c
                             std::vector<Type*>& params, bool& known) {
     known = true;
     params.clear();
+    if (isCombinedSampler(res->resource)) {
+        // A combined texture-sampler has the methods of its texture, the sampling ones without the sampler
+        // argument (Slang's Sampler2D.Sample(location)): checked as the texture's with the sampler put back.
+        Type* texture = types.resource(combinedTextureKind(res->resource), res->element);
+        const bool samples = m.substr(0, 6) == "Sample" || m.substr(0, 6) == "Gather";
+        if (!samples) return resolveResourceMethod(types, texture, m, args, params, known);
+        std::vector<Type*> withSampler = args;
+        const bool cmp = m.substr(0, 9) == "SampleCmp";
+        withSampler.insert(withSampler.begin(),
+                           types.resource(cmp ? ResourceKind::SamplerComparisonState : ResourceKind::SamplerState, nullptr));
+        Type* result = resolveResourceMethod(types, texture, m, withSampler, params, known);
+        if (!params.empty()) params.erase(params.begin());
+        return result;
+    }
     ResourceKind kind = res->resource;
     uint32_t dims = textureDims(kind);
     Type* sampler = types.resource(ResourceKind::SamplerState, nullptr);
@@ -313,7 +329,7 @@ Type* resolveResourceMethod(TypeContext& types, Type* res, std::string_view m, c
     Type* f = types.floatType();
     Type* uv = dims ? coord(types, ScalarKind::Float, dims) : nullptr;
     // Offsets (the optional last argument) have the texture's dimensions without the array layer.
-    uint32_t offsetDims = kind == ResourceKind::Texture2DArray ? 2 : dims;
+    uint32_t offsetDims = kind == ResourceKind::Texture2DArray || kind == ResourceKind::Texture1DArray ? dims - 1 : dims;
     auto withOffset = [&](std::vector<Type*> fixed) -> bool {
         if (args.size() != fixed.size() && args.size() != fixed.size() + 1) return false;
         if (args.size() == fixed.size() + 1) fixed.push_back(coord(types, ScalarKind::Int, offsetDims));
@@ -381,7 +397,7 @@ Type* resolveResourceMethod(TypeContext& types, Type* res, std::string_view m, c
 }
 
 Type* resourceIndexResult(TypeContext& types, Type* res, Type*& indexType) {
-    switch (res->resource) {
+    switch (combinedTextureKind(res->resource)) {
         case ResourceKind::StructuredBuffer:
         case ResourceKind::RWStructuredBuffer:
         case ResourceKind::Buffer:
@@ -391,6 +407,8 @@ Type* resourceIndexResult(TypeContext& types, Type* res, Type*& indexType) {
             return res->element;
         case ResourceKind::RWTexture2D:
         case ResourceKind::Texture2D:
+        case ResourceKind::RWTexture1DArray:
+        case ResourceKind::Texture1DArray:
             indexType = types.vector(ScalarKind::UInt, 2);
             return res->element;
         case ResourceKind::RWTexture2DArray:

@@ -278,11 +278,13 @@ std::string intValName(const IntVal& v) {
 
 const char* resourceName(ResourceKind kind) {
     static const char* const names[] = {
-        "Texture1D",   "Texture2D",         "Texture2DArray",  "Texture3D",          "TextureCube",
-        "TextureCubeArray", "RWTexture1D",  "RWTexture2D",     "RWTexture2DArray",   "RWTexture3D",
+        "Texture1D",   "Texture1DArray", "Texture2D",      "Texture2DArray",   "Texture3D",          "TextureCube",
+        "TextureCubeArray", "RWTexture1D", "RWTexture1DArray", "RWTexture2D",  "RWTexture2DArray",   "RWTexture3D",
         "SamplerState", "SamplerComparisonState", "StructuredBuffer", "RWStructuredBuffer", "ByteAddressBuffer",
         "RWByteAddressBuffer", "Buffer",    "RWBuffer",        "ConstantBuffer",     "ParameterBlock",
-        "string"};
+        "string",      "Sampler1D",      "Sampler1DArray",  "Sampler2D",          "Sampler2DArray",
+        "Sampler3D",   "SamplerCube",    "SamplerCubeArray", "RaytracingAccelerationStructure"};
+    static_assert(sizeof(names) / sizeof(names[0]) == size_t(ResourceKind::RaytracingAccelerationStructure) + 1);
     return names[unsigned(kind)];
 }
 

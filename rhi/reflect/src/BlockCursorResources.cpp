@@ -50,6 +50,9 @@ bool slotKindOf(const layout::TypeLayout& node, layout::SlotKind& kind) {
         case layout::ResourceClass::StorageImage:
             kind = layout::SlotKind::StorageImage;
             return true;
+        case layout::ResourceClass::CombinedTextureSampler:
+            kind = layout::SlotKind::CombinedTextureSampler;
+            return true;
         case layout::ResourceClass::None:
             return false;
     }

@@ -164,6 +164,11 @@ std::string GlslWriter::bindingDecls() {
                     out += "layout(" + where(*b, slot->vkBinding, GlBindingClass::TextureUnit, 0) + ") uniform " +
                            typeName(type, at) + " " + name + count + ";\n";
                 break;  // GL: combined samplers, declared where they are first used
+            case layout::SlotKind::CombinedTextureSampler:
+                // Sampler2D: one GLSL sampler2D on both targets (Vulkan's binding, GL's texture unit).
+                out += "layout(" + where(*b, slot->vkBinding, GlBindingClass::TextureUnit, slot->glIndex) +
+                       ") uniform " + typeName(type, at) + " " + name + count + ";\n";
+                break;
             case layout::SlotKind::StorageBuffer: {
                 const bool bytes = type->resource == ast::ResourceKind::ByteAddressBuffer ||
                                    type->resource == ast::ResourceKind::RWByteAddressBuffer;

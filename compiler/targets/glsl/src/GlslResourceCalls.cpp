@@ -19,6 +19,8 @@ uint32_t sizeComponents(RK k) {
         case RK::Texture1D:
         case RK::RWTexture1D:
             return 1;
+        case RK::Texture1DArray:
+        case RK::RWTexture1DArray:
         case RK::Texture2D:
         case RK::RWTexture2D:
         case RK::TextureCube:
@@ -34,6 +36,8 @@ uint32_t coordComponents(RK k) {
         case RK::Texture1D:
         case RK::RWTexture1D:
             return 1;
+        case RK::Texture1DArray:
+        case RK::RWTexture1DArray:
         case RK::Texture2D:
         case RK::RWTexture2D:
             return 2;
@@ -52,11 +56,19 @@ std::string resultSwizzle(const ir::Type* element) {
 }  // namespace
 
 std::string GlslWriter::resourceCall(const ir::Expr* e) {
-    const std::vector<ir::Expr*>& ops = e->operands;
-    const ir::Expr* res = ops[0];
+    const ir::Expr* res = e->operands[0];
     const ir::Type* type = res->type;
-    const RK kind = type->resource;
+    // A combined texture-sampler (Sampler2D) is its texture's shape; its sampling methods have no sampler
+    // operand, so a null one stands in its place and the texture expression is the sampler2D itself.
+    const bool combined = ast::isCombinedSampler(type->resource);
+    const RK kind = ast::combinedTextureKind(type->resource);
     const std::string_view m = e->name;
+    std::vector<ir::Expr*> withSampler;
+    if (combined && (m.rfind("Sample", 0) == 0 || m.rfind("Gather", 0) == 0)) {
+        withSampler = e->operands;
+        withSampler.insert(withSampler.begin() + 1, nullptr);
+    }
+    const std::vector<ir::Expr*>& ops = withSampler.empty() ? e->operands : withSampler;
     auto arg = [&](size_t i) { return expr(ops[i]); };
     auto intCoord = [&](const std::string& value, const ir::Type* t, uint32_t n) {
         if (t->scalar == ScalarKind::Int) return value;
@@ -64,16 +76,22 @@ std::string GlslWriter::resourceCall(const ir::Expr* e) {
     };
     // The texture alone (texelFetch, textureSize) and the texture with a sampler.
     auto textureOnly = [&]() {
+        if (combined) return expr(res);
         if (!vulkan()) return combinedSampler(res, nullptr, false, e->loc);
         needExtension("GL_EXT_samplerless_texture_functions");
         return expr(res);
     };
     auto sampled = [&](const ir::Expr* sampler, bool shadow) {
+        if (combined) {
+            // A GLSL sampler2D cannot compare: that takes a sampler2DShadow, which Sampler2D is not.
+            if (shadow) return unsupported(e->loc, "comparison sampling (" + std::string(m) + ") of " + ast::typeName(type));
+            return expr(res);
+        }
         if (!vulkan()) return combinedSampler(res, sampler, shadow, e->loc);
         return textureTypeName(type, "sampler", shadow, e->loc) + "(" + expr(res) + ", " + expr(sampler) + ")";
     };
 
-    if (isSampled(kind)) {
+    if (isSampled(kind) || combined) {
         const std::string swizzle = resultSwizzle(type->element);
         auto withOffset = [&](const std::string& f, const std::string& fixed, size_t fixedCount, bool offsetLast) {
             if (ops.size() == fixedCount + 1) return f + "(" + fixed + ")";
@@ -104,7 +122,7 @@ std::string GlslWriter::resourceCall(const ir::Expr* e) {
                 return "texture(" + tex + ", " + point + ")";
             }
             if (ops.size() == 5) return unsupported(e->loc, "SampleCmpLevelZero with an offset");
-            if (kind == RK::Texture1D || kind == RK::Texture2D) return "textureLod(" + tex + ", " + point + ", 0.0)";
+            if (kind == RK::Texture1D || kind == RK::Texture1DArray || kind == RK::Texture2D) return "textureLod(" + tex + ", " + point + ", 0.0)";
             const std::string zero = vectorTypeName(ScalarKind::Float,
                                                     sizeComponents(kind) == 2 && kind != RK::TextureCube ? 2
                                                     : kind == RK::TextureCube                            ? 3
@@ -222,7 +240,7 @@ std::string GlslWriter::resourceCall(const ir::Expr* e) {
 std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign, const std::string* storedText) {
     const ir::Expr* res = e->operands[0];
     const ir::Type* type = res->type;
-    const RK kind = type->resource;
+    const RK kind = ast::combinedTextureKind(type->resource);
     if (kind == RK::StructuredBuffer || kind == RK::RWStructuredBuffer)
         return operand(res) + ".data[" + expr(e->operands[1]) + "]";
     const ir::Type* indexType = e->operands[1]->type;
@@ -245,6 +263,8 @@ std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign,
         }
         return "imageStore(" + expr(res) + ", " + coord + ", " + value + ")";
     }
+    if (ast::isCombinedSampler(type->resource))
+        return "texelFetch(" + expr(res) + ", " + coord + ", 0)" + resultSwizzle(type->element);
     if (isSampled(kind)) {
         if (!vulkan())
             return "texelFetch(" + combinedSampler(res, nullptr, false, e->loc) + ", " + coord + ", 0)" +

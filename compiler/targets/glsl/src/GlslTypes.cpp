@@ -122,6 +122,11 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
             }
             if (type->resource <= ast::ResourceKind::TextureCubeArray)
                 return textureTypeName(type, "texture", false, at);
+            if (ast::isCombinedSampler(type->resource)) return textureTypeName(type, "sampler", false, at);
+            if (type->resource == ast::ResourceKind::RaytracingAccelerationStructure)
+                return unsupported(at, std::string("ray tracing (RaytracingAccelerationStructure) on the ") +
+                                           (vulkan() ? "Vulkan" : "GL") + " target"),
+                       "int";
             return unsupported(at, "the resource type " + ast::typeName(type) + " as a value"), "int";
         default:
             return unsupported(at, "the type " + ast::typeName(type)), "int";
@@ -131,10 +136,14 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
 std::string GlslWriter::textureTypeName(const ir::Type* resource, const char* kind, bool shadow, SourceLoc at) {
     using RK = ast::ResourceKind;
     std::string shape;
-    switch (resource->resource) {
+    switch (ast::combinedTextureKind(resource->resource)) {
         case RK::Texture1D:
         case RK::RWTexture1D:
             shape = "1D";
+            break;
+        case RK::Texture1DArray:
+        case RK::RWTexture1DArray:
+            shape = "1DArray";
             break;
         case RK::Texture2D:
         case RK::RWTexture2D:

@@ -15,7 +15,7 @@ namespace facet::compiler::layout {
 enum class SlotKind : uint8_t {
     SampledTexture,          // Texture1D/2D/3D/Cube(+Array)
     Sampler,                 // SamplerState / SamplerComparisonState
-    CombinedTextureSampler,  // a sampler2D written in the source (the language has none yet)
+    CombinedTextureSampler,  // Sampler2D, SamplerCube, ...: texture and sampler in one binding
     UniformBuffer,           // nested ConstantBuffer<U>, or a cbuffer among loose parameters
     StorageBuffer,           // StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer
     StorageImage,            // RWTexture*

@@ -26,12 +26,13 @@ enum class LayoutKind : uint8_t {
 const char* layoutKindName(LayoutKind kind);
 
 /// The binding class of a Resource node (and of the resource inside arrays of it).
-enum class ResourceClass : uint8_t { None, SampledTexture, Sampler, StorageBuffer, StorageImage };
+enum class ResourceClass : uint8_t { None, SampledTexture, Sampler, StorageBuffer, StorageImage, CombinedTextureSampler };
 
 /// The shape of a texture or storage image.
 enum class TextureShape : uint8_t {
     None,
     Texture1D,
+    Texture1DArray,
     Texture2D,
     Texture2DArray,
     Texture3D,

@@ -40,14 +40,27 @@ inline bool isFloatScalar(ScalarKind k) { return k == ScalarKind::Half || k == S
 inline bool isIntegerScalar(ScalarKind k) { return k != ScalarKind::Bool && !isFloatScalar(k); }
 
 /// The builtin opaque types; the table in Builtins.cpp says their names, element types and methods.
+/// Ranges matter: Texture1D..TextureCubeArray are the sampled textures, RWTexture1D..RWTexture3D the storage
+/// images, Sampler1D..SamplerCubeArray the combined texture-samplers (each the texture of the same shape with
+/// its sampler: see combinedTextureKind).
 enum class ResourceKind : uint8_t {
-    Texture1D, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
-    RWTexture1D, RWTexture2D, RWTexture2DArray, RWTexture3D,
+    Texture1D, Texture1DArray, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
+    RWTexture1D, RWTexture1DArray, RWTexture2D, RWTexture2DArray, RWTexture3D,
     SamplerState, SamplerComparisonState,
     StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
     ConstantBuffer, ParameterBlock,
     String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
+    Sampler1D, Sampler1DArray, Sampler2D, Sampler2DArray, Sampler3D, SamplerCube, SamplerCubeArray,
+    RaytracingAccelerationStructure,  // known to the checker; no target here has ray tracing
 };
+
+/// Sampler2D, SamplerCube, ...: a texture and its sampler in one binding (GLSL sampler2D).
+inline bool isCombinedSampler(ResourceKind k) { return k >= ResourceKind::Sampler1D && k <= ResourceKind::SamplerCubeArray; }
+/// The texture kind of the same shape as a combined texture-sampler (Sampler2D: Texture2D); other kinds as they are.
+inline ResourceKind combinedTextureKind(ResourceKind k) {
+    if (!isCombinedSampler(k)) return k;
+    return ResourceKind(uint8_t(ResourceKind::Texture1D) + (uint8_t(k) - uint8_t(ResourceKind::Sampler1D)));
+}
 
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
 /// generic value parameter (`let N : int`) whose value is only known at specialization, or an affine function
