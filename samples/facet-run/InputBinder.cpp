@@ -264,6 +264,7 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
             status = writeObject(place, value);
             break;
         case InputValue::Kind::StorageTexture:
+        case InputValue::Kind::CombinedTexture:
             status = writeTexture(place, value);
             break;
     }
@@ -296,8 +297,14 @@ Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
 
 Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
-    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageImage);
-    if (!slot.ok()) return makeError(describe(place.name, node) + " is not a storage image: a RWTexture2D cannot fill it");
+    const bool combined = value.kind == InputValue::Kind::CombinedTexture;
+    Result<uint32_t> slot =
+        slotAt(place, combined ? layout::SlotKind::CombinedTextureSampler : layout::SlotKind::StorageImage);
+    if (!slot.ok())
+        return makeError(describe(place.name, node) + (combined ? " is not a Sampler2D: a TextureSampler2D cannot fill it"
+                                                                : " is not a storage image: a RWTexture2D cannot fill it"));
+    if (node.textureShape != layout::TextureShape::Texture2D)
+        return makeError(describe(place.name, node) + " is not 2D: facet-run makes 2D textures only");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
     if (contents.set) return makeError(describe(place.name, node) + " is given a texture twice");
     contents.set = true;
@@ -305,6 +312,7 @@ Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
     contents.textureSize = value.textureSize;
     contents.textureFormat = value.textureFormat;
     contents.contentOne = value.contentOne;
+    contents.pointFilter = value.pointFilter;
     contents.location = value.location.text();
     return {};
 }
@@ -393,10 +401,12 @@ Status InputBinder::checkComplete() const {
             const layout::SlotLayout& slot = block.slots[s];
             std::string where = "'" + slot.name + "' (a " + layout::slotKindName(slot.kind) + " slot of block '" +
                                 contents.block->parameterName + "')";
-            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer &&
-                !(slot.kind == layout::SlotKind::StorageImage && slot.textureShape == layout::TextureShape::Texture2D))
+            const bool texture2D = (slot.kind == layout::SlotKind::StorageImage ||
+                                    slot.kind == layout::SlotKind::CombinedTextureSampler) &&
+                                   slot.textureShape == layout::TextureShape::Texture2D;
+            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer && !texture2D)
                 return makeError("unsupported parameter " + where +
-                                 ": facet-run fills buffers, uniform data and RWTexture2D only");
+                                 ": facet-run fills buffers, uniform data, RWTexture2D and Sampler2D only");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)
                 if (!contents.slots[s][e].set)
                     return makeError("shader parameter " + where +

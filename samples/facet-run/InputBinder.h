@@ -24,6 +24,7 @@ struct SlotContents {
     uint32_t textureSize = 0;
     std::string textureFormat;
     bool contentOne = false;
+    bool pointFilter = false;  // a combined texture-sampler's sampler filters nearest
     std::string location;  // the directive's file:line:col, for errors found on the device
 };
 

@@ -14,7 +14,8 @@ namespace layout = compiler::layout;
 struct DeviceInputs {
     std::vector<rhi::Ref<rhi::ParameterBlock>> blocks;
     std::vector<std::vector<std::vector<rhi::Ref<rhi::Buffer>>>> buffers;  // [block][slot][element]
-    std::vector<rhi::Ref<rhi::Texture>> images;  // the storage images, kept alive for the dispatch
+    std::vector<rhi::Ref<rhi::Texture>> images;  // the storage images and textures, kept alive for the dispatch
+    std::vector<rhi::Ref<rhi::Sampler>> samplers;
 };
 
 Result<rhi::Ref<rhi::Buffer>> makeBuffer(rhi::Device& device, const SlotContents& contents, bool uniform,
@@ -59,6 +60,27 @@ Result<rhi::Ref<rhi::Texture>> makeStorageImage(rhi::Device& device, const SlotC
     return texture;
 }
 
+/// A sampled texture for a TextureSampler2D directive: RGBA8 (so zero and one are exact in every channel a
+/// float Sampler2D reads), one mip level, every texel zero or one.
+Result<rhi::Ref<rhi::Texture>> makeSampledTexture(rhi::Device& device, const SlotContents& contents,
+                                                  const layout::SlotLayout& slot, const std::string& label) {
+    const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
+    if (element && !compiler::ast::isFloatScalar(element->scalar))
+        return makeError(contents.location + ": error: facet-run makes TextureSampler2D textures of floats only (" +
+                         slot.name + " is a " + compiler::ast::typeName(slot.resource.type) + ")");
+    rhi::TextureDesc desc;
+    desc.format = rhi::Format::RGBA8Unorm;
+    desc.width = desc.height = contents.textureSize;
+    desc.usage = rhi::TextureUsage::Sampled | rhi::TextureUsage::CopyDestination;
+    desc.label = label;
+    Result<rhi::Ref<rhi::Texture>> texture = device.createTexture(desc);
+    if (!texture.ok()) return texture;
+    std::vector<uint8_t> texels(size_t(desc.width) * desc.height * 4, contents.contentOne ? 255 : 0);
+    Status written = device.writeTexture(texture.value(), 0, 0, texels.data(), texels.size());
+    if (!written.ok()) return written.error();
+    return texture;
+}
+
 /// The blocks of `program` filled with what the directives gave them.
 Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::ReflectedProgram& program,
                                   const InputBinder& inputs) {
@@ -87,6 +109,23 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
             for (uint32_t e = 0; e < contents.slots[s].size(); ++e) {
                 std::string label = blockName + "." + slots[s].name +
                                     (slots[s].count > 1 ? "[" + std::to_string(e) + "]" : std::string());
+                if (slots[s].kind == layout::SlotKind::CombinedTextureSampler) {
+                    const SlotContents& given = contents.slots[s][e];
+                    Result<rhi::Ref<rhi::Texture>> texture = makeSampledTexture(device, given, slots[s], label);
+                    if (!texture.ok()) return texture.error();
+                    rhi::SamplerDesc samplerDesc;
+                    const rhi::Filter filter = given.pointFilter ? rhi::Filter::Nearest : rhi::Filter::Linear;
+                    samplerDesc.minFilter = samplerDesc.magFilter = filter;
+                    samplerDesc.mipFilter = rhi::Filter::Nearest;
+                    Result<rhi::Ref<rhi::Sampler>> sampler = device.createSampler(samplerDesc);
+                    if (!sampler.ok()) return fail("sampler of '" + label + "'", sampler.error());
+                    Status bound = block.value()->setCombined(s, texture.value(), sampler.value(), e);
+                    if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
+                    created.images.push_back(texture.value());
+                    created.samplers.push_back(sampler.value());
+                    elements.push_back(nullptr);
+                    continue;
+                }
                 if (slots[s].kind == layout::SlotKind::StorageImage) {
                     Result<rhi::Ref<rhi::Texture>> image = makeStorageImage(device, contents.slots[s][e], slots[s], label);
                     if (!image.ok()) return image.error();

@@ -137,6 +137,7 @@ Result<InputValue::Kind> bufferKind(std::string_view name) {
     if (name == "cbuffer") return InputValue::Kind::UniformBlock;
     if (name == "uniform") return InputValue::Kind::UniformWords;
     if (name == "RWTexture2D") return InputValue::Kind::StorageTexture;
+    if (name == "TextureSampler2D") return InputValue::Kind::CombinedTexture;
     return makeError("");
 }
 
@@ -167,35 +168,46 @@ Result<uint32_t> parseCount(DirectiveReader& in, std::string_view option) {
     return value;
 }
 
-/// `RWTexture2D(format=..., size=N, content=zero|one, mipMaps=1)`: the options Slang's tests write.
+/// `RWTexture2D(format=..., size=N, content=zero|one, mipMaps=1)` and `TextureSampler2D(size=N, content=...,
+/// filteringMode=point|linear)`: the options Slang's tests write.
 Status parseTextureOptions(DirectiveReader& in, InputValue& value) {
-    FACET_TRY(in.expect('(', "after 'RWTexture2D'"));
+    const bool combined = value.kind == InputValue::Kind::CombinedTexture;
+    const std::string kindName = combined ? "TextureSampler2D" : "RWTexture2D";
+    FACET_TRY(in.expect('(', ("after '" + kindName + "'").c_str()));
     while (!in.accept(')')) {
-        if (in.atEnd()) return in.errorHere("'RWTexture2D(' has no closing ')'");
+        if (in.atEnd()) return in.errorHere("'" + kindName + "(' has no closing ')'");
         DirectiveLocation at = in.here();
         std::string_view option = in.word();
-        if (option.empty()) return in.errorHere("expected an option of RWTexture2D" + in.found());
+        if (option.empty()) return in.errorHere("expected an option of " + kindName + in.found());
         FACET_TRY(in.expect('=', ("after option '" + std::string(option) + "'").c_str()));
         if (option == "size" || option == "mipMaps") {
             Result<uint32_t> n = parseCount(in, option);
             if (!n.ok()) return n.error();
             if (option == "size") value.textureSize = n.value();
             else if (n.value() != 1) return makeError(at.text() + ": error: facet-run makes textures of one mip level");
-        } else if (option == "format") {
+        } else if (option == "format" && !combined) {
             value.textureFormat = std::string(in.word());
+        } else if (option == "filteringMode" && combined) {
+            std::string_view mode = in.word();
+            if (mode != "point" && mode != "linear")
+                return makeError(at.text() + ": error: filteringMode must be point or linear, found '" +
+                                 std::string(mode) + "'");
+            value.pointFilter = mode == "point";
         } else if (option == "content") {
             std::string_view content = in.word();
             if (content != "zero" && content != "one")
                 return makeError(at.text() + ": error: content must be zero or one, found '" + std::string(content) + "'");
             value.contentOne = content == "one";
         } else {
-            return makeError(at.text() + ": error: unsupported option '" + std::string(option) +
-                             "' of RWTexture2D (supported: format, size, content, mipMaps=1)");
+            return makeError(at.text() + ": error: unsupported option '" + std::string(option) + "' of " + kindName +
+                             (combined ? " (supported: size, content, filteringMode, mipMaps=1)"
+                                       : " (supported: format, size, content, mipMaps=1)"));
         }
-        if (in.atEnd()) return in.errorHere("'RWTexture2D(' has no closing ')'");
+        if (in.atEnd()) return in.errorHere("'" + kindName + "(' has no closing ')'");
         if (in.peek() != ')') FACET_TRY(in.expect(',', "between options"));
     }
-    if (value.textureSize == 0) return makeError(value.location.text() + ": error: RWTexture2D needs size=N (N > 0)");
+    if (value.textureSize == 0)
+        return makeError(value.location.text() + ": error: " + kindName + " needs size=N (N > 0)");
     return {};
 }
 
@@ -292,8 +304,9 @@ Result<InputValue> parseValue(DirectiveReader& in, uint32_t depth) {
     }
     if (kindName.empty()) return in.errorHere("expected a value" + in.found());
     Result<InputValue::Kind> kind = bufferKind(kindName);
-    if (kind.ok() && kind.value() == InputValue::Kind::StorageTexture)
-        return makeError(value.location.text() + ": error: a RWTexture2D is given with the classic form only");
+    if (kind.ok() && (kind.value() == InputValue::Kind::StorageTexture || kind.value() == InputValue::Kind::CombinedTexture))
+        return makeError(value.location.text() + ": error: a " + std::string(kindName) +
+                         " is given with the classic form only");
     if (!kind.ok())
         return makeError(value.location.text() + ": error: unsupported TEST_INPUT value '" + std::string(kindName) +
                          "' (supported: ubuffer, cbuffer, uniform, new Type{...}, {...}, numbers)");
@@ -318,7 +331,9 @@ Result<InputDirective> parseClassicForm(DirectiveReader& in, InputDirective dire
     }
     directive.value.kind = kind.value();
     directive.value.stride = directive.value.kind == InputValue::Kind::StorageBuffer ? 4 : 0;
-    if (directive.value.kind == InputValue::Kind::StorageTexture) FACET_TRY(parseTextureOptions(in, directive.value));
+    if (directive.value.kind == InputValue::Kind::StorageTexture ||
+        directive.value.kind == InputValue::Kind::CombinedTexture)
+        FACET_TRY(parseTextureOptions(in, directive.value));
     else FACET_TRY(parseBufferOptions(in, directive.value, kindName));
     if (in.accept(':')) {
         while (!in.atEnd()) {

@@ -36,6 +36,7 @@ struct InputValue {
         UniformWords,   // uniform(...), or a literal number in the object form: raw words at a field's offset
         Object,         // new Type{ ... } or { ... }: `fields` fill the target's fields in declaration order
         StorageTexture, // RWTexture2D(format=R32Uint, size=4, content=zero): a new storage image
+        CombinedTexture,  // TextureSampler2D(size=4, content=one): a sampled RGBA8 texture and its sampler
     };
     Kind kind = Kind::UniformWords;
     DirectiveLocation location;
@@ -53,6 +54,8 @@ struct InputValue {
     uint32_t textureSize = 0;
     std::string textureFormat;
     bool contentOne = false;
+    /// TextureSampler2D: `filteringMode=point` (nearest) instead of Slang's default linear filtering.
+    bool pointFilter = false;
 };
 
 /// One `//TEST_INPUT` line: a value for the shader parameter (or field path) `name`.

@@ -1,0 +1,32 @@
+"""Models of the resources family (tests/compute/resources-*.slang): combined texture-samplers and the other
+resource types of issue 12. Computed here, without Facet: a texture of `content=one` reads 1.0 in every
+channel wherever it is sampled, one of `content=zero` 0.0."""
+
+
+def case_resources_sampler2d():
+    thousandths = lambda v: int(round(v * 1000))
+    return ints([
+        thousandths(4.0),                      # a.x + a.y + a.z + a.w of ones
+        thousandths(1 * 100 + 2 * 10 + 3),     # zeros + (1, 2, 3)
+        thousandths(7.0),                      # single * 7
+        thousandths(3.0),                      # SampleGrad of ones
+        thousandths(5.0),                      # Load of ones
+        thousandths(9.0),                      # single[...]
+        thousandths(0.5),                      # zeros[...] + 0.5
+        4 * 100 + 4,                           # ones is 4x4
+        8 * 100 + 8,                           # zeros is 8x8
+        2 * 100 + 2 * 10 + 1,                  # single: 2x2, one level
+        16,                                    # 8.0 + 8.0
+        thousandths(2.0),                      # SampleLevel with an offset, of ones
+    ])
+
+
+def case_resources_sampler2d_fields():
+    return ints([
+        300,          # albedo (1.0) * scale (3.0) * 100
+        17,           # mask is zero
+        10 + 5,       # extra.tex (1.0) * 10 + bias
+        40,           # brightness of albedo * 40
+        8 * 10 + 4,   # widths: extra.tex 8, albedo 4
+        6,            # Load of ones * 6
+    ])
