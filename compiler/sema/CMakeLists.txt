@@ -7,6 +7,7 @@ add_library(facet_compiler_sema STATIC
   src/Conversions.cpp
   src/SemanticChecker.cpp
   src/Modules.cpp
+  src/RayTracingModule.cpp
   src/Lookup.cpp
   src/Extensions.cpp
   src/WhereClauses.cpp

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "facet/compiler/Parser.h"
+#include "facet/compiler/sema/RayTracingModule.h"
 
 namespace facet::compiler {
 
@@ -46,6 +47,12 @@ void ModuleFinder::addFileFolder(const fs::path& dir) {
 ast::ModuleDecl* ModuleFinder::load(std::string_view name) {
     auto cached = m_byName.find(name);
     if (cached != m_byName.end()) return cached->second;
+    // The ray-tracing declarations the checker imports implicitly (sema/RayTracingModule.h): in memory.
+    if (name == sema::kRayTracingModuleName) {
+        ast::ModuleDecl* module = loadSource(name, sema::rayTracingModuleSource());
+        m_byName.emplace(std::string(name), module);
+        return module;
+    }
     const std::string relative = relativePathOf(name);
     ast::ModuleDecl* module = nullptr;
     // An in-memory module (loadSource) is found by the path it was registered under.

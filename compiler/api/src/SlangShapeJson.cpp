@@ -53,6 +53,7 @@ uint32_t slotsIn(const TypeLayout& node) {
         case LayoutKind::Array:
             return node.element.empty() ? 0 : slotsIn(node.element[0]);  // one binding, count N
         case LayoutKind::Resource:
+            return node.hasResources ? 1 : 0;  // an acceleration structure has no binding here
         case LayoutKind::ConstantBuffer:
             return 1;
         default:
@@ -81,7 +82,7 @@ Cursor after(Cursor at, const TypeLayout& node) { return {at.slot + slotsIn(node
 /// One resource slot (or an array of one): its GL binding can be named.
 bool isOneSlot(const TypeLayout& node) {
     if (node.kind == LayoutKind::Array) return !node.element.empty() && isOneSlot(node.element[0]);
-    return node.kind == LayoutKind::Resource || node.kind == LayoutKind::ConstantBuffer;
+    return (node.kind == LayoutKind::Resource && node.hasResources) || node.kind == LayoutKind::ConstantBuffer;
 }
 
 /// One entry of a value's "binding" (or "bindings").
@@ -326,6 +327,9 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
         case ResourceKind::Buffer:
         case ResourceKind::RWBuffer:
             shape = "textureBuffer";
+            break;
+        case ResourceKind::RaytracingAccelerationStructure:
+            shape = "accelerationStructure";
             break;
         default:
             break;

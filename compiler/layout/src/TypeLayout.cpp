@@ -311,7 +311,10 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
             node.resourceClass = ResourceClass::CombinedTextureSampler;
             return node;
         case ResourceKind::RaytracingAccelerationStructure:
-            return makeError("'RaytracingAccelerationStructure' has no binding on these targets (no ray tracing)");
+            // No binding on these targets (no ray tracing): a module declaring one still lays out, and code
+            // that reaches it is refused by the GLSL emitter (E0002).
+            node.hasResources = false;
+            return node;
     }
     return makeError("'" + typeName(type) + "' has no layout");
 }

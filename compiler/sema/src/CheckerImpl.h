@@ -337,6 +337,9 @@ private:
     /// The roots a module re-exports to its importers (`__exported import`, transitively), by primary file.
     std::unordered_map<const ModuleDecl*, std::vector<Scope*>> m_exports;
     uint32_t m_importDepth = 0;
+    ModuleDecl* m_rayTracingModule = nullptr;  // the implicit ray-tracing import, once loaded (RayTracingModule.h)
+    size_t m_rayTracingScanned = 0;             // source files scanned for its names so far
+    bool m_rayTracingMentioned = false;         // one of them names something it declares
     static constexpr uint32_t kMaxBaseDepth = 32;  // struct inheritance chains (a cycle is cut here)
     uint32_t m_baseDepth = 0;  // (type, requirement) pairs already diagnosed  // every struct and extension, for the conformance pass
     friend class ScopeGuard;

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "CheckerImpl.h"
+#include "facet/compiler/sema/RayTracingModule.h"
 
 namespace facet::compiler::sema {
 
@@ -72,12 +73,20 @@ std::vector<ModuleDecl*> Checker::moduleFiles(ModuleDecl& primary) {
 Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files) {
     Scope* imports = nullptr;
     std::vector<Scope*> added;  // roots already visible: a module reached twice adds its names once
+    // The ray-tracing declarations (RayTracingModule.h) are imported by every module once a source names them
+    // (Slang's core module is visible everywhere; these are loaded only when something may use them). All the
+    // files read so far are scanned, once each, so a name in a file `#include`d by the module counts too.
+    for (; m_rayTracingScanned < m_sources.fileCount() && !m_rayTracingMentioned; ++m_rayTracingScanned)
+        m_rayTracingMentioned = mentionsRayTracing(m_sources.file(FileId(m_rayTracingScanned)).contents);
+    const bool rayTracing = loader && m_rayTracingMentioned && &module != m_rayTracingModule;
+    std::vector<ImportDecl*> importDecls;
     for (ModuleDecl* file : files)
-        for (Decl* m : file->members) {
-            auto* imp = m->as<ImportDecl>();
-            if (!imp) continue;
-            std::string name = referenceName(imp);
-            SourceSpan at = imp->span;
+        for (Decl* m : file->members)
+            if (auto* imp = m->as<ImportDecl>()) importDecls.push_back(imp);
+    if (rayTracing) importDecls.push_back(nullptr);  // null: the implicit import
+    for (ImportDecl* imp : importDecls) {
+            std::string name = imp ? referenceName(imp) : std::string(kRayTracingModuleName);
+            SourceSpan at = imp ? imp->span : module.span;
             LoadedModule& loaded = m_modules[name];
             if (loaded.checking) {
                 error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
@@ -89,6 +98,11 @@ Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& 
                     continue;
                 }
                 ModuleDecl* imported = loader ? loader(name) : nullptr;
+                if (!imp) m_rayTracingModule = imported;
+                if (imported == nullptr && !imp) {  // a loader without the ray-tracing module: none implied
+                    m_modules.erase(name);
+                    continue;
+                }
                 if (imported == nullptr) {
                     error(DiagCode::ModuleNotFound, at, "cannot find module '" + name + "'");
                     m_modules.erase(name);
@@ -110,7 +124,7 @@ Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& 
             std::vector<Scope*> visible{done.root};
             const std::vector<Scope*>& reexported = m_exports[done.module];
             visible.insert(visible.end(), reexported.begin(), reexported.end());
-            if (imp->modifiers.has(ModifierKind::Exported)) {
+            if (imp && imp->modifiers.has(ModifierKind::Exported)) {
                 std::vector<Scope*>& mine = m_exports[&module];
                 for (Scope* s : visible)
                     if (std::find(mine.begin(), mine.end(), s) == mine.end()) mine.push_back(s);

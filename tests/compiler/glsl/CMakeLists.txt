@@ -3,7 +3,7 @@
 # OpenGL 4.5 core shader; the target passes on IR text before and after; E0002 for what is not supported.
 add_executable(facet_compiler_glsl_tests GlslGoldenTest.cpp FacetcMatchesSessionTest.cpp TargetPassesTest.cpp GlslDiagnosticsTest.cpp
                LayoutAgreementTest.cpp StmtsDiagnosticsTest.cpp
-               MembersUnsupportedTest.cpp CoreTypesDiagnosticsTest.cpp)
+               MembersUnsupportedTest.cpp CoreTypesDiagnosticsTest.cpp ResourcesDiagnosticsTest.cpp)
 target_include_directories(facet_compiler_glsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sema)
 target_link_libraries(facet_compiler_glsl_tests PRIVATE facet_compiler_driver facet_compiler_target_glsl facet_glslang
                       facet_test_main)

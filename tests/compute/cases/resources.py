@@ -30,3 +30,9 @@ def case_resources_sampler2d_fields():
         8 * 10 + 4,   # widths: extra.tex 8, albedo 4
         6,            # Load of ones * 6
     ])
+
+
+def case_resources_raytracing_unreached():
+    # DXR's values: RAY_FLAG_FORCE_OPAQUE 0x1, CULL_BACK_FACING_TRIANGLES 0x10, SKIP_PROCEDURAL_PRIMITIVES 0x200,
+    # ACCEPT_FIRST_HIT_AND_END_SEARCH 0x4, CULL_NON_OPAQUE 0x80; HIT_KIND_TRIANGLE_BACK_FACE 0xFF.
+    return ints([0x1 | 0x10 | 0x200, int(-(3.0 + -1.0 * 10.0)), 2, 0xFF, 0x4 + 0x80])

@@ -145,6 +145,12 @@ std::string GlslWriter::bindingDecls() {
         const layout::ProgramBlock* b = findBlock(r.block);
         if (!b) continue;
         SourceLoc at = r.global->decl ? r.global->decl->span.begin : SourceLoc{};
+        const ir::Type* elementType = r.global->type->kind == TypeKind::Array ? r.global->type->element : r.global->type;
+        if (elementType->kind == TypeKind::Resource &&
+            elementType->resource == ast::ResourceKind::RaytracingAccelerationStructure) {
+            rayTracingUnavailable(at, "RaytracingAccelerationStructure");  // it has no binding (TypeLayout.cpp)
+            continue;
+        }
         const layout::SlotLayout* slot = b->layout.findSlot(r.slot);
         if (!slot) {
             internalError(at, "block '" + r.block + "' has no slot '" + r.slot + "'");

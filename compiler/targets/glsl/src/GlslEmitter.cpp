@@ -64,6 +64,14 @@ std::string GlslWriter::unsupported(SourceLoc at, const std::string& what) {
     return "0";
 }
 
+std::string GlslWriter::rayTracingUnavailable(SourceLoc at, const std::string& what) {
+    m_diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{at, 0},
+                         "ray tracing ('" + what + "') is not available on the " + (vulkan() ? "Vulkan" : "GL") +
+                             " target: its GLSL has no ray-tracing stages, acceleration structures or ray queries");
+    m_failed = true;
+    return "0";
+}
+
 std::string GlslWriter::internalError(SourceLoc at, const std::string& what) {
     m_diagnostics.report(DiagCode::InternalError, SourceSpan{at, 0}, "GLSL writer: " + what);
     m_failed = true;

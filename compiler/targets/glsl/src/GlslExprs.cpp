@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "GlslWriter.h"
+#include "facet/compiler/sema/RayTracingModule.h"
 
 namespace facet::compiler::targets {
 
@@ -361,6 +362,11 @@ std::string GlslWriter::expr(const ir::Expr* e) {
             return out + ")";
         }
         case ExprOp::Call: {
+            // The ray-tracing module's functions (sema/RayTracingModule.h) have no translation here.
+            if (const ast::CallableDecl* callee = e->callee ? e->callee->decl : nullptr)
+                for (const ast::Attribute* a : callee->attributes)
+                    if (a->name.text() == sema::kRayTracingAttribute)
+                        return rayTracingUnavailable(e->loc, std::string(callee->name.text()));
             auto it = m_functionNames.find(e->callee);
             if (it == m_functionNames.end()) return internalError(e->loc, "a call of a function outside the module");
             std::string out = it->second + "(";

@@ -124,9 +124,7 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
                 return textureTypeName(type, "texture", false, at);
             if (ast::isCombinedSampler(type->resource)) return textureTypeName(type, "sampler", false, at);
             if (type->resource == ast::ResourceKind::RaytracingAccelerationStructure)
-                return unsupported(at, std::string("ray tracing (RaytracingAccelerationStructure) on the ") +
-                                           (vulkan() ? "Vulkan" : "GL") + " target"),
-                       "int";
+                return rayTracingUnavailable(at, "RaytracingAccelerationStructure"), "int";
             return unsupported(at, "the resource type " + ast::typeName(type) + " as a value"), "int";
         default:
             return unsupported(at, "the type " + ast::typeName(type)), "int";

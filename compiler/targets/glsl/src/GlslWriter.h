@@ -46,6 +46,8 @@ public:
     bool vulkan() const { return m_flavor == GlslFlavor::Vulkan; }
     /// Reports E0002 at `at` and returns a placeholder, so emission goes on and reports more.
     std::string unsupported(SourceLoc at, const std::string& what);
+    /// E0002 for code that reaches ray tracing (`what`: "TraceRay", "RaytracingAccelerationStructure" ...).
+    std::string rayTracingUnavailable(SourceLoc at, const std::string& what);
     std::string internalError(SourceLoc at, const std::string& what);
     /// A helper function emitted once before the functions (`facet_fmod` overloads ...).
     void needHelper(const std::string& key, const std::string& definition);
