@@ -66,6 +66,7 @@ namespace facet::rhi::gl {
     X(PFNGLCREATETEXTURESPROC, CreateTextures)                                                           \
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                                           \
     X(PFNGLTEXTURESTORAGE2DPROC, TextureStorage2D)                                                       \
+    X(PFNGLTEXTUREBUFFERRANGEPROC, TextureBufferRange)                                                   \
     X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                                                     \
     X(PFNGLTEXTURESUBIMAGE3DPROC, TextureSubImage3D)                                                     \
     X(PFNGLGETTEXTURESUBIMAGEPROC, GetTextureSubImage)                                                   \

@@ -74,6 +74,8 @@ ParameterBlockGL::~ParameterBlockGL() {
     // The slot is reused only by later blocks; no in-flight work can still read it, because command lists
     // keep the blocks they bind alive until their submission completes.
     if (m_uniformSlot.buffer) static_cast<DeviceGL&>(device()).uniformArena().release(m_uniformSlot);
+    for (GLuint texture : m_bufferTextures)
+        if (texture) static_cast<DeviceGL&>(device()).gl().DeleteTextures(1, &texture);
 }
 
 Status ParameterBlockGL::commitImpl() {
@@ -82,6 +84,8 @@ Status ParameterBlockGL::commitImpl() {
     if (m_uniformSlot.data) std::memcpy(m_uniformSlot.data, m_uniformData.data(), m_uniformData.size());
     if (!resourcesChanged()) return {};  // the binding arrays already name these objects
     const BlockLayout& layout = *m_layout;
+    const GlFunctions& gl = static_cast<DeviceGL&>(device()).gl();
+    uint32_t texelElement = 0;  // the buffer textures are numbered over the texel buffer slots' elements
     for (uint32_t slot = 0; slot < layout.slotCount(); ++slot) {
         const SlotDesc& desc = layout.slot(slot);
         for (uint32_t e = 0; e < desc.count; ++e) {
@@ -104,6 +108,24 @@ Status ParameterBlockGL::commitImpl() {
                     bool cube = texture.desc().type == TextureType::TextureCube;
                     m_images[index] = ImageBinding{texture.name(), GLint(b.mipLevel),
                                                    GLboolean(cube ? GL_TRUE : GL_FALSE), texture.internalFormat()};
+                    break;
+                }
+                case SlotKind::UniformTexelBuffer:
+                case SlotKind::StorageTexelBuffer: {
+                    // A buffer texture over the range, in the slot's format (samplerBuffer / imageBuffer).
+                    if (m_bufferTextures.size() <= texelElement) m_bufferTextures.resize(texelElement + 1, 0);
+                    GLuint& texture = m_bufferTextures[texelElement++];
+                    if (!texture) gl.CreateTextures(GL_TEXTURE_BUFFER, 1, &texture);
+                    const auto& buffer = static_cast<const BufferGL&>(*b.buffer);
+                    const GLenum format = glFormat(b.format).internalFormat;
+                    gl.TextureBufferRange(texture, format, buffer.name(), GLintptr(b.offset),
+                                          GLsizeiptr(b.size ? b.size : buffer.size() - b.offset));
+                    if (desc.kind == SlotKind::UniformTexelBuffer) {
+                        m_textures[index] = texture;
+                        m_samplers[index] = 0;
+                    } else {
+                        m_images[index] = ImageBinding{texture, 0, GL_FALSE, format};
+                    }
                     break;
                 }
                 case SlotKind::SampledTexture:

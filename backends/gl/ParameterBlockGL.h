@@ -6,6 +6,7 @@
 // program's per-class bases (CommandReplayGL), with no lookup, string or allocation.
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "DeviceGL.h"
 #include "UniformArenaGL.h"
@@ -57,6 +58,8 @@ private:
     GLuint* m_samplers = nullptr;
     ImageBinding* m_images = nullptr;
     std::unique_ptr<uint64_t[]> m_heapStorage;  // only when the arrays outgrow m_inline
+    /// The buffer textures of texel buffer slots (by slot element, 0 = none yet), owned by the block.
+    std::vector<GLuint> m_bufferTextures;
     alignas(8) uint8_t m_inline[kInlineBytes];
 };
 

@@ -23,6 +23,12 @@ GlFormat glFormat(Format format) {
             return {GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT};
         case Format::Depth32Float:
             return {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT};
+        case Format::R32Sint:
+            return {GL_R32I, GL_RED_INTEGER, GL_INT};
+        case Format::RGBA32Uint:
+            return {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT};
+        case Format::RGBA32Sint:
+            return {GL_RGBA32I, GL_RGBA_INTEGER, GL_INT};
         case Format::Undefined:
             break;
     }

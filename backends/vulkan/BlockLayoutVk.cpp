@@ -13,7 +13,12 @@ BlockLayoutVk::~BlockLayoutVk() {
 
 bool BlockLayoutVk::usesImageInfo(uint32_t slot) const {
     SlotKind kind = m_desc.slots[slot].kind;
-    return kind != SlotKind::UniformBuffer && kind != SlotKind::StorageBuffer;
+    return kind != SlotKind::UniformBuffer && kind != SlotKind::StorageBuffer && !usesTexelView(slot);
+}
+
+bool BlockLayoutVk::usesTexelView(uint32_t slot) const {
+    SlotKind kind = m_desc.slots[slot].kind;
+    return kind == SlotKind::UniformTexelBuffer || kind == SlotKind::StorageTexelBuffer;
 }
 
 Status BlockLayoutVk::init() {

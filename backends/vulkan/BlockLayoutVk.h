@@ -24,6 +24,8 @@ public:
     /// Where slot `i`'s elements live in a block's image-info or buffer-info array (by slot kind).
     uint32_t infoStart(uint32_t slot) const { return m_infoStart[slot]; }
     bool usesImageInfo(uint32_t slot) const;
+    /// Texel buffer slots take buffer-info positions too; their descriptors are buffer views.
+    bool usesTexelView(uint32_t slot) const;
     uint32_t imageInfoCount() const { return m_imageInfoCount; }
     /// Buffer info 0 is the uniform data when the layout has any.
     uint32_t bufferInfoCount() const { return m_bufferInfoCount; }

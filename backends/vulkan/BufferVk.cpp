@@ -55,7 +55,10 @@ Status BufferVk::init() {
     if (hasFlag(m_desc.usage, BufferUsage::Vertex)) info.usage |= VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
     if (hasFlag(m_desc.usage, BufferUsage::Index)) info.usage |= VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
     if (hasFlag(m_desc.usage, BufferUsage::Uniform)) info.usage |= VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
-    if (hasFlag(m_desc.usage, BufferUsage::Storage)) info.usage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    // A storage buffer may also be bound as a typed (texel) buffer: ParameterBlock::setTexelBuffer.
+    if (hasFlag(m_desc.usage, BufferUsage::Storage))
+        info.usage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                      VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     FACET_VK_TRY(what, vkCreateBuffer(m_deviceVk.vkDevice(), &info, nullptr, &m_buffer));
 

@@ -10,9 +10,10 @@ namespace {
 constexpr VkDescriptorType kTypeOfIndex[DescriptorCounts::kTypes] = {
     VK_DESCRIPTOR_TYPE_SAMPLER,       VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE,
     VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+    VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
 };
 // Descriptors of each type a pool holds per set: generous for the kinds blocks use most.
-constexpr uint32_t kPerSet[DescriptorCounts::kTypes] = {2, 4, 4, 1, 2, 2};
+constexpr uint32_t kPerSet[DescriptorCounts::kTypes] = {2, 4, 4, 1, 2, 2, 1, 1};
 }  // namespace
 
 size_t DescriptorCounts::typeIndex(VkDescriptorType type) {

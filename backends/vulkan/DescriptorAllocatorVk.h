@@ -17,7 +17,8 @@ class DeviceVk;
 
 /// Descriptor elements of each type that one set needs.
 struct DescriptorCounts {
-    static constexpr size_t kTypes = 6;  // sampler, combined, sampled image, storage image, uniform, storage
+    static constexpr size_t kTypes = 8;  // sampler, combined, sampled image, storage image, uniform, storage,
+                                         // uniform texel, storage texel
     std::array<uint32_t, kTypes> perType{};
     static size_t typeIndex(VkDescriptorType type);
     void add(VkDescriptorType type, uint32_t count) { perType[typeIndex(type)] += count; }

@@ -15,6 +15,9 @@ ParameterBlockVk::ParameterBlockVk(DeviceVk& device, Ref<BlockLayout> layout)
       m_layoutVk(static_cast<const BlockLayoutVk&>(*m_layout)) {}
 
 ParameterBlockVk::~ParameterBlockVk() {
+    // Command lists keep the blocks they bind alive until their work completes: no view is still in use.
+    for (VkBufferView view : m_texelViews)
+        if (view) vkDestroyBufferView(m_deviceVk.vkDevice(), view, nullptr);
     m_deviceVk.descriptorAllocator().free(m_set, m_layoutVk.counts());
     m_deviceVk.uniformArena().free(m_uniform);
 }
@@ -34,6 +37,7 @@ Status ParameterBlockVk::init() {
     // The write list is fixed by the layout; only the infos it points at change from commit to commit.
     m_imageInfos.assign(m_layoutVk.imageInfoCount(), VkDescriptorImageInfo{});
     m_bufferInfos.assign(m_layoutVk.bufferInfoCount(), VkDescriptorBufferInfo{});
+    m_texelViews.assign(m_layoutVk.bufferInfoCount(), VK_NULL_HANDLE);
     const BlockLayoutDesc& desc = m_layout->desc();
     if (desc.uniformSize > 0) {
         m_bufferInfos[0] = {m_uniform.buffer, m_uniform.offset, desc.uniformSize};
@@ -52,13 +56,14 @@ Status ParameterBlockVk::init() {
         write.descriptorCount = desc.slots[i].count;
         write.descriptorType = toVkDescriptorType(desc.slots[i].kind);
         if (m_layoutVk.usesImageInfo(i)) write.pImageInfo = &m_imageInfos[m_layoutVk.infoStart(i)];
+        else if (m_layoutVk.usesTexelView(i)) write.pTexelBufferView = &m_texelViews[m_layoutVk.infoStart(i)];
         else write.pBufferInfo = &m_bufferInfos[m_layoutVk.infoStart(i)];
         m_writes.push_back(write);
     }
     return {};
 }
 
-void ParameterBlockVk::fillInfos() {
+Status ParameterBlockVk::fillInfos() {
     const BlockLayoutDesc& desc = m_layout->desc();
     const VkPhysicalDeviceLimits& limits = m_deviceVk.properties().limits;
     for (uint32_t i = 0; i < desc.slots.size(); ++i) {
@@ -82,6 +87,22 @@ void ParameterBlockVk::fillInfos() {
                 case SlotKind::StorageImage:
                     m_imageInfos[at] = {VK_NULL_HANDLE, texture->storageView(b.mipLevel), VK_IMAGE_LAYOUT_GENERAL};
                     break;
+                case SlotKind::UniformTexelBuffer:
+                case SlotKind::StorageTexelBuffer: {
+                    // A new view per commit that changed resources (the old one is unused: commit() refuses while
+                    // submitted work reads this block).
+                    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+                    info.buffer = static_cast<BufferVk&>(*b.buffer).handle();
+                    info.format = toVkFormat(b.format);
+                    info.offset = b.offset;
+                    info.range = b.size ? b.size : VK_WHOLE_SIZE;
+                    VkBufferView view = VK_NULL_HANDLE;
+                    FACET_VK_TRY("texel buffer view of block '" + m_layout->name() + "' slot '" + slot.name + "'",
+                                 vkCreateBufferView(m_deviceVk.vkDevice(), &info, nullptr, &view));
+                    if (m_texelViews[at]) vkDestroyBufferView(m_deviceVk.vkDevice(), m_texelViews[at], nullptr);
+                    m_texelViews[at] = view;
+                    break;
+                }
                 case SlotKind::UniformBuffer:
                 case SlotKind::StorageBuffer: {
                     // An explicit range: VK_WHOLE_SIZE may exceed the uniform range limit of large buffers.
@@ -95,13 +116,14 @@ void ParameterBlockVk::fillInfos() {
             }
         }
     }
+    return {};
 }
 
 Status ParameterBlockVk::commitImpl() {
     if (m_uniform.mapped) std::memcpy(m_uniform.mapped, m_uniformData.data(), m_uniformData.size());
     // Same resources as the last commit: the set already points at them (and recorded lists stay valid).
     if (!resourcesChanged()) return {};
-    fillInfos();
+    FACET_TRY(fillInfos());
     if (!m_writes.empty())
         vkUpdateDescriptorSets(m_deviceVk.vkDevice(), uint32_t(m_writes.size()), m_writes.data(), 0, nullptr);
     return {};

@@ -31,7 +31,7 @@ protected:
     Status commitImpl() override;
 
 private:
-    void fillInfos();
+    Status fillInfos();
 
     DeviceVk& m_deviceVk;
     const BlockLayoutVk& m_layoutVk;
@@ -39,7 +39,8 @@ private:
     UniformRange m_uniform;
     std::vector<VkDescriptorImageInfo> m_imageInfos;
     std::vector<VkDescriptorBufferInfo> m_bufferInfos;
-    std::vector<VkWriteDescriptorSet> m_writes;  // point into m_imageInfos / m_bufferInfos
+    std::vector<VkBufferView> m_texelViews;      // texel buffer slots, at their buffer-info positions
+    std::vector<VkWriteDescriptorSet> m_writes;  // point into m_imageInfos / m_bufferInfos / m_texelViews
 };
 
 }  // namespace facet::rhi::vk

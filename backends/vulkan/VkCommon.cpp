@@ -51,6 +51,9 @@ VkFormat toVkFormat(Format format) {
         case Format::R32Float: return VK_FORMAT_R32_SFLOAT;
         case Format::R32Uint: return VK_FORMAT_R32_UINT;
         case Format::Depth32Float: return VK_FORMAT_D32_SFLOAT;
+        case Format::R32Sint: return VK_FORMAT_R32_SINT;
+        case Format::RGBA32Uint: return VK_FORMAT_R32G32B32A32_UINT;
+        case Format::RGBA32Sint: return VK_FORMAT_R32G32B32A32_SINT;
     }
     return VK_FORMAT_UNDEFINED;
 }
@@ -206,6 +209,8 @@ VkDescriptorType toVkDescriptorType(SlotKind kind) {
         case SlotKind::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         case SlotKind::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         case SlotKind::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        case SlotKind::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        case SlotKind::StorageTexelBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
     }
     return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 }

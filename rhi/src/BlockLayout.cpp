@@ -14,6 +14,8 @@ std::string_view slotKindName(SlotKind kind) {
         case SlotKind::UniformBuffer: return "uniform buffer";
         case SlotKind::StorageBuffer: return "storage buffer";
         case SlotKind::StorageImage: return "storage image";
+        case SlotKind::UniformTexelBuffer: return "uniform texel buffer";
+        case SlotKind::StorageTexelBuffer: return "storage texel buffer";
     }
     return "unknown";
 }
@@ -25,6 +27,8 @@ static GlBindingClass glClassOf(SlotKind kind) {
         case SlotKind::UniformBuffer: return GlBindingClass::UniformBuffer;
         case SlotKind::StorageBuffer: return GlBindingClass::StorageBuffer;
         case SlotKind::StorageImage: return GlBindingClass::ImageUnit;
+        case SlotKind::UniformTexelBuffer: return GlBindingClass::TextureUnit;  // a buffer texture
+        case SlotKind::StorageTexelBuffer: return GlBindingClass::ImageUnit;    // a buffer texture as an image
         case SlotKind::SampledTexture:
         case SlotKind::Sampler: return GlBindingClass::Count;
     }

@@ -127,6 +127,26 @@ Status ParameterBlock::setStorageBuffer(uint32_t slot, Ref<Buffer> buffer, uint6
     return {};
 }
 
+Status ParameterBlock::setTexelBuffer(uint32_t slot, Ref<Buffer> buffer, Format format, uint64_t offset,
+                                      uint64_t size, uint32_t element) {
+    const bool storage = slot < m_layout->slotCount() && m_layout->slot(slot).kind == SlotKind::StorageTexelBuffer;
+    FACET_TRY(checkSlot(slot, element, storage ? SlotKind::StorageTexelBuffer : SlotKind::UniformTexelBuffer,
+                        "setTexelBuffer"));
+    FACET_TRY(checkBufferRange("setTexelBuffer", slot, buffer, offset, size, BufferUsage::Storage));
+    if (formatTexelSize(format) == 0 || isDepthFormat(format) || format == Format::RGBA8Srgb)
+        return makeError("setTexelBuffer: " + where(slot) + ": format " + std::string(formatName(format)) +
+                         " is not a texel buffer format");
+    const uint64_t bytes = size ? size : buffer->size() - offset;
+    if (bytes % formatTexelSize(format) != 0)
+        return makeError("setTexelBuffer: " + where(slot) + ": " + std::to_string(bytes) +
+                         " bytes are not a whole number of " + std::string(formatName(format)) + " texels");
+    SlotBinding b{{}, {}, std::move(buffer), offset, size, 0};
+    b.format = format;
+    m_bindings[m_slotStart[slot] + element] = std::move(b);
+    m_committed = false;
+    return {};
+}
+
 Status ParameterBlock::setStorageImage(uint32_t slot, Ref<Texture> texture, uint32_t mipLevel) {
     FACET_TRY(checkSlot(slot, 0, SlotKind::StorageImage, "setStorageImage"));
     FACET_TRY(checkTexture("setStorageImage", where(slot), texture, m_layout->slot(slot).textureType,

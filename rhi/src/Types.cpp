@@ -28,9 +28,12 @@ uint32_t formatTexelSize(Format format) {
         case Format::RGBA8Srgb:
         case Format::R32Float:
         case Format::R32Uint:
+        case Format::R32Sint:
         case Format::Depth32Float: return 4;
         case Format::RGBA16Float: return 8;
-        case Format::RGBA32Float: return 16;
+        case Format::RGBA32Float:
+        case Format::RGBA32Uint:
+        case Format::RGBA32Sint: return 16;
     }
     return 0;
 }
@@ -47,6 +50,9 @@ std::string_view formatName(Format format) {
         case Format::R32Float: return "R32Float";
         case Format::R32Uint: return "R32Uint";
         case Format::Depth32Float: return "Depth32Float";
+        case Format::R32Sint: return "R32Sint";
+        case Format::RGBA32Uint: return "RGBA32Uint";
+        case Format::RGBA32Sint: return "RGBA32Sint";
     }
     return "unknown";
 }

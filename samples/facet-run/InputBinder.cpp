@@ -274,9 +274,13 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
 
 Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
-    if (node.kind != LayoutKind::Resource || node.resourceClass != layout::ResourceClass::StorageBuffer)
+    // A ubuffer fills a storage buffer, or a typed buffer (Buffer<T>, RWBuffer<T>: its words are the texels).
+    const bool texels = node.kind == LayoutKind::Resource && node.resourceClass == layout::ResourceClass::TexelBuffer;
+    if (node.kind != LayoutKind::Resource || (node.resourceClass != layout::ResourceClass::StorageBuffer && !texels))
         return makeError(describe(place.name, node) + " is not a storage buffer: a ubuffer cannot fill it");
-    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageBuffer);
+    Result<uint32_t> slot = slotAt(place, !texels       ? layout::SlotKind::StorageBuffer
+                                          : node.writable ? layout::SlotKind::StorageTexelBuffer
+                                                          : layout::SlotKind::UniformTexelBuffer);
     if (!slot.ok()) return slot.error();
     if (!node.element.empty()) {  // structured buffers: the directive's stride must be the element's std430 stride
         const TypeLayout& element = node.element[0];
@@ -404,7 +408,10 @@ Status InputBinder::checkComplete() const {
             const bool texture2D = (slot.kind == layout::SlotKind::StorageImage ||
                                     slot.kind == layout::SlotKind::CombinedTextureSampler) &&
                                    slot.textureShape == layout::TextureShape::Texture2D;
-            if (slot.kind != layout::SlotKind::StorageBuffer && slot.kind != layout::SlotKind::UniformBuffer && !texture2D)
+            const bool buffer = slot.kind == layout::SlotKind::StorageBuffer || slot.kind == layout::SlotKind::UniformBuffer ||
+                                slot.kind == layout::SlotKind::UniformTexelBuffer ||
+                                slot.kind == layout::SlotKind::StorageTexelBuffer;
+            if (!buffer && !texture2D)
                 return makeError("unsupported parameter " + where +
                                  ": facet-run fills buffers, uniform data, RWTexture2D and Sampler2D only");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)

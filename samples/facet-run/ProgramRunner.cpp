@@ -81,6 +81,23 @@ Result<rhi::Ref<rhi::Texture>> makeSampledTexture(rhi::Device& device, const Slo
     return texture;
 }
 
+/// The texel format of a typed buffer's element (Buffer<float>: R32Float ...), the RHI's formats only.
+Result<rhi::Format> texelFormatOf(const layout::SlotLayout& slot) {
+    using compiler::ast::ScalarKind;
+    const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
+    const uint32_t n = element && element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+    if (element && (n == 1 || n == 4)) {
+        switch (element->scalar) {
+            case ScalarKind::Float: return n == 1 ? rhi::Format::R32Float : rhi::Format::RGBA32Float;
+            case ScalarKind::UInt: return n == 1 ? rhi::Format::R32Uint : rhi::Format::RGBA32Uint;
+            case ScalarKind::Int: return n == 1 ? rhi::Format::R32Sint : rhi::Format::RGBA32Sint;
+            default: break;
+        }
+    }
+    return makeError("typed buffer '" + slot.name + "' of " + (element ? compiler::ast::typeName(element) : "?") +
+                     ": facet-run binds typed buffers of 32-bit scalars and 4-vectors only");
+}
+
 /// The blocks of `program` filled with what the directives gave them.
 Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::ReflectedProgram& program,
                                   const InputBinder& inputs) {
@@ -137,8 +154,13 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
                 }
                 Result<rhi::Ref<rhi::Buffer>> buffer = makeBuffer(device, contents.slots[s][e], uniform, label);
                 if (!buffer.ok()) return fail("buffer '" + label + "'", buffer.error());
-                Status bound = uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)
-                                       : block.value()->setStorageBuffer(s, buffer.value(), 0, 0, e);
+                const bool texels = slots[s].kind == layout::SlotKind::UniformTexelBuffer ||
+                                    slots[s].kind == layout::SlotKind::StorageTexelBuffer;
+                Result<rhi::Format> format = texels ? texelFormatOf(slots[s]) : Result<rhi::Format>(rhi::Format::Undefined);
+                if (!format.ok()) return fail("binding '" + label + "'", format.error());
+                Status bound = texels    ? block.value()->setTexelBuffer(s, buffer.value(), format.value(), 0, 0, e)
+                               : uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)
+                                         : block.value()->setStorageBuffer(s, buffer.value(), 0, 0, e);
                 if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
                 elements.push_back(buffer.value());
             }

@@ -48,6 +48,8 @@ bool glClassOf(layout::SlotKind kind, layout::GlBindingClass& out) {
         case layout::SlotKind::StorageBuffer: out = layout::GlBindingClass::StorageBuffer; return true;
         case layout::SlotKind::StorageImage: out = layout::GlBindingClass::ImageUnit; return true;
         case layout::SlotKind::CombinedTextureSampler: out = layout::GlBindingClass::TextureUnit; return true;
+        case layout::SlotKind::UniformTexelBuffer: out = layout::GlBindingClass::TextureUnit; return true;
+        case layout::SlotKind::StorageTexelBuffer: out = layout::GlBindingClass::ImageUnit; return true;
         default: return false;
     }
 }

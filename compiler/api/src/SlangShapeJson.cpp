@@ -133,9 +133,11 @@ void writeSlotGl(JsonWriter& json, const ProgramBlock& block, size_t slotIndex) 
             glClass = layout::GlBindingClass::StorageBuffer;
             break;
         case layout::SlotKind::StorageImage:
+        case layout::SlotKind::StorageTexelBuffer:
             glClass = layout::GlBindingClass::ImageUnit;
             break;
         case layout::SlotKind::CombinedTextureSampler:
+        case layout::SlotKind::UniformTexelBuffer:
             break;
         case layout::SlotKind::SampledTexture:
         case layout::SlotKind::Sampler: {

@@ -131,6 +131,9 @@ private:
                 case ResourceClass::CombinedTextureSampler:
                     slot.kind = SlotKind::CombinedTextureSampler;
                     break;
+                case ResourceClass::TexelBuffer:
+                    slot.kind = node.writable ? SlotKind::StorageTexelBuffer : SlotKind::UniformTexelBuffer;
+                    break;
                 case ResourceClass::None:
                     return makeError("'" + path + "' has no resource class");
             }
@@ -164,7 +167,11 @@ void assignBindings(BlockBindingLayout& block) {
                 c = GlBindingClass::ImageUnit;
                 break;
             case SlotKind::CombinedTextureSampler:
+            case SlotKind::UniformTexelBuffer:
                 c = GlBindingClass::TextureUnit;
+                break;
+            case SlotKind::StorageTexelBuffer:
+                c = GlBindingClass::ImageUnit;
                 break;
             default:
                 continue;  // separate textures and samplers reach GL through combined pairs
@@ -191,6 +198,10 @@ const char* slotKindName(SlotKind kind) {
             return "StorageBuffer";
         case SlotKind::StorageImage:
             return "StorageImage";
+        case SlotKind::UniformTexelBuffer:
+            return "UniformTexelBuffer";
+        case SlotKind::StorageTexelBuffer:
+            return "StorageTexelBuffer";
     }
     return "?";
 }

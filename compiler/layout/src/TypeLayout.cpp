@@ -296,8 +296,10 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
         }
         case ResourceKind::Buffer:
         case ResourceKind::RWBuffer:
-            return makeError("'" + typeName(type) +
-                             "': typed buffers have no binding kind in Facet yet (use StructuredBuffer)");
+            // A texel buffer: Vulkan UNIFORM/STORAGE_TEXEL_BUFFER, GL a buffer texture on a texture or image unit.
+            node.resourceClass = ResourceClass::TexelBuffer;
+            node.writable = type->resource == ResourceKind::RWBuffer;
+            return node;
         case ResourceKind::String:
             return makeError("'string' has no layout");
         case ResourceKind::Sampler1D:

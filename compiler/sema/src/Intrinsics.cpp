@@ -387,6 +387,11 @@ Type* resolveResourceMethod(TypeContext& types, Type* res, std::string_view m, c
             }
         }
     }
+    if ((kind == ResourceKind::Buffer || kind == ResourceKind::RWBuffer) && m == "Load") {
+        if (args.size() != 1) return nullptr;  // Load(int location); the status form is not available
+        params = {types.scalar(ScalarKind::Int)};
+        return res->element;
+    }
     if ((kind == ResourceKind::StructuredBuffer || kind == ResourceKind::RWStructuredBuffer) && m == "Load") {
         if (args.size() != 1) return nullptr;
         params = {types.uintType()};

@@ -26,6 +26,10 @@ const char* slotNoun(layout::SlotKind kind) {
             return "a storage buffer";
         case layout::SlotKind::StorageImage:
             return "a storage image";
+        case layout::SlotKind::UniformTexelBuffer:
+            return "a typed buffer";
+        case layout::SlotKind::StorageTexelBuffer:
+            return "a read-write typed buffer";
     }
     return "?";
 }
@@ -52,6 +56,9 @@ bool slotKindOf(const layout::TypeLayout& node, layout::SlotKind& kind) {
             return true;
         case layout::ResourceClass::CombinedTextureSampler:
             kind = layout::SlotKind::CombinedTextureSampler;
+            return true;
+        case layout::ResourceClass::TexelBuffer:
+            kind = node.writable ? layout::SlotKind::StorageTexelBuffer : layout::SlotKind::UniformTexelBuffer;
             return true;
         case layout::ResourceClass::None:
             return false;

@@ -15,6 +15,8 @@ static_assert(uint8_t(layout::SlotKind::CombinedTextureSampler) == uint8_t(SlotK
 static_assert(uint8_t(layout::SlotKind::UniformBuffer) == uint8_t(SlotKind::UniformBuffer));
 static_assert(uint8_t(layout::SlotKind::StorageBuffer) == uint8_t(SlotKind::StorageBuffer));
 static_assert(uint8_t(layout::SlotKind::StorageImage) == uint8_t(SlotKind::StorageImage));
+static_assert(uint8_t(layout::SlotKind::UniformTexelBuffer) == uint8_t(SlotKind::UniformTexelBuffer));
+static_assert(uint8_t(layout::SlotKind::StorageTexelBuffer) == uint8_t(SlotKind::StorageTexelBuffer));
 static_assert(layout::CombinedPair::kNoSampler == CombinedPair::kNoSampler);
 
 SlotKind slotKindOf(layout::SlotKind kind) {
@@ -31,6 +33,10 @@ SlotKind slotKindOf(layout::SlotKind kind) {
             return SlotKind::StorageBuffer;
         case layout::SlotKind::StorageImage:
             return SlotKind::StorageImage;
+        case layout::SlotKind::UniformTexelBuffer:
+            return SlotKind::UniformTexelBuffer;
+        case layout::SlotKind::StorageTexelBuffer:
+            return SlotKind::StorageTexelBuffer;
     }
     return SlotKind::StorageBuffer;
 }

@@ -426,7 +426,11 @@ TEST_P(ReflectionJsonSchema, EverySlotAtItsBindingOnBothApis) {
                     EXPECT_EQ(gl.at("index"), block.glBaseOf(layout::GlBindingClass::ImageUnit) + slot.glIndex);
                     break;
                 case layout::SlotKind::CombinedTextureSampler:
+                case layout::SlotKind::UniformTexelBuffer:
                     EXPECT_EQ(gl.at("class"), "textureUnit") << where;
+                    break;
+                case layout::SlotKind::StorageTexelBuffer:
+                    EXPECT_EQ(gl.at("class"), "imageUnit") << where;
                     break;
             }
             EXPECT_EQ(r.instances, slot.count) << where << ": the arrays on its path";

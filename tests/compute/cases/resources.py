@@ -36,3 +36,20 @@ def case_resources_raytracing_unreached():
     # DXR's values: RAY_FLAG_FORCE_OPAQUE 0x1, CULL_BACK_FACING_TRIANGLES 0x10, SKIP_PROCEDURAL_PRIMITIVES 0x200,
     # ACCEPT_FIRST_HIT_AND_END_SEARCH 0x4, CULL_NON_OPAQUE 0x80; HIT_KIND_TRIANGLE_BACK_FACE 0xFF.
     return ints([0x1 | 0x10 | 0x200, int(-(3.0 + -1.0 * 10.0)), 2, 0xFF, 0x4 + 0x80])
+
+
+def case_resources_typed_buffer():
+    floats = [1.5, 2.5, -4.0, 8.0]
+    uints = [7, 11, 13, 17, 19, 23]
+    ints_ = [-3, 5, -9, 2]
+    vectors = [[1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0]]
+    counters = [c + uints[t] * 2 for t, c in enumerate([100, 200, 300, 400])]  # each thread updates its texel
+    v = vectors[1]
+    out = [int(floats[1] * 10), int(floats[2] * 10), uints[5] + uints[0], ints_[2] * ints_[1],
+           int(v[0] * 1000 + v[1] * 100 + v[2] * 10 + v[3]), counters[3]]
+    counters[0] += 5
+    out.append(counters[0])
+    c1 = [x * 2 for x in vectors[0]]
+    out.append(int(c1[3] * 10 + c1[0]))
+    out += [4, 6, 2, 2 * 10 + 0]
+    return ints(out)

@@ -189,6 +189,24 @@ std::string GlslWriter::bindingDecls() {
                        " {\n    " + element + " data[];\n} " + name + count + ";\n";
                 break;
             }
+            case layout::SlotKind::UniformTexelBuffer:
+            case layout::SlotKind::StorageTexelBuffer: {
+                // Buffer<T> / RWBuffer<T>: texels of T's format (the RHI binds the buffer in that format).
+                const bool rw = slot->kind == layout::SlotKind::StorageTexelBuffer;
+                const ir::Type* element = type->element;
+                const ScalarKind scalar = element ? element->scalar : ScalarKind::Float;
+                const char* prefix = scalar == ScalarKind::Int ? "i" : scalar == ScalarKind::UInt ? "u" : "";
+                if (scalar != ScalarKind::Int && scalar != ScalarKind::UInt && scalar != ScalarKind::Float) {
+                    unsupported(at, "typed buffers of " + ast::typeName(element) + " (32-bit elements only)");
+                    break;
+                }
+                out += "layout(" +
+                       where(*b, slot->vkBinding, rw ? GlBindingClass::ImageUnit : GlBindingClass::TextureUnit,
+                             slot->glIndex) +
+                       (rw ? ", " + imageFormat(type, at) : std::string()) + ") uniform " + prefix +
+                       (rw ? "imageBuffer " : "samplerBuffer ") + name + count + ";\n";
+                break;
+            }
             case layout::SlotKind::StorageImage:
                 out += "layout(" + where(*b, slot->vkBinding, GlBindingClass::ImageUnit, slot->glIndex) + ", " +
                        imageFormat(type, at) + ") uniform " + textureTypeName(type, "image", false, at) + " " + name +

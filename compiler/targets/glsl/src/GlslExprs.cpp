@@ -388,17 +388,19 @@ std::string GlslWriter::expr(const ir::Expr* e) {
         case ExprOp::Assign: {
             const ir::Expr* lhs = e->operands[0];
             if (writesTransposedField(lhs)) return transposedFieldStore(e);
-            if (lhs->op == ExprOp::Index && lhs->operands[0]->type->kind == TypeKind::Resource &&
-                lhs->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
-                lhs->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D) {
+            // Storage images and RWBuffer<T> texels: imageStore.
+            auto isStorageTexels = [](const ir::Type* t) {
+                return t->kind == TypeKind::Resource &&
+                       ((t->resource >= ast::ResourceKind::RWTexture1D && t->resource <= ast::ResourceKind::RWTexture3D) ||
+                        t->resource == ast::ResourceKind::RWBuffer);
+            };
+            if (lhs->op == ExprOp::Index && isStorageTexels(lhs->operands[0]->type)) {
                 if (e->assignOp != ast::AssignOp::Assign) return imageCompoundStore(e);
                 return resourceIndex(lhs, e->operands[1]);
             }
             for (const ir::Expr* at = lhs;
                  at->op == ExprOp::Field || at->op == ExprOp::Swizzle || at->op == ExprOp::Index; at = at->operands[0])
-                if (at != lhs && at->op == ExprOp::Index && at->operands[0]->type->kind == TypeKind::Resource &&
-                    at->operands[0]->type->resource >= ast::ResourceKind::RWTexture1D &&
-                    at->operands[0]->type->resource <= ast::ResourceKind::RWTexture3D)
+                if (at != lhs && at->op == ExprOp::Index && isStorageTexels(at->operands[0]->type))
                     return unsupported(e->loc, "writing part of a storage image element (a component or swizzle)");
             const ir::Type* t = lhs->type;
             if (isArrayMatrix(t) && e->assignOp != ast::AssignOp::Assign) {

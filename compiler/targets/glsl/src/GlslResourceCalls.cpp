@@ -146,6 +146,17 @@ std::string GlslWriter::resourceCall(const ir::Expr* e) {
             return "texelFetch(" + textureOnly() + ", " + coords + ", " + lod + ")" + swizzle;
         }
     }
+    if (kind == RK::Buffer || kind == RK::RWBuffer) {
+        // Texel buffers: samplerBuffer (texelFetch, textureSize) and imageBuffer (imageLoad, imageSize).
+        const bool rw = kind == RK::RWBuffer;
+        if (m == "Load")
+            return std::string(rw ? "imageLoad(" : "texelFetch(") + expr(res) + ", " +
+                   intCoord(arg(1), ops[1]->type, 1) + ")" + resultSwizzle(type->element);
+        if (m == "GetDimensions" && ops.size() == 2)
+            return "(" + expr(ops[1]) + " = " + typeName(ops[1]->type, e->loc) + "(" + (rw ? "imageSize(" : "textureSize(") +
+                   expr(res) + ")))";
+        return unsupported(e->loc, "the method " + std::string(m) + " of " + ast::typeName(type));
+    }
     if (m == "GetDimensions") {
         const size_t outs = ops.size() - 1;
         std::string out = "(";
@@ -245,10 +256,14 @@ std::string GlslWriter::resourceIndex(const ir::Expr* e, const ir::Expr* assign,
         return operand(res) + ".data[" + expr(e->operands[1]) + "]";
     const ir::Type* indexType = e->operands[1]->type;
     const uint32_t n = indexType->kind == TypeKind::Vector ? indexType->cols : 1;
+    if (kind == RK::Buffer) {
+        const std::string at = indexType->scalar == ScalarKind::Int ? expr(e->operands[1]) : "int(" + expr(e->operands[1]) + ")";
+        return "texelFetch(" + expr(res) + ", " + at + ")" + resultSwizzle(type->element);
+    }
     const std::string coord = indexType->scalar == ScalarKind::Int
                                   ? expr(e->operands[1])
                                   : vectorTypeName(ScalarKind::Int, n, e->loc) + "(" + expr(e->operands[1]) + ")";
-    if (isImage(kind)) {
+    if (isImage(kind) || kind == RK::RWBuffer) {
         if (!assign && !storedText) return "imageLoad(" + expr(res) + ", " + coord + ")" + resultSwizzle(type->element);
         const ir::Type* element = type->element;
         const uint32_t w = element->kind == TypeKind::Vector ? element->cols : 1;

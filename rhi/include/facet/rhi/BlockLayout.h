@@ -21,6 +21,8 @@ enum class SlotKind : uint8_t {
     UniformBuffer,           // nested ConstantBuffer<T>
     StorageBuffer,           // StructuredBuffer / RWStructuredBuffer / ByteAddressBuffer
     StorageImage,            // RWTexture2D
+    UniformTexelBuffer,      // Buffer<T>: a buffer read as texels of a format (GLSL samplerBuffer)
+    StorageTexelBuffer,      // RWBuffer<T>: a buffer read and written as texels (GLSL imageBuffer)
 };
 std::string_view slotKindName(SlotKind kind);
 

@@ -22,6 +22,7 @@ struct SlotBinding {
     uint64_t offset = 0;  // buffer range start
     uint64_t size = 0;    // buffer range size (0 = to the end of the buffer)
     uint32_t mipLevel = 0;  // storage images
+    Format format = Format::Undefined;  // texel buffers: the format their texels are read and written in
     bool isSet() const { return texture || sampler || buffer; }
     bool operator==(const SlotBinding&) const = default;
 };
@@ -47,6 +48,10 @@ public:
     Status setStorageBuffer(uint32_t slot, Ref<Buffer> buffer, uint64_t offset = 0, uint64_t size = 0,
                             uint32_t element = 0);
     Status setStorageImage(uint32_t slot, Ref<Texture> texture, uint32_t mipLevel = 0);
+    /// A texel buffer slot (Buffer<T>, RWBuffer<T>): `buffer` (created with Storage usage) seen as texels of
+    /// `format` (a color format, R32Float ... RGBA32Sint); size 0 binds from offset to the end.
+    Status setTexelBuffer(uint32_t slot, Ref<Buffer> buffer, Format format, uint64_t offset = 0, uint64_t size = 0,
+                          uint32_t element = 0);
 
     /// Slot lookups by name, for code without reflection (hand-written GLSL and layouts).
     Status setTexture(std::string_view slot, Ref<Texture> texture, uint32_t element = 0);

@@ -30,6 +30,9 @@ enum class Format : uint8_t {
     R32Float,
     R32Uint,
     Depth32Float,
+    R32Sint,     // the element formats of typed buffers (Buffer<int>, RWBuffer<uint4> ...) and storage images
+    RGBA32Uint,
+    RGBA32Sint,
 };
 /// Bytes per texel of a format (0 for Undefined).
 uint32_t formatTexelSize(Format format);

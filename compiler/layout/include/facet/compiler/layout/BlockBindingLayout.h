@@ -19,6 +19,8 @@ enum class SlotKind : uint8_t {
     UniformBuffer,           // nested ConstantBuffer<U>, or a cbuffer among loose parameters
     StorageBuffer,           // StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer
     StorageImage,            // RWTexture*
+    UniformTexelBuffer,      // Buffer<T> (GLSL samplerBuffer; GL: a texture unit)
+    StorageTexelBuffer,      // RWBuffer<T> (GLSL imageBuffer; GL: an image unit)
 };
 const char* slotKindName(SlotKind kind);
 

@@ -26,7 +26,8 @@ enum class LayoutKind : uint8_t {
 const char* layoutKindName(LayoutKind kind);
 
 /// The binding class of a Resource node (and of the resource inside arrays of it).
-enum class ResourceClass : uint8_t { None, SampledTexture, Sampler, StorageBuffer, StorageImage, CombinedTextureSampler };
+enum class ResourceClass : uint8_t { None, SampledTexture, Sampler, StorageBuffer, StorageImage, CombinedTextureSampler,
+                                     TexelBuffer /* Buffer<T>, RWBuffer<T> */ };
 
 /// The shape of a texture or storage image.
 enum class TextureShape : uint8_t {
