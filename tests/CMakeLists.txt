@@ -35,7 +35,8 @@ add_executable(facet_gpu_tests
   gpu/ErrorPathTest.cpp
   gpu/ResourceScenes.cpp
   gpu/ResourceTest.cpp
-  gpu/SceneHelpers.cpp)
+  gpu/SceneHelpers.cpp
+  gpu/TexelBufferTest.cpp)
 target_link_libraries(facet_gpu_tests PRIVATE facet_test_harness facet_test_main)
 facet_add_gtest(facet_gpu_tests)
 

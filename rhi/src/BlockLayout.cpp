@@ -196,6 +196,10 @@ BlockLayoutBuilder& BlockLayoutBuilder::storageBuffer(std::string name, bool wri
 BlockLayoutBuilder& BlockLayoutBuilder::storageImage(std::string name, TextureType type) {
     return add(std::move(name), SlotKind::StorageImage, 1, type, true, false);
 }
+BlockLayoutBuilder& BlockLayoutBuilder::texelBuffer(std::string name, bool writable, uint32_t count) {
+    return add(std::move(name), writable ? SlotKind::StorageTexelBuffer : SlotKind::UniformTexelBuffer, count,
+               TextureType::Texture2D, writable, false);
+}
 BlockLayoutBuilder& BlockLayoutBuilder::stages(ShaderStageFlags stages) {
     m_stages = stages;
     return *this;

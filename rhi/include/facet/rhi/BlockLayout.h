@@ -111,6 +111,8 @@ public:
     BlockLayoutBuilder& uniformBuffer(std::string name, uint32_t count = 1);
     BlockLayoutBuilder& storageBuffer(std::string name, bool writable = true, uint32_t count = 1);
     BlockLayoutBuilder& storageImage(std::string name, TextureType type = TextureType::Texture2D);
+    /// A typed buffer (Buffer<T>: samplerBuffer), or with `writable` a read-write one (RWBuffer<T>: imageBuffer).
+    BlockLayoutBuilder& texelBuffer(std::string name, bool writable = false, uint32_t count = 1);
     /// GL: a texture unit sampling texture slot `textureName` with sampler slot `samplerName` ("" = none).
     BlockLayoutBuilder& pair(std::string_view textureName, std::string_view samplerName);
     BlockLayoutBuilder& stages(ShaderStageFlags stages);  // applies to the slots added after it
