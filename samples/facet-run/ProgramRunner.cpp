@@ -39,21 +39,26 @@ Result<rhi::Ref<rhi::Texture>> makeStorageImage(rhi::Device& device, const SlotC
         const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
         const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
         format = isUint && n == 1 ? "R32Uint" : n == 4 ? "RGBA32Float" : n == 1 ? "R_Float32" : "";
+        if (compiler::ast::texelNormOf(slot.resource.type) == compiler::ast::TexelNorm::Unorm)
+            format = n == 4 ? "RGBA8Unorm" : "";  // the one normalized format the RHI has
     }
     rhi::TextureDesc desc;
     if (format == "R32Uint" || format == "R32_UINT") desc.format = rhi::Format::R32Uint;
     else if (format == "R_Float32" || format == "R32Float" || format == "R32_FLOAT") desc.format = rhi::Format::R32Float;
     else if (format == "RGBA32Float" || format == "RGBA_Float32") desc.format = rhi::Format::RGBA32Float;
+    else if (format == "RGBA8Unorm" || format == "R8G8B8A8_UNORM") desc.format = rhi::Format::RGBA8Unorm;
     else
         return makeError(contents.location + ": error: unsupported RWTexture2D format '" + format +
-                         "' (facet-run has R32Uint, R_Float32, RGBA32Float)");
+                         "' (facet-run has R32Uint, R_Float32, RGBA32Float, RGBA8Unorm)");
     desc.width = desc.height = contents.textureSize;
     desc.usage = rhi::TextureUsage::Storage | rhi::TextureUsage::CopyDestination;
     desc.label = label;
     Result<rhi::Ref<rhi::Texture>> texture = device.createTexture(desc);
     if (!texture.ok()) return texture;
     const uint32_t texelWords = rhi::formatTexelSize(desc.format) / 4;
-    const uint32_t one = desc.format == rhi::Format::R32Uint ? 1u : 0x3F800000u;
+    const uint32_t one = desc.format == rhi::Format::R32Uint      ? 1u
+                         : desc.format == rhi::Format::RGBA8Unorm ? 0xFFFFFFFFu  // 1.0 in every 8-bit channel
+                                                                  : 0x3F800000u;
     std::vector<uint32_t> texels(size_t(desc.width) * desc.height * texelWords, contents.contentOne ? one : 0u);
     Status written = device.writeTexture(texture.value(), 0, 0, texels.data(), texels.size() * 4);
     if (!written.ok()) return written.error();
@@ -86,7 +91,9 @@ Result<rhi::Format> texelFormatOf(const layout::SlotLayout& slot) {
     using compiler::ast::ScalarKind;
     const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
     const uint32_t n = element && element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
-    if (element && (n == 1 || n == 4)) {
+    const compiler::ast::TexelNorm norm = compiler::ast::texelNormOf(slot.resource.type);
+    if (norm == compiler::ast::TexelNorm::Unorm && n == 4) return rhi::Format::RGBA8Unorm;
+    if (element && norm == compiler::ast::TexelNorm::None && (n == 1 || n == 4)) {
         switch (element->scalar) {
             case ScalarKind::Float: return n == 1 ? rhi::Format::R32Float : rhi::Format::RGBA32Float;
             case ScalarKind::UInt: return n == 1 ? rhi::Format::R32Uint : rhi::Format::RGBA32Uint;
@@ -95,7 +102,7 @@ Result<rhi::Format> texelFormatOf(const layout::SlotLayout& slot) {
         }
     }
     return makeError("typed buffer '" + slot.name + "' of " + (element ? compiler::ast::typeName(element) : "?") +
-                     ": facet-run binds typed buffers of 32-bit scalars and 4-vectors only");
+                     ": facet-run binds typed buffers of 32-bit scalars and 4-vectors, and of unorm float4, only");
 }
 
 /// The blocks of `program` filled with what the directives gave them.

@@ -75,8 +75,16 @@ GenericAppExpr* ParserImpl::parseGenericArgs(Expr* base) {
     ++m_genericDepth;
     size_t args = mark();
     if (!at(TokenKind::Greater) && !at(TokenKind::GreaterGreater)) {
-        do push(parseAssignment());
-        while (accept(TokenKind::Comma));
+        size_t index = 0;
+        do {
+            // `unorm float4`: the element modifier of a texture or typed buffer, kept beside the argument.
+            if ((atWord("unorm") || atWord("snorm")) && peekAt(1).is(TokenKind::Identifier)) {
+                if (index < 16) app->argNorms |= (atWord("unorm") ? 1u : 2u) << (2 * index);
+                advance();
+            }
+            push(parseAssignment());
+            ++index;
+        } while (accept(TokenKind::Comma));
     }
     --m_genericDepth;
     app->args = popList<Expr>(args);

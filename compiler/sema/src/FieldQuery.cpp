@@ -27,7 +27,7 @@ Type* normalizeDeep(sema::Checker& c, Type* type, uint32_t depth) {
         case TypeKind::Resource: {
             if (t->element == nullptr) return t;
             Type* elem = normalizeDeep(c, t->element, depth + 1);
-            return elem == t->element ? t : c.types.resource(t->resource, elem);
+            return elem == t->element ? t : c.types.resource(t->resource, elem, texelNormOf(t));
         }
         case TypeKind::Struct: {
             if (t->args.empty()) return t;

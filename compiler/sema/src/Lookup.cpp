@@ -366,7 +366,7 @@ Type* Checker::normalize(Type* type) {
         }
         case TypeKind::Array: return types.array(normalize(type->element), type->count);
         case TypeKind::Resource:
-            return type->element ? types.resource(type->resource, normalize(type->element)) : type;
+            return type->element ? types.resource(type->resource, normalize(type->element), texelNormOf(type)) : type;
         default: return type;
     }
 }

@@ -230,7 +230,20 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
                 Type* elem = resolveType(app->args[0]);
                 if (elem->isError()) return expr->type = elem;
                 if (g == BuiltinGeneric::Resource) {
-                    result = types.resource(rk, elem);
+                    // `RWTexture2D<unorm float4>`: float texels stored normalized (Slang's unorm / snorm).
+                    TexelNorm norm = TexelNorm(app->normOf(0));
+                    const bool texels = rk <= ResourceKind::RWTexture3D || rk == ResourceKind::Buffer ||
+                                        rk == ResourceKind::RWBuffer || isCombinedSampler(rk);
+                    const bool floats = (elem->kind == TypeKind::Scalar || elem->kind == TypeKind::Vector) &&
+                                        elem->scalar == ScalarKind::Float;
+                    if (norm != TexelNorm::None && (!texels || !floats)) {
+                        error(DiagCode::TexelNormElement, *app->args[0],
+                              std::string(norm == TexelNorm::Unorm ? "'unorm'" : "'snorm'") +
+                                  " applies to the float or float-vector element of a texture or typed buffer, not to '" +
+                                  typeName(elem) + "' of " + std::string(baseText));
+                        return expr->type = types.errorType();
+                    }
+                    result = types.resource(rk, elem, norm);
                     break;
                 }
                 if (elem->kind == TypeKind::GenericParam || elem->kind == TypeKind::Associated) {

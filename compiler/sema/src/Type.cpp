@@ -171,11 +171,12 @@ Type* TypeContext::associated(Type* base, AssociatedTypeDecl* decl) {
     return intern(t);
 }
 
-Type* TypeContext::resource(ResourceKind kind, Type* element) {
+Type* TypeContext::resource(ResourceKind kind, Type* element, TexelNorm norm) {
     Type t;
     t.kind = TypeKind::Resource;
     t.resource = kind;
     t.element = element;
+    t.rows = uint32_t(norm);
     return intern(t);
 }
 
@@ -241,7 +242,9 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
         case TypeKind::Associated:
             result = associated(substituteShared(type->base, subst, done), static_cast<AssociatedTypeDecl*>(type->decl));
             break;
-        case TypeKind::Resource: result = resource(type->resource, substituteShared(type->element, subst, done)); break;
+        case TypeKind::Resource:
+            result = resource(type->resource, substituteShared(type->element, subst, done), texelNormOf(type));
+            break;
         case TypeKind::TypeOf: result = typeOf(substituteShared(type->element, subst, done)); break;
         case TypeKind::Struct:
         case TypeKind::Interface: {
@@ -356,6 +359,7 @@ void appendTypeName(const Type* type, std::string& out, uint32_t depth) {
             out += resourceName(type->resource);
             if (type->element) {
                 out += "<";
+                if (texelNormOf(type) != TexelNorm::None) out += texelNormOf(type) == TexelNorm::Unorm ? "unorm " : "snorm ";
                 appendTypeName(type->element, out, depth + 1);
                 out += ">";
             }

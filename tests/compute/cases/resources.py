@@ -53,3 +53,13 @@ def case_resources_typed_buffer():
     out.append(int(c1[3] * 10 + c1[0]))
     out += [4, 6, 2, 2 * 10 + 0]
     return ints(out)
+
+
+def case_resources_unorm():
+    def unorm8(x):  # float to an 8-bit unorm texel and back, as the shader's bytes() sees it (no ties here)
+        return int(math.floor(min(max(x, 0.0), 1.0) * 255.0 + 0.5))
+    a = [unorm8(x) for x in (0.25, 1.5, -0.25, 0.2)]
+    word = 0x40FF8000
+    p = [(word >> (8 * i)) & 0xFF for i in range(4)]  # little-endian bytes: r, g, b, a
+    q = [unorm8(x) for x in (1.0, 0.0, 0.25, 2.0)]
+    return ints(a + [4 * 255] + p + [q[0] * 1000000 + q[1] * 1000 + q[2], q[3], 0])

@@ -87,6 +87,7 @@ const char* const kReserved[] = {
     "mediump",
     "highp",
     "precision",
+    "packed",  // reserved in GLSL (a shader variable of that name is renamed)
     "sampler",
     "samplerShadow",
     "texture",

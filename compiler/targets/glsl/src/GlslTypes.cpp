@@ -181,6 +181,9 @@ std::string GlslWriter::imageFormat(const ir::Type* image, SourceLoc at) {
     if (!e) return unsupported(at, "an image without an element type"), "rgba32f";
     const uint32_t n = e->kind == TypeKind::Vector ? e->cols : 1;
     const char* channels = n == 1 ? "r" : n == 2 ? "rg" : n == 4 ? "rgba" : nullptr;
+    // unorm / snorm texels: 8 bits per channel, normalized (the RHI's RGBA8Unorm for unorm float4).
+    if (channels && ast::texelNormOf(image) != ast::TexelNorm::None)
+        return std::string(channels) + (ast::texelNormOf(image) == ast::TexelNorm::Unorm ? "8" : "8_snorm");
     if (!channels)
         return unsupported(at, "storage images of " + ast::typeName(e) + " (no GLSL image format has 3 channels)"),
                "rgba32f";

@@ -127,6 +127,10 @@ public:
     FACET_AST_CONCRETE(GenericAppExpr)
     Expr* base = nullptr;
     ArenaSpan<Expr*> args;
+    /// `unorm` / `snorm` written before argument i (`RWTexture2D<unorm float4>`): 2 bits per argument, 1 unorm,
+    /// 2 snorm (the first 16 arguments).
+    uint32_t argNorms = 0;
+    uint32_t normOf(size_t i) const { return i < 16 ? (argNorms >> (2 * i)) & 3u : 0u; }
 };
 
 enum class UnaryOp : uint8_t { Plus, Minus, Not, BitNot, PreIncrement, PreDecrement, PostIncrement, PostDecrement };

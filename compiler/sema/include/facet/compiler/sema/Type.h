@@ -54,6 +54,11 @@ enum class ResourceKind : uint8_t {
     RaytracingAccelerationStructure,  // known to the checker; no target here has ray tracing
 };
 
+/// `unorm` / `snorm` on a texture or typed buffer element (`RWTexture2D<unorm float4>`): its texels are stored
+/// as normalized 8-bit integers, read as floats in [0, 1] / [-1, 1]. Kept in a resource type's `rows`.
+enum class TexelNorm : uint32_t { None = 0, Unorm = 1, Snorm = 2 };
+inline TexelNorm texelNormOf(const class Type* resource);
+
 /// Sampler2D, SamplerCube, ...: a texture and its sampler in one binding (GLSL sampler2D).
 inline bool isCombinedSampler(ResourceKind k) { return k >= ResourceKind::Sampler1D && k <= ResourceKind::SamplerCubeArray; }
 /// The texture kind of the same shape as a combined texture-sampler (Sampler2D: Texture2D); other kinds as they are.
@@ -101,7 +106,7 @@ public:
     TypeKind kind = TypeKind::Error;
     ScalarKind scalar = ScalarKind::Float;  // Scalar; the element of Vector and Matrix
     ResourceKind resource = ResourceKind::Texture2D;
-    uint32_t rows = 0;       // Matrix rows
+    uint32_t rows = 0;       // Matrix rows; Resource: the element's TexelNorm (RWTexture2D<unorm float4>)
     uint32_t cols = 0;       // Vector size, Matrix columns
     IntVal count;            // Array size (None when unsized)
     /// Vector/Matrix dimensions given by a generic value parameter (`vector<float, N>`): Param here, and
@@ -125,6 +130,10 @@ public:
     /// Scalar, vector or matrix: the scalar kind of its elements.
     ScalarKind elementScalar() const { return scalar; }
 };
+
+inline TexelNorm texelNormOf(const Type* resource) {
+    return resource && resource->kind == TypeKind::Resource ? TexelNorm(resource->rows) : TexelNorm::None;
+}
 
 /// The scalar an enum type is stored and computed as: its underlying type (int when none is written).
 inline ScalarKind enumScalar(const Type* t) {
@@ -171,7 +180,7 @@ public:
     Type* genericParam(GenericTypeParamDecl* decl) { return declType(TypeKind::GenericParam, decl); }
     Type* associated(Type* base, AssociatedTypeDecl* decl);
     Type* thisType(InterfaceDecl* decl) { return declType(TypeKind::This, decl); }
-    Type* resource(ResourceKind kind, Type* element);
+    Type* resource(ResourceKind kind, Type* element, TexelNorm norm = TexelNorm::None);
     Type* typeOf(Type* type);
     Type* overloads() { return m_overloads; }
     Type* namespaceType(Decl* decl) { return declType(TypeKind::Namespace, decl); }
