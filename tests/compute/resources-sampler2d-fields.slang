@@ -3,7 +3,7 @@
 //TEST_INPUT: TextureSampler2D(size=4, content=one):name=material.albedo
 //TEST_INPUT: TextureSampler2D(size=2, content=zero):name=material.mask
 //TEST_INPUT: uniform(data=[3.0]):name=material.scale
-//TEST_INPUT: TextureSampler2D(size=8, content=one, filteringMode=point):name=extra.tex
+//TEST_INPUT: TextureSampler2D(size=8, content=one):name=extra.tex
 //TEST_INPUT: uniform(data=[5]):name=extra.bias
 //TEST_INPUT:ubuffer(data=[0 0 0 0 0 0], stride=4):out,name=outputBuffer
 struct Material {

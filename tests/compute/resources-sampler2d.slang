@@ -2,8 +2,8 @@
 // SampleLevel, SampleGrad, Load, operator[], GetDimensions (with and without the mip level) for float4,
 // float3 and float elements, textures of ones and of zeros.
 //TEST_INPUT: TextureSampler2D(size=4, content=one):name=ones
-//TEST_INPUT: TextureSampler2D(size=8, content=zero, filteringMode=point):name=zeros
-//TEST_INPUT: TextureSampler2D(size=2, content=one, filteringMode=point):name=single
+//TEST_INPUT: TextureSampler2D(size=8, content=zero):name=zeros
+//TEST_INPUT: TextureSampler2D(size=2, content=one, mipMaps=1):name=single
 //TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
 Sampler2D ones;
 Sampler2D<float3> zeros;
