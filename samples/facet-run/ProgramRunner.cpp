@@ -39,6 +39,12 @@ Result<rhi::Format> textureFormat(const SlotContents& contents, const layout::Sl
         if (element) {
             const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
             const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+            // RWTexture2D<unorm float4>: the compiler declares rgba8, so the image is RGBA8Unorm.
+            const compiler::ast::TexelNorm norm = compiler::ast::texelNormOf(slot.resource.type);
+            if (norm == compiler::ast::TexelNorm::Unorm && n == 4) return rhi::Format::RGBA8Unorm;
+            if (norm != compiler::ast::TexelNorm::None)
+                return makeError(contents.location + ": error: the RHI has no image format for " +
+                                 compiler::ast::typeName(slot.resource.type) + " (unorm float4 only)");
             if (isUint && n == 1) return rhi::Format::R32Uint;
             if (!isUint && n == 1) return rhi::Format::R32Float;
             if (!isUint && n == 4) return rhi::Format::RGBA32Float;
