@@ -1,9 +1,11 @@
-// EXPECT_ERROR: the TEST_INPUT form 'TextureSampler2D' of Slang's harness is not supported by facet-run
+// EXPECT_ERROR: the TEST_INPUT form 'RWTextureBuffer' of Slang's harness is not supported by facet-run
 // Inputs facet-run cannot make are an error that names them.
-//TEST_INPUT:TextureSampler2D(size=4, content=one):name=gTexture
+//TEST_INPUT:RWTextureBuffer(size=4, content=one):name=gTexels
 //TEST_INPUT:ubuffer(data=[0 0 0 0], stride=4):out,name=outputBuffer
-Sampler2D gTexture;
+RWBuffer<float> gTexels;
 RWStructuredBuffer<float> outputBuffer;
 
 [numthreads(1, 1, 1)]
-void computeMain(uint3 id : SV_DispatchThreadID) { outputBuffer[0] = gTexture.SampleLevel(float2(0, 0), 0).x; }
+void computeMain(uint3 tid : SV_DispatchThreadID) {
+    outputBuffer[0] = gTexels[0];
+}
