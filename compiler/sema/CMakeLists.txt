@@ -9,6 +9,7 @@ add_library(facet_compiler_sema STATIC
   src/SemanticChecker.cpp
   src/Modules.cpp
   src/Access.cpp
+  src/RayTracingModule.cpp
   src/Lookup.cpp
   src/Extensions.cpp
   src/WhereClauses.cpp

@@ -306,9 +306,13 @@ Status InputBinder::write(const Place& place, const InputValue& value) {
 
 Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
-    if (node.kind != LayoutKind::Resource || node.resourceClass != layout::ResourceClass::StorageBuffer)
+    // A ubuffer fills a storage buffer, or a typed buffer (Buffer<T>, RWBuffer<T>: its words are the texels).
+    const bool texels = node.kind == LayoutKind::Resource && node.resourceClass == layout::ResourceClass::TexelBuffer;
+    if (node.kind != LayoutKind::Resource || (node.resourceClass != layout::ResourceClass::StorageBuffer && !texels))
         return makeError(describe(place.name, node) + " is not a storage buffer: a ubuffer cannot fill it");
-    Result<uint32_t> slot = slotAt(place, layout::SlotKind::StorageBuffer);
+    Result<uint32_t> slot = slotAt(place, !texels        ? layout::SlotKind::StorageBuffer
+                                          : node.writable ? layout::SlotKind::StorageTexelBuffer
+                                                          : layout::SlotKind::UniformTexelBuffer);
     if (!slot.ok()) return slot.error();
     if (value.words.empty()) return makeError("the ubuffer for " + describe(place.name, node) + " has no data");
     SlotContents& contents = m_blocks[place.block].slots[slot.value()][place.element];
@@ -333,11 +337,14 @@ Status InputBinder::writeBuffer(const Place& place, const InputValue& value) {
 Status InputBinder::writeTexture(const Place& place, const InputValue& value) {
     const TypeLayout& node = *place.node;
     const TextureInput& texture = value.texture;
-    const layout::SlotKind kind = texture.writable ? layout::SlotKind::StorageImage : layout::SlotKind::SampledTexture;
+    const layout::SlotKind kind = texture.combined   ? layout::SlotKind::CombinedTextureSampler
+                                  : texture.writable ? layout::SlotKind::StorageImage
+                                                     : layout::SlotKind::SampledTexture;
     Result<uint32_t> slot = slotAt(place, kind);
     if (!slot.ok())
         return makeError(describe(place.name, node) + " is not a " +
-                         (texture.writable ? "storage image" : "sampled texture") + ": a " + texture.kindName +
+                         (texture.combined ? "combined texture-sampler" : texture.writable ? "storage image" : "sampled texture") +
+                         ": a " + texture.kindName +
                          " cannot fill it");
     const layout::SlotLayout& slotLayout = m_program.blocks[place.block].layout.slots[slot.value()];
     using layout::TextureShape;
@@ -556,8 +563,6 @@ Status InputBinder::checkComplete() const {
             const layout::SlotLayout& slot = block.slots[s];
             std::string where = "'" + slot.name + "' (a " + layout::slotKindName(slot.kind) + " slot of block '" +
                                 contents.block->parameterName + "')";
-            if (slot.kind == layout::SlotKind::CombinedTextureSampler)
-                return makeError("unsupported parameter " + where + ": facet-run fills no combined texture-samplers");
             for (size_t e = 0; e < contents.slots[s].size(); ++e)
                 if (!contents.slots[s][e].set)
                     return makeError("shader parameter " + where +

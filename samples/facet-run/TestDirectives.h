@@ -49,6 +49,7 @@ struct TextureInput {
     std::string format;        // Slang's format name as written ("R32_FLOAT"); empty: R8G8B8A8_UNORM
     bool depth = false;        // `depth`: a depth texture
     std::string kindName;      // "Texture2D", for messages
+    bool combined = false;     // TextureSampler2D: a texture and a (linear) sampler for a Sampler2D
 };
 
 /// One value given to a shader parameter.

@@ -53,6 +53,7 @@ uint32_t slotsIn(const TypeLayout& node) {
         case LayoutKind::Array:
             return node.element.empty() ? 0 : slotsIn(node.element[0]);  // one binding, count N
         case LayoutKind::Resource:
+            return node.hasResources ? 1 : 0;  // an acceleration structure has no binding here
         case LayoutKind::ConstantBuffer:
             return 1;
         default:
@@ -81,7 +82,7 @@ Cursor after(Cursor at, const TypeLayout& node) { return {at.slot + slotsIn(node
 /// One resource slot (or an array of one): its GL binding can be named.
 bool isOneSlot(const TypeLayout& node) {
     if (node.kind == LayoutKind::Array) return !node.element.empty() && isOneSlot(node.element[0]);
-    return node.kind == LayoutKind::Resource || node.kind == LayoutKind::ConstantBuffer;
+    return (node.kind == LayoutKind::Resource && node.hasResources) || node.kind == LayoutKind::ConstantBuffer;
 }
 
 /// One entry of a value's "binding" (or "bindings").
@@ -132,9 +133,11 @@ void writeSlotGl(JsonWriter& json, const ProgramBlock& block, size_t slotIndex) 
             glClass = layout::GlBindingClass::StorageBuffer;
             break;
         case layout::SlotKind::StorageImage:
+        case layout::SlotKind::StorageTexelBuffer:
             glClass = layout::GlBindingClass::ImageUnit;
             break;
         case layout::SlotKind::CombinedTextureSampler:
+        case layout::SlotKind::UniformTexelBuffer:
             break;
         case layout::SlotKind::SampledTexture:
         case layout::SlotKind::Sampler: {
@@ -288,7 +291,11 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
     }
     const char* shape = "unknown";
     bool array = false;
-    switch (r) {
+    switch (ast::combinedTextureKind(r)) {
+        case ResourceKind::Texture1DArray:
+        case ResourceKind::RWTexture1DArray:
+            array = true;
+            [[fallthrough]];
         case ResourceKind::Texture1D:
         case ResourceKind::RWTexture1D:
             shape = "texture1D";
@@ -323,12 +330,16 @@ void writeResourceKind(JsonWriter& json, const TypeLayout& node) {
         case ResourceKind::RWBuffer:
             shape = "textureBuffer";
             break;
+        case ResourceKind::RaytracingAccelerationStructure:
+            shape = "accelerationStructure";
+            break;
         default:
             break;
     }
     json.field("kind", "resource");
     json.field("baseShape", shape);
     if (array) json.field("array", true);
+    if (ast::isCombinedSampler(r)) json.field("combined", true);  // slangc's form for Sampler2D
     if (node.writable) json.field("access", "readWrite");
 }
 

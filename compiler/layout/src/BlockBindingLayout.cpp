@@ -133,6 +133,12 @@ private:
                 case ResourceClass::StorageImage:
                     slot.kind = SlotKind::StorageImage;
                     break;
+                case ResourceClass::CombinedTextureSampler:
+                    slot.kind = SlotKind::CombinedTextureSampler;
+                    break;
+                case ResourceClass::TexelBuffer:
+                    slot.kind = node.writable ? SlotKind::StorageTexelBuffer : SlotKind::UniformTexelBuffer;
+                    break;
                 case ResourceClass::None:
                     return makeError("'" + path + "' has no resource class");
             }
@@ -166,7 +172,11 @@ void assignBindings(BlockBindingLayout& block) {
                 c = GlBindingClass::ImageUnit;
                 break;
             case SlotKind::CombinedTextureSampler:
+            case SlotKind::UniformTexelBuffer:
                 c = GlBindingClass::TextureUnit;
+                break;
+            case SlotKind::StorageTexelBuffer:
+                c = GlBindingClass::ImageUnit;
                 break;
             default:
                 continue;  // separate textures and samplers reach GL through combined pairs
@@ -193,6 +203,10 @@ const char* slotKindName(SlotKind kind) {
             return "StorageBuffer";
         case SlotKind::StorageImage:
             return "StorageImage";
+        case SlotKind::UniformTexelBuffer:
+            return "UniformTexelBuffer";
+        case SlotKind::StorageTexelBuffer:
+            return "StorageTexelBuffer";
     }
     return "?";
 }
@@ -222,7 +236,7 @@ Result<BlockBindingLayout> layoutBlockFromData(std::string name, ast::Type* type
     BlockWalker walker(block, builder, uses);
     FACET_TRY(walker.run());
     assignBindings(block);
-    // Combined samplers take texture units after any sampler2D slots (none yet: the language has no such type).
+    // Combined pairs take texture units after the Sampler2D (combined texture-sampler) slots.
     Result<std::vector<CombinedPair>> pairs = detail::combinePairs(block, walker.occurrences(), uses);
     if (!pairs) return makeError("block '" + block.name + "': " + pairs.error().message);
     block.combinedPairs = std::move(pairs.value());

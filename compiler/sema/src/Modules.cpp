@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "CheckerImpl.h"
+#include "facet/compiler/sema/RayTracingModule.h"
 
 namespace facet::compiler {
 
@@ -140,55 +141,73 @@ ModuleDecl* Checker::findImported(const ImportDecl* imp) {
 Scope* Checker::importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files) {
     Scope* imports = nullptr;
     std::vector<Scope*> added;  // roots already visible: a module reached twice adds its names once
+    // The ray-tracing declarations (RayTracingModule.h) are imported by every module once a source names them
+    // (Slang's core module is visible everywhere; these are loaded only when something may use them). All the
+    // files read so far are scanned, once each, so a name in a file `#include`d by the module counts too.
+    for (; m_rayTracingScanned < m_sources.fileCount() && !m_rayTracingMentioned; ++m_rayTracingScanned)
+        m_rayTracingMentioned = mentionsRayTracing(m_sources.file(FileId(m_rayTracingScanned)).contents);
+    const bool rayTracing = loader && m_rayTracingMentioned && &module != m_rayTracingModule;
+    std::vector<ImportDecl*> importDecls;
     for (ModuleDecl* file : files)
-        for (Decl* m : file->members) {
-            auto* imp = m->as<ImportDecl>();
-            if (!imp) continue;
-            SourceSpan at = imp->span;
-            ModuleDecl* imported = findImported(imp);
-            if (imported == nullptr) continue;
-            std::string name = referenceName(imp);
-            if (m_modules[imported].checking) {
-                error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
+        for (Decl* m : file->members)
+            if (auto* imp = m->as<ImportDecl>()) importDecls.push_back(imp);
+    if (rayTracing) importDecls.push_back(nullptr);  // null: the implicit import
+    for (ImportDecl* imp : importDecls) {
+        ModuleDecl* imported = nullptr;
+        std::string name;
+        SourceSpan at = module.span;
+        if (imp) {
+            at = imp->span;
+            imported = findImported(imp);
+            name = referenceName(imp);
+        } else {
+            // A loader without the ray-tracing module implies none (no error: nothing imported it by name).
+            name = std::string(kRayTracingModuleName);
+            imported = m_rayTracingModule ? m_rayTracingModule : loader(name);
+            m_rayTracingModule = imported;
+        }
+        if (imported == nullptr) continue;
+        if (m_modules[imported].checking) {
+            error(DiagCode::ImportCycle, at, "module '" + name + "' imports itself (through this import)");
+            continue;
+        }
+        if (!m_moduleRoots.count(imported)) {
+            if (m_importDepth >= 64) {
+                error(DiagCode::ImportCycle, at, "imports are nested deeper than 64 modules");
                 continue;
             }
-            if (!m_moduleRoots.count(imported)) {
-                if (m_importDepth >= 64) {
-                    error(DiagCode::ImportCycle, at, "imports are nested deeper than 64 modules");
-                    continue;
-                }
-                ++m_importDepth;
-                Scope* saved = scope;
-                checkModule(*imported);
-                scope = saved;
-                --m_importDepth;
-            }
-            LoadedModule done = m_modules[imported];
-            done.module = imported;
-            if (done.root == nullptr) continue;
-            // What the import makes visible: the module's own declarations and what it re-exports.
-            std::vector<Scope*> visible{done.root};
-            const std::vector<Scope*>& reexported = m_exports[done.module];
-            visible.insert(visible.end(), reexported.begin(), reexported.end());
-            if (imp->modifiers.has(ModifierKind::Exported)) {
-                std::vector<Scope*>& mine = m_exports[&module];
-                for (Scope* s : visible)
-                    if (std::find(mine.begin(), mine.end(), s) == mine.end()) mine.push_back(s);
-            }
-            if (imports == nullptr) {
-                m_scopes.emplace_back();
-                imports = &m_scopes.back();
-            }
-            // The imported names are visible behind the importer's own.
-            for (Scope* s : visible) {
-                if (std::find(added.begin(), added.end(), s) != added.end()) continue;
-                added.push_back(s);
-                for (const auto& [name, decls] : s->names) {
-                    std::vector<Decl*>& into = imports->names[name];
-                    into.insert(into.end(), decls.begin(), decls.end());
-                }
+            ++m_importDepth;
+            Scope* saved = scope;
+            checkModule(*imported);
+            scope = saved;
+            --m_importDepth;
+        }
+        LoadedModule done = m_modules[imported];
+        done.module = imported;
+        if (done.root == nullptr) continue;
+        // What the import makes visible: the module's own declarations and what it re-exports.
+        std::vector<Scope*> visible{done.root};
+        const std::vector<Scope*>& reexported = m_exports[done.module];
+        visible.insert(visible.end(), reexported.begin(), reexported.end());
+        if (imp && imp->modifiers.has(ModifierKind::Exported)) {
+            std::vector<Scope*>& mine = m_exports[&module];
+            for (Scope* s : visible)
+                if (std::find(mine.begin(), mine.end(), s) == mine.end()) mine.push_back(s);
+        }
+        if (imports == nullptr) {
+            m_scopes.emplace_back();
+            imports = &m_scopes.back();
+        }
+        // The imported names are visible behind the importer's own.
+        for (Scope* s : visible) {
+            if (std::find(added.begin(), added.end(), s) != added.end()) continue;
+            added.push_back(s);
+            for (const auto& [declName, decls] : s->names) {
+                std::vector<Decl*>& into = imports->names[declName];
+                into.insert(into.end(), decls.begin(), decls.end());
             }
         }
+    }
     return imports;
 }
 

@@ -166,11 +166,12 @@ Type* TypeContext::associated(Type* base, AssociatedTypeDecl* decl) {
     return intern(t);
 }
 
-Type* TypeContext::resource(ResourceKind kind, Type* element) {
+Type* TypeContext::resource(ResourceKind kind, Type* element, TexelNorm norm) {
     Type t;
     t.kind = TypeKind::Resource;
     t.resource = kind;
     t.element = element;
+    t.rows = uint32_t(norm);
     return intern(t);
 }
 
@@ -236,7 +237,9 @@ Type* TypeContext::substituteShared(Type* type, const Substitution& subst, Subst
         case TypeKind::Associated:
             result = associated(substituteShared(type->base, subst, done), static_cast<AssociatedTypeDecl*>(type->decl));
             break;
-        case TypeKind::Resource: result = resource(type->resource, substituteShared(type->element, subst, done)); break;
+        case TypeKind::Resource:
+            result = resource(type->resource, substituteShared(type->element, subst, done), texelNormOf(type));
+            break;
         case TypeKind::TypeOf: result = typeOf(substituteShared(type->element, subst, done)); break;
         case TypeKind::Struct:
         case TypeKind::Interface: {
@@ -289,11 +292,13 @@ std::string intValName(const IntVal& v) {
 
 const char* resourceName(ResourceKind kind) {
     static const char* const names[] = {
-        "Texture1D",   "Texture2D",         "Texture2DArray",  "Texture3D",          "TextureCube",
-        "TextureCubeArray", "RWTexture1D",  "RWTexture2D",     "RWTexture2DArray",   "RWTexture3D",
+        "Texture1D",   "Texture1DArray", "Texture2D",      "Texture2DArray",   "Texture3D",          "TextureCube",
+        "TextureCubeArray", "RWTexture1D", "RWTexture1DArray", "RWTexture2D",  "RWTexture2DArray",   "RWTexture3D",
         "SamplerState", "SamplerComparisonState", "StructuredBuffer", "RWStructuredBuffer", "ByteAddressBuffer",
         "RWByteAddressBuffer", "Buffer",    "RWBuffer",        "ConstantBuffer",     "ParameterBlock",
-        "string",      "Optional"};
+        "string",      "Sampler1D",      "Sampler1DArray",  "Sampler2D",          "Sampler2DArray",
+        "Sampler3D",   "SamplerCube",    "SamplerCubeArray", "RaytracingAccelerationStructure", "Optional"};
+    static_assert(sizeof(names) / sizeof(names[0]) == size_t(ResourceKind::Optional) + 1);
     return names[unsigned(kind)];
 }
 
@@ -365,6 +370,7 @@ void appendTypeName(const Type* type, std::string& out, uint32_t depth) {
             out += resourceName(type->resource);
             if (type->element) {
                 out += "<";
+                if (texelNormOf(type) != TexelNorm::None) out += texelNormOf(type) == TexelNorm::Unorm ? "unorm " : "snorm ";
                 appendTypeName(type->element, out, depth + 1);
                 out += ">";
             }

@@ -145,6 +145,12 @@ std::string GlslWriter::bindingDecls() {
         const layout::ProgramBlock* b = findBlock(r.block);
         if (!b) continue;
         SourceLoc at = r.global->decl ? r.global->decl->span.begin : SourceLoc{};
+        const ir::Type* elementType = r.global->type->kind == TypeKind::Array ? r.global->type->element : r.global->type;
+        if (elementType->kind == TypeKind::Resource &&
+            elementType->resource == ast::ResourceKind::RaytracingAccelerationStructure) {
+            rayTracingUnavailable(at, "RaytracingAccelerationStructure");  // it has no binding (TypeLayout.cpp)
+            continue;
+        }
         const layout::SlotLayout* slot = b->layout.findSlot(r.slot);
         if (!slot) {
             internalError(at, "block '" + r.block + "' has no slot '" + r.slot + "'");
@@ -164,6 +170,11 @@ std::string GlslWriter::bindingDecls() {
                     out += "layout(" + where(*b, slot->vkBinding, GlBindingClass::TextureUnit, 0) + ") uniform " +
                            typeName(type, at) + " " + name + count + ";\n";
                 break;  // GL: combined samplers, declared where they are first used
+            case layout::SlotKind::CombinedTextureSampler:
+                // Sampler2D: one GLSL sampler2D on both targets (Vulkan's binding, GL's texture unit).
+                out += "layout(" + where(*b, slot->vkBinding, GlBindingClass::TextureUnit, slot->glIndex) +
+                       ") uniform " + typeName(type, at) + " " + name + count + ";\n";
+                break;
             case layout::SlotKind::StorageBuffer: {
                 const bool bytes = type->resource == ast::ResourceKind::ByteAddressBuffer ||
                                    type->resource == ast::ResourceKind::RWByteAddressBuffer;
@@ -176,6 +187,24 @@ std::string GlslWriter::bindingDecls() {
                 out += "layout(std430, " + where(*b, slot->vkBinding, GlBindingClass::StorageBuffer, slot->glIndex) +
                        ") " + (slot->writable ? "" : "readonly ") + "buffer " + m_names.unique(name + "_Buffer") +
                        " {\n    " + element + " data[];\n} " + name + count + ";\n";
+                break;
+            }
+            case layout::SlotKind::UniformTexelBuffer:
+            case layout::SlotKind::StorageTexelBuffer: {
+                // Buffer<T> / RWBuffer<T>: texels of T's format (the RHI binds the buffer in that format).
+                const bool rw = slot->kind == layout::SlotKind::StorageTexelBuffer;
+                const ir::Type* element = type->element;
+                const ScalarKind scalar = element ? element->scalar : ScalarKind::Float;
+                const char* prefix = scalar == ScalarKind::Int ? "i" : scalar == ScalarKind::UInt ? "u" : "";
+                if (scalar != ScalarKind::Int && scalar != ScalarKind::UInt && scalar != ScalarKind::Float) {
+                    unsupported(at, "typed buffers of " + ast::typeName(element) + " (32-bit elements only)");
+                    break;
+                }
+                out += "layout(" +
+                       where(*b, slot->vkBinding, rw ? GlBindingClass::ImageUnit : GlBindingClass::TextureUnit,
+                             slot->glIndex) +
+                       (rw ? ", " + imageFormat(type, at) : std::string()) + ") uniform " + prefix +
+                       (rw ? "imageBuffer " : "samplerBuffer ") + name + count + ";\n";
                 break;
             }
             case layout::SlotKind::StorageImage:

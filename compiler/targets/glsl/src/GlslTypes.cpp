@@ -122,6 +122,9 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
             }
             if (type->resource <= ast::ResourceKind::TextureCubeArray)
                 return textureTypeName(type, "texture", false, at);
+            if (ast::isCombinedSampler(type->resource)) return textureTypeName(type, "sampler", false, at);
+            if (type->resource == ast::ResourceKind::RaytracingAccelerationStructure)
+                return rayTracingUnavailable(at, "RaytracingAccelerationStructure"), "int";
             return unsupported(at, "the resource type " + ast::typeName(type) + " as a value"), "int";
         default:
             return unsupported(at, "the type " + ast::typeName(type)), "int";
@@ -131,10 +134,14 @@ std::string GlslWriter::typeName(const ir::Type* type, SourceLoc at) {
 std::string GlslWriter::textureTypeName(const ir::Type* resource, const char* kind, bool shadow, SourceLoc at) {
     using RK = ast::ResourceKind;
     std::string shape;
-    switch (resource->resource) {
+    switch (ast::combinedTextureKind(resource->resource)) {
         case RK::Texture1D:
         case RK::RWTexture1D:
             shape = "1D";
+            break;
+        case RK::Texture1DArray:
+        case RK::RWTexture1DArray:
+            shape = "1DArray";
             break;
         case RK::Texture2D:
         case RK::RWTexture2D:
@@ -174,6 +181,9 @@ std::string GlslWriter::imageFormat(const ir::Type* image, SourceLoc at) {
     if (!e) return unsupported(at, "an image without an element type"), "rgba32f";
     const uint32_t n = e->kind == TypeKind::Vector ? e->cols : 1;
     const char* channels = n == 1 ? "r" : n == 2 ? "rg" : n == 4 ? "rgba" : nullptr;
+    // unorm / snorm texels: 8 bits per channel, normalized (the RHI's RGBA8Unorm for unorm float4).
+    if (channels && ast::texelNormOf(image) != ast::TexelNorm::None)
+        return std::string(channels) + (ast::texelNormOf(image) == ast::TexelNorm::Unorm ? "8" : "8_snorm");
     if (!channels)
         return unsupported(at, "storage images of " + ast::typeName(e) + " (no GLSL image format has 3 channels)"),
                "rgba32f";

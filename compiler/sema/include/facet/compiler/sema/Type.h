@@ -40,19 +40,38 @@ inline bool isFloatScalar(ScalarKind k) { return k == ScalarKind::Half || k == S
 inline bool isIntegerScalar(ScalarKind k) { return k != ScalarKind::Bool && !isFloatScalar(k); }
 
 /// The builtin opaque types; the table in Builtins.cpp says their names, element types and methods.
+/// Ranges matter: Texture1D..TextureCubeArray are the sampled textures, RWTexture1D..RWTexture3D the storage
+/// images, Sampler1D..SamplerCubeArray the combined texture-samplers (each the texture of the same shape with
+/// its sampler: see combinedTextureKind).
 enum class ResourceKind : uint8_t {
-    Texture1D, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
-    RWTexture1D, RWTexture2D, RWTexture2DArray, RWTexture3D,
+    Texture1D, Texture1DArray, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
+    RWTexture1D, RWTexture1DArray, RWTexture2D, RWTexture2DArray, RWTexture3D,
     SamplerState, SamplerComparisonState,
     StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
     ConstantBuffer, ParameterBlock,
     String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
+    Sampler1D, Sampler1DArray, Sampler2D, Sampler2DArray, Sampler3D, SamplerCube, SamplerCubeArray,
+    RaytracingAccelerationStructure,  // known to the checker; no target here has ray tracing
     /// `Optional<T>`: what `v as T` gives (`hasValue`, `value`); `none` is Optional<void>. A value type, given
     /// its representation by lowering (LowerExistentials.cpp); never a shader parameter.
     Optional,
 };
 
 struct IntExpr;
+
+
+/// `unorm` / `snorm` on a texture or typed buffer element (`RWTexture2D<unorm float4>`): its texels are stored
+/// as normalized 8-bit integers, read as floats in [0, 1] / [-1, 1]. Kept in a resource type's `rows`.
+enum class TexelNorm : uint32_t { None = 0, Unorm = 1, Snorm = 2 };
+inline TexelNorm texelNormOf(const class Type* resource);
+
+/// Sampler2D, SamplerCube, ...: a texture and its sampler in one binding (GLSL sampler2D).
+inline bool isCombinedSampler(ResourceKind k) { return k >= ResourceKind::Sampler1D && k <= ResourceKind::SamplerCubeArray; }
+/// The texture kind of the same shape as a combined texture-sampler (Sampler2D: Texture2D); other kinds as they are.
+inline ResourceKind combinedTextureKind(ResourceKind k) {
+    if (!isCombinedSampler(k)) return k;
+    return ResourceKind(uint8_t(ResourceKind::Texture1D) + (uint8_t(k) - uint8_t(ResourceKind::Sampler1D)));
+}
 
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
 /// generic value parameter (`let N : int`) whose value is only known at specialization, or an affine function
@@ -109,7 +128,7 @@ public:
     TypeKind kind = TypeKind::Error;
     ScalarKind scalar = ScalarKind::Float;  // Scalar; the element of Vector and Matrix
     ResourceKind resource = ResourceKind::Texture2D;
-    uint32_t rows = 0;       // Matrix rows
+    uint32_t rows = 0;       // Matrix rows; Resource: the element's TexelNorm (RWTexture2D<unorm float4>)
     uint32_t cols = 0;       // Vector size, Matrix columns
     IntVal count;            // Array size (None when unsized)
     /// Vector/Matrix dimensions given by a generic value parameter (`vector<float, N>`): Param here, and
@@ -133,6 +152,10 @@ public:
     /// Scalar, vector or matrix: the scalar kind of its elements.
     ScalarKind elementScalar() const { return scalar; }
 };
+
+inline TexelNorm texelNormOf(const Type* resource) {
+    return resource && resource->kind == TypeKind::Resource ? TexelNorm(resource->rows) : TexelNorm::None;
+}
 
 /// The scalar an enum type is stored and computed as: its underlying type (int when none is written).
 inline ScalarKind enumScalar(const Type* t) {
@@ -179,7 +202,7 @@ public:
     Type* genericParam(GenericTypeParamDecl* decl) { return declType(TypeKind::GenericParam, decl); }
     Type* associated(Type* base, AssociatedTypeDecl* decl);
     Type* thisType(InterfaceDecl* decl) { return declType(TypeKind::This, decl); }
-    Type* resource(ResourceKind kind, Type* element);
+    Type* resource(ResourceKind kind, Type* element, TexelNorm norm = TexelNorm::None);
     Type* typeOf(Type* type);
     Type* overloads() { return m_overloads; }
     Type* namespaceType(Decl* decl) { return declType(TypeKind::Namespace, decl); }
