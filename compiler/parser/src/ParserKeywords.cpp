@@ -15,7 +15,8 @@ struct KeywordEntry {
     bool reserved;
 };
 
-// Sorted by text; storage modifiers that can never be names are here as reserved non-keywords.
+// Sorted by text; storage modifiers that can never be names are here as reserved non-keywords. `in`, `out`
+// and `inout` are modifiers only before another word (parsePrefix), and names elsewhere, as in Slang.
 constexpr KeywordEntry kKeywords[] = {
     {"This", Keyword::ThisType, true},
     {"__generic", Keyword::Generic, true},
@@ -44,14 +45,14 @@ constexpr KeywordEntry kKeywords[] = {
     {"if", Keyword::If, true},
     {"implementing", Keyword::Implementing, false},
     {"import", Keyword::Import, true},
-    {"in", Keyword::None, true},
-    {"inout", Keyword::None, true},
+    {"in", Keyword::None, false},
+    {"inout", Keyword::None, false},
     {"interface", Keyword::Interface, true},
     {"let", Keyword::Let, true},
     {"module", Keyword::Module, false},
     {"namespace", Keyword::Namespace, true},
     {"operator", Keyword::Operator, true},
-    {"out", Keyword::None, true},
+    {"out", Keyword::None, false},
     {"property", Keyword::Property, false},
     {"return", Keyword::Return, true},
     {"static", Keyword::None, true},

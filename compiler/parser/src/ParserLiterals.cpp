@@ -22,6 +22,17 @@ unsigned digitValue(char c) {
 Expr* ParserImpl::parsePrimary() {
     const Token& t = peek();
     switch (t.kind) {
+        case TokenKind::ColonColon:
+            if (peekAt(1).is(TokenKind::Identifier) && !isReservedWord(peekAt(1).text)) {
+                // `::f()`, `::NS::T`: a name of the global scope, past anything an enclosing scope declares.
+                NameExpr* name = make<NameExpr>(t);
+                advance();
+                name->global = true;
+                name->name = takeName();
+                return finish(name);
+            }
+            errorExpected(DiagCode::ExpectedExpression, "an expression");
+            return makeError();
         case TokenKind::Identifier: {
             Keyword keyword = keywordOf(t.text);
             if (keyword == Keyword::True || keyword == Keyword::False) {

@@ -131,7 +131,8 @@ Stmt* ParserImpl::parseDeclOrExpressionStatement() {
         stmt->decls = popList<Decl>(decls);
         return finish(stmt);
     }
-    if (t.is(TokenKind::Identifier) && (!isReservedWord(t.text) || keywordOf(t.text) == Keyword::ThisType)) {
+    if ((t.is(TokenKind::Identifier) && (!isReservedWord(t.text) || keywordOf(t.text) == Keyword::ThisType)) ||
+        (t.is(TokenKind::ColonColon) && peekAt(1).is(TokenKind::Identifier))) {
         // `T x`, `A<B> c`, `M.Pattern p`, `float3 v[2]`: a type followed by a name. `a < b`, `f(x)`, `v.x = 1`
         // are not, and parse again as expressions.
         State state = save();

@@ -22,8 +22,9 @@ Expr* ParserImpl::parseType() {
         type = make<ThisTypeExpr>(first);
         advance();
         finish(type);
-    } else if (atName()) {
+    } else if (atName() || (at(TokenKind::ColonColon) && peekAt(1).is(TokenKind::Identifier))) {
         NameExpr* name = make<NameExpr>(first);
+        name->global = accept(TokenKind::ColonColon);  // `::NS::T`, from the global scope
         name->name = takeName();
         type = finish(name);
     } else {

@@ -122,7 +122,7 @@ Callee Checker::resolveCallee(Expr* expr) {
         case NodeKind::ParenExpr: return resolveCallee(static_cast<ParenExpr*>(expr)->inner);
         case NodeKind::NameExpr: {
             auto* n = static_cast<NameExpr*>(expr);
-            Found f = lookupName(n->name.text());
+            Found f = lookupName(n);
             expr->type = types.overloads();
             if (f.empty()) {
                 if (!reportDerivativeRequest(*expr, n->name.text()))

@@ -97,7 +97,7 @@ Type* Checker::checkExprInner(Expr* expr) {
         case NodeKind::ParenExpr: return checkExpr(static_cast<ParenExpr*>(expr)->inner);
         case NodeKind::NameExpr: {
             auto* name = static_cast<NameExpr*>(expr);
-            Found f = lookupName(name->name.text());
+            Found f = lookupName(name);
             if (f.empty()) {
                 if (!reportDerivativeRequest(*expr, name->name.text()))
                     error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));

@@ -95,6 +95,8 @@ public:
 
     // ---- Lookup.cpp ------------------------------------------------------------------------------
     Found lookupName(std::string_view name);
+    /// A written name: `::name` is looked up from the module's scope (Slang's global scope), others from here.
+    Found lookupName(const NameExpr* name);
     Found lookupMember(Type* type, std::string_view name);
     /// Adds the default bodies of requirements named `name` of the interfaces struct `type` conforms to.
     void addDefaultImplementations(Type* type, std::string_view name, Found& found);

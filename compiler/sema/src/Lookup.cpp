@@ -64,6 +64,16 @@ Found Checker::lookupName(std::string_view name) {
     return found;
 }
 
+Found Checker::lookupName(const NameExpr* name) {
+    if (!name->global) return lookupName(name->name.text());
+    Scope* global = nullptr;
+    for (Scope* s = scope; s && !global; s = s->parent)
+        for (const auto& [module, root] : m_moduleRoots)
+            if (root == s) global = s;
+    ScopeGuard guard(*this, global ? global : scope);
+    return lookupName(name->name.text());
+}
+
 Found Checker::lookupThroughUsings(Scope* at, std::string_view name) {
     Found out;
     // Each `using` is resolved once (its namespace does not depend on where a name is looked up), and a

@@ -40,7 +40,7 @@ Type* Checker::resolveType(Expr* expr) {
     if (t) return t;
     // Say why it is not a type: an undeclared name, or something else.
     if (auto* name = expr->as<NameExpr>()) {
-        Found f = lookupName(name->name.text());
+        Found f = lookupName(name);
         if (f.empty()) {
             if (!reportDerivativeRequest(*expr, name->name.text()))
                 error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier '" + std::string(name->name.text()) + "'");
@@ -103,7 +103,7 @@ Type* Checker::tryResolveType(Expr* expr) {
 
 Decl* Checker::namespaceNamed(Expr* expr) {
     if (auto* n = expr->as<NameExpr>()) {
-        Found f = lookupName(n->name.text());
+        Found f = lookupName(n);
         return !f.decls.empty() && f.decls[0]->is<NamespaceDecl>() ? f.decls[0] : nullptr;
     }
     Expr* baseExpr = nullptr;
@@ -122,7 +122,7 @@ Type* Checker::tryResolveTypeImpl(Expr* expr) {
     switch (expr->kind) {
         case NodeKind::NameExpr: {
             auto* name = static_cast<NameExpr*>(expr);
-            Found f = lookupName(name->name.text());
+            Found f = lookupName(name);
             if (f.builtinType) result = f.builtinType;
             for (Decl* d : f.decls)
                 if (isTypeDecl(d)) {
@@ -414,7 +414,7 @@ bool Checker::evalInt(Expr* expr, IntVal& out, bool diagnose) {
         }
         case NodeKind::ErrorExpr: expr->type = types.errorType(); return false;  // already diagnosed
         case NodeKind::NameExpr: {
-            Found f = lookupName(static_cast<NameExpr*>(expr)->name.text());
+            Found f = lookupName(static_cast<NameExpr*>(expr));
             if (f.decls.empty()) {
                 checkExpr(expr);  // diagnoses the undeclared name
                 return false;

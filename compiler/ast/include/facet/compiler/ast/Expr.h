@@ -24,6 +24,7 @@ class NameExpr : public Expr {
 public:
     FACET_AST_CONCRETE(NameExpr)
     Identifier name;
+    bool global = false;  // `::name`: looked up from the module's scope, past every enclosing one
 };
 
 /// `this`.
