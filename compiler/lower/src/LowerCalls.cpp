@@ -38,10 +38,8 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         ir::Expr* e = newExpr(ExprOp::Intrinsic, call->type, *call);
         e->name = intrinsic->name;
         for (size_t i = 0; i < args.size(); ++i) {
-            // Atomics' destination and `out original` are references: never converted.
-            const bool reference = (intrinsic->pattern == sema::IntrinsicPattern::Interlocked ||
-                                    intrinsic->pattern == sema::IntrinsicPattern::Interlocked3) &&
-                                   (i == 0 || (i + 1 == args.size() && args.size() > (intrinsic->pattern == sema::IntrinsicPattern::Interlocked ? 2u : 3u)));
+            // Atomics' destination and `out original`, sincos' results ...: references, never converted.
+            const bool reference = sema::isIntrinsicReference(*intrinsic, i, args.size());
             e->operands.push_back(reference || i >= paramTypes.size() ? args[i] : coerce(args[i], paramTypes[i]));
         }
         return e;

@@ -91,8 +91,8 @@ bool Lowerer::hasSideEffects(Expr* e) {
             const sema::Intrinsic* intrinsic = m_checker.resolvedIntrinsic(c);
             Decl* d = m_checker.resolvedDecl(c);
             if ((d && (d->is<FuncDecl>() || d->is<ConstructorDecl>())) ||
-                (intrinsic && (intrinsic->pattern == sema::IntrinsicPattern::Interlocked ||
-                               intrinsic->pattern == sema::IntrinsicPattern::Interlocked3)))
+                (intrinsic && (sema::isIntrinsicReference(*intrinsic, 0, c->args.size()) ||
+                               sema::isIntrinsicReference(*intrinsic, c->args.size() - 1, c->args.size()))))
                 return true;
             for (Expr* a : c->args)
                 if (hasSideEffects(a)) return true;

@@ -438,6 +438,13 @@ void Checker::checkOutArguments(CallExpr* expr, CallableDecl* fn) {
 
 Type* Checker::callIntrinsic(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args) {
     std::vector<Type*> params;
+    if (callee.intrinsic->pattern == IntrinsicPattern::Unavailable) {
+        error(DiagCode::NotAvailableYet, *expr,
+              quoted(callee.name) + " has no translation to SPIR-V or GLSL on these targets" +
+                  (callee.name == "noise" ? " (HLSL's noise exists for the legacy tx_1_0 profile only)"
+                                          : " (the shader debug output is not supported)"));
+        return types.errorType();
+    }
     Type* result = genericIntrinsic(*callee.intrinsic, args);  // `sin(x)` with x : T : __BuiltinFloatingPointType
     if (!result) result = resolveIntrinsic(types, *callee.intrinsic, args, params);
     bool ok = result != nullptr;
@@ -449,11 +456,14 @@ Type* Checker::callIntrinsic(CallExpr* expr, const Callee& callee, const std::ve
     }
     callIntrinsics[expr] = callee.intrinsic;
     IntrinsicPattern p = callee.intrinsic->pattern;
-    if (p == IntrinsicPattern::Interlocked || p == IntrinsicPattern::Interlocked3) {
-        if (!isLValue(expr->args[0]))
-            error(DiagCode::NotAssignable, *expr->args[0], "the destination of " + quoted(callee.name) + " must be an assignable variable");
-        if (args.size() == (p == IntrinsicPattern::Interlocked ? 3u : 4u) && !isLValue(expr->args.back()))
-            error(DiagCode::NotAssignable, *expr->args.back(), "the original-value output of " + quoted(callee.name) + " must be an assignable variable");
+    const bool atomic = p == IntrinsicPattern::Interlocked || p == IntrinsicPattern::Interlocked3;
+    for (size_t i = 0; i < expr->args.size(); ++i) {
+        if (!isIntrinsicReference(*callee.intrinsic, i, args.size()) || isLValue(expr->args[i])) continue;
+        const std::string what = atomic && i == 0 ? "the destination of " + quoted(callee.name)
+                                 : atomic       ? "the original-value output of " + quoted(callee.name)
+                                                : "argument " + std::to_string(i + 1) + " of " + quoted(callee.name) +
+                                                " (an out parameter)";
+        error(DiagCode::NotAssignable, *expr->args[i], what + " must be an assignable variable");
     }
     return result;
 }

@@ -62,6 +62,14 @@ constexpr Intrinsic kIntrinsics[] = {
     // More of HLSL's library.
     {"select", P::Select, E::Any}, {"asdouble", P::AsDouble, E::Integer}, {"dst", P::Dst, E::Float},
     {"lit", P::Lit, E::Float}, {"NonUniformResourceIndex", P::Map1, E::Integer},
+    {"sincos", P::SinCos, E::Float}, {"modf", P::OutMap2, E::Float}, {"frexp", P::OutMap2, E::Float},
+    {"msad4", P::Msad4, E::Integer}, {"D3DCOLORtoUBYTE4", P::ColorToUByte4, E::Float},
+    {"and", P::Logical2, E::Any}, {"or", P::Logical2, E::Any},
+    {"dot4add_u8packed", P::Dot4Packed, E::Integer, ScalarKind::UInt},
+    {"dot4add_i8packed", P::Dot4Packed, E::Integer, ScalarKind::Int},
+    // HLSL's, without a translation here: `noise` (deprecated, pre-SM4 only), the debug output functions.
+    {"noise", P::Unavailable, E::Any}, {"printf", P::Unavailable, E::Any}, {"errorf", P::Unavailable, E::Any},
+    {"abort", P::Unavailable, E::Any},
     {"detach", P::Map1, E::Any},  // autodiff: the value without its derivative (nothing to drop here)
     // Wave (subgroup) operations: GL_KHR_shader_subgroup_* in the GLSL, GroupNonUniform in SPIR-V.
     {"WaveGetLaneCount", P::LaneUInt, E::Any}, {"WaveGetLaneIndex", P::LaneUInt, E::Any},
@@ -121,6 +129,17 @@ bool unifyShape(const std::vector<Type*>& args, Type*& shape) {
 }
 
 }  // namespace
+
+bool isIntrinsicReference(const Intrinsic& in, size_t index, size_t argCount) {
+    switch (in.pattern) {
+        case P::Interlocked: return index == 0 || index == 2;
+        case P::Interlocked3: return index == 0 || index == 3;
+        case P::SinCos:
+        case P::OutMap2: return index > 0;
+        case P::Reinterpret: return argCount == 3 && index > 0;
+        default: return false;
+    }
+}
 
 const Intrinsic* findIntrinsic(std::string_view name) {
     for (const Intrinsic& i : kIntrinsics)
@@ -184,6 +203,38 @@ Type* resolveIntrinsic(TypeContext& types, const Intrinsic& in, const std::vecto
             if (!arity(3)) return nullptr;
             params.assign(3, types.floatType());
             return types.vector(ScalarKind::Float, 4);
+        case P::Unavailable: return nullptr;  // diagnosed by the checker, whatever the arguments
+        case P::Msad4:
+            if (!arity(3)) return nullptr;
+            params = {types.uintType(), types.vector(ScalarKind::UInt, 2), types.vector(ScalarKind::UInt, 4)};
+            return params[2];
+        case P::ColorToUByte4:
+            if (!arity(1)) return nullptr;
+            params = {types.vector(ScalarKind::Float, 4)};
+            return types.vector(ScalarKind::Int, 4);
+        case P::Dot4Packed:
+            if (!arity(3)) return nullptr;
+            params = {types.uintType(), types.uintType(), types.scalar(in.reinterpretAs)};
+            return params[2];
+        case P::SinCos:
+        case P::OutMap2: {
+            // The value's type is the first argument's (as a float); the outputs must have it exactly.
+            const size_t n = in.pattern == P::SinCos ? 3 : 2;
+            if (!arity(n) || !numeric(args[0]) || args[0]->kind == TypeKind::Matrix) return nullptr;
+            Type* value = isFloatScalar(args[0]->scalar) ? args[0] : types.withElement(args[0], ScalarKind::Float);
+            for (size_t i = 1; i < n; ++i)
+                if (args[i] != value) return nullptr;
+            params.assign(n, value);
+            return in.pattern == P::SinCos ? types.voidType() : value;
+        }
+        case P::Logical2: {
+            if (!arity(2) || !numeric(args[0]) || !numeric(args[1])) return nullptr;
+            Type* shape = nullptr;
+            if (!unifyShape(args, shape)) return nullptr;
+            Type* t = types.withElement(shape, ScalarKind::Bool);
+            params.assign(2, t);
+            return t;
+        }
         case P::Interlocked:
         case P::Interlocked3: {
             size_t fixed = in.pattern == P::Interlocked ? 2 : 4;
@@ -219,6 +270,14 @@ Type* resolveIntrinsic(TypeContext& types, const Intrinsic& in, const std::vecto
             return t ? types.withElement(t, ScalarKind::Int) : nullptr;
         }
         case P::Reinterpret: {
+            if (in.name == "asuint" && arity(3)) {
+                // asuint(double, out uint low, out uint high), elementwise over vectors.
+                if (args[0]->kind == TypeKind::Matrix || args[0]->scalar != ScalarKind::Double) return nullptr;
+                Type* bits = types.withElement(args[0], ScalarKind::UInt);
+                if (args[1] != bits || args[2] != bits) return nullptr;
+                params = {args[0], bits, bits};
+                return types.voidType();
+            }
             if (!arity(1)) return nullptr;
             params.assign(1, args[0]);
             return types.withElement(args[0], in.reinterpretAs);

@@ -10,6 +10,7 @@ add_library(facet_compiler_target_glsl STATIC
   src/GlslExprs.cpp
   src/GlslStores.cpp
   src/GlslIntrinsics.cpp
+  src/GlslLibraryIntrinsics.cpp
   src/GlslWaveGl.cpp
   src/GlslResourceCalls.cpp
   src/GlslIntegerMatrices.cpp

@@ -15,3 +15,57 @@ def case_lexcore_global_scope():
     both = oscale(2) + gscale(2) + 1 * 1000 + 9 * 10000
     n = 5
     return ints([gscale(3), both, gscale(1) + (1 + n), oscale(4), 9, 1 + 7])
+
+
+def case_lexcore_sincos_modf_frexp():
+    import math
+    out = [milli(math.sin(0.5)), milli(math.cos(0.5))]
+    xs = [0.25, 1.0, 2.0]
+    out += [milli(sum(math.sin(x) for x in xs)), milli(sum(math.cos(x) for x in xs))]
+    out += [75, 2]                       # modf(2.75)
+    out += [-50, 25, -1 * 10 + 3]        # modf((-1.5, 3.25)): fractions and whole parts keep x's sign
+    out += [50, 4]                       # frexp(8) = 0.5 * 2^4
+    out += [75 * 1000 + 75, 2 * 10 + 0]  # frexp(3) = 0.75 * 2^2, frexp(0.75) = 0.75 * 2^0
+    out += [1, 1000]                     # ++calls once; sin^2 + cos^2
+    out += [-250 - 0]                    # modf(-0.25): -0.25 and -0
+    return ints(out)
+
+
+def msad4(ref, src, acc):
+    """D3D's msad4, modelled byte by byte."""
+    source = src[0] | (src[1] << 32)
+    out = []
+    for i in range(4):
+        window = (source >> (8 * i)) & 0xFFFFFFFF
+        total = acc[i]
+        for j in range(4):
+            r = (ref >> (8 * j)) & 0xFF
+            s = (window >> (8 * j)) & 0xFF
+            if r:
+                total += abs(r - s)
+        out.append(total)
+    return out
+
+
+def case_lexcore_packed_library():
+    out = msad4(0x10002030, (0x14253647, 0x0a0b0c0d), (1, 2, 3, 4))
+    ub = lambda v, k: (v >> (8 * k)) & 0xFF
+    sb = lambda v, k: ub(v, k) - 256 if ub(v, k) >= 128 else ub(v, k)
+    out.append(10 + sum(ub(0x01020304, k) * ub(0x05060708, k) for k in range(4)))
+    out.append(-3 + sum(sb(0xFF02FE04, k) * sb(0x0106FF08, k) for k in range(4)))
+    scale = r32(255.001999)
+    out += [int(r32(c * scale)) for c in (1.0, 0.5, 0.25, 0.0)]  # zyxw
+    a, b = (True, False, True), (True, True, False)
+    mask = lambda bits: sum(1 << k for k, v in enumerate(bits) if v)
+    out += [mask([x and y for x, y in zip(a, b)]), mask([x or y for x, y in zip(a, b)])]
+    out += [0, 1]
+    out.append(7)  # a zero reference masks every byte
+    out.append(1)
+    return ints(out)
+
+
+def case_lexcore_asuint_double():
+    import struct as st
+    words = lambda d: st.unpack('<II', st.pack('<d', d))
+    v0 = st.unpack('<d', st.pack('<II', 0x12345678, 0x40090000))[0]
+    return ints([*words(1.5), *words(v0), *words(-2.0)])

@@ -186,6 +186,8 @@ std::string GlslWriter::intrinsic(const ir::Expr* e) {
 
     std::string statements = statementIntrinsic(e);
     if (!statements.empty()) return statements;
+    std::string library = libraryIntrinsic(e);
+    if (!library.empty()) return library;
     if (n == "__maxValue" || n == "__minValue") return rangeLimit(e->type, n == "__maxValue", e->loc);
     if (n.rfind("Wave", 0) == 0 || n.rfind("Quad", 0) == 0) return waveIntrinsic(e);
     if (n == "detach" || n == "NonUniformResourceIndex") return arg(0);

@@ -125,6 +125,13 @@ public:
     /// A barrier or clip() as statements, or empty when `e` is something else.
     std::string statementIntrinsic(const ir::Expr* e);
 
+    // ---- GlslLibraryIntrinsics.cpp ------------------------------------------------------------------
+    /// sincos, modf, frexp, asuint(double, out, out), msad4, D3DCOLORtoUBYTE4, and/or, dot4add_*: empty
+    /// when `e` is another intrinsic.
+    std::string libraryIntrinsic(const ir::Expr* e);
+    /// An intrinsic's `out` argument, passed to a GLSL `out` parameter (a storage image element cannot be).
+    std::string outArgument(const ir::Expr* e);
+
     // ---- GlslResourceCalls.cpp ----------------------------------------------------------------------
     std::string resourceCall(const ir::Expr* e);
     /// `buffer[i]` / `image[p]` / `texture[p]` as an r-value; `assign` set: an image store of `*assign`.

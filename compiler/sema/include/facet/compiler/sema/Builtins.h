@@ -34,7 +34,8 @@ enum class IntrinsicPattern : uint8_t {
     ToBool1,      // (G) -> bool (any, all)
     ToBoolMap1,   // (G) -> bool shape of G (isnan, isinf)
     ToIntMap1,    // (G) -> int shape (sign)
-    Reinterpret,  // (G) -> G with the element replaced (asfloat, asint, asuint)
+    Reinterpret,  // (G) -> G with the element replaced (asfloat, asint, asuint); and
+                  // asuint(double value, out uint low, out uint high) -> void
     VecToScalar,  // (V) -> S (length)
     Vec2ToScalar, // (V, V) -> S (dot, distance)
     VecToVec,     // (V) -> V (normalize)
@@ -59,7 +60,19 @@ enum class IntrinsicPattern : uint8_t {
     AsDouble,     // (uint lo, uint hi) -> double, elementwise
     Dst,          // (float4, float4) -> float4
     Lit,          // (float, float, float) -> float4
+    SinCos,       // (G x, out G s, out G c) -> void
+    OutMap2,      // (G x, out G part) -> G (modf, frexp)
+    Msad4,        // (uint reference, uint2 source, uint4 accum) -> uint4
+    ColorToUByte4,// D3DCOLORtoUBYTE4(float4) -> int4
+    Logical2,     // (bool-shaped G, G) -> G, elementwise (HLSL 2021 and/or)
+    Dot4Packed,   // (uint a, uint b, I accum) -> I (dot4add_u8packed: uint, dot4add_i8packed: int)
+    Unavailable,  // known to HLSL, with no translation on these targets: a located error (noise, printf ...)
 };
+
+/// True for the arguments of `intrinsic` (called with `argCount` arguments) that are references: the
+/// destination and original value of atomics, the `out` results of sincos, modf, frexp and asuint. They are
+/// never converted: the argument must have the parameter's type exactly.
+bool isIntrinsicReference(const struct Intrinsic& intrinsic, size_t index, size_t argCount);
 
 /// Which element types a pattern accepts (and so how mixed arguments are unified).
 enum class ElementClass : uint8_t { Float, Numeric, Integer, Any };
