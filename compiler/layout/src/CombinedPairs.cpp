@@ -54,9 +54,13 @@ Result<std::vector<CombinedPair>> combinePairs(const BlockBindingLayout& block, 
         for (const Occurrence& at : where) {
             if (!ownerMatches(at.type, use.owner)) continue;  // a use of another type (or of another block's)
             uint32_t texSlot = 0, texPer = 0, sampSlot = CombinedPair::kNoSampler, sampPer = 0;
-            FACET_TRY(findSlot(block, at, use.texture, SlotKind::SampledTexture, use.textureElement, texSlot, texPer));
-            if (!use.sampler.empty())
-                FACET_TRY(findSlot(block, at, use.sampler, SlotKind::Sampler, use.samplerElement, sampSlot, sampPer));
+            Status texture = findSlot(block, at, use.texture, SlotKind::SampledTexture, use.textureElement, texSlot, texPer);
+            Status sampler = use.sampler.empty() ? Status::success()
+                                                 : findSlot(block, at, use.sampler, SlotKind::Sampler,
+                                                            use.samplerElement, sampSlot, sampPer);
+            if (use.throughParameters && (!texture.ok() || !sampler.ok())) continue;  // not an entry's parameters
+            FACET_TRY(texture);
+            FACET_TRY(sampler);
             // The use holds for every value of the owner the path stands for (each element of an array of it).
             for (uint32_t i = 0; i < at.instances; ++i) {
                 CombinedPair p;

@@ -76,6 +76,10 @@ struct TextureSamplerUse {
     uint32_t textureElement = 0;
     std::string sampler;  // empty: the texture is only fetched (texelFetch), no sampler
     uint32_t samplerElement = 0;
+    /// A use through a function's resource parameters: a pair of the loose parameters only when the function
+    /// is an entry point (its uniform parameters are loose parameters of that name); skipped where no such
+    /// texture and sampler are.
+    bool throughParameters = false;
 };
 using TextureSamplerUses = std::vector<TextureSamplerUse>;
 
