@@ -5,6 +5,7 @@ add_library(facet_compiler_passes STATIC
   src/IrUtil.cpp
   src/LegalizeResources.cpp
   src/LegalizeEntryPoint.cpp
+  src/DistanceVaryings.cpp
   src/SystemValues.cpp
   src/RemoveDeadCode.cpp)
 target_include_directories(facet_compiler_passes PUBLIC include)

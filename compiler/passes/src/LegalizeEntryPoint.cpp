@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "DistanceVaryings.h"
 #include "SystemValues.h"
 
 namespace facet::compiler::passes {
@@ -55,6 +56,13 @@ public:
         ir::Stmt* body = m_module.newStmt(StmtOp::Block, SourceLoc{});
         main->body = body;
         m_body = body;
+
+        // The distance varyings first: each one's place in the shared gl_ClipDistance / gl_CullDistance.
+        for (const ir::Param& p : m_entry.params) {
+            if (p.direction != ir::ParamDirection::Out) m_distances.collect(m_module, p.type, p.semantic.name, true);
+            if (p.direction != ir::ParamDirection::In) m_distances.collect(m_module, p.type, p.semantic.name, false);
+        }
+        if (m_entry.result) m_distances.collect(m_module, m_entry.result, m_entry.resultSemantic.name, false);
 
         std::vector<ir::Local*> locals;
         for (const ir::Param& p : m_entry.params) {
@@ -185,18 +193,25 @@ private:
         return s;
     }
 
-    /// gl_ClipDistance / gl_CullDistance hold floats: a varying of 1-8 of them (a float, a vector, an array).
-    bool distanceCount(const std::string& semantic, int index, ir::Type* type, uint32_t& count) {
-        count = type->kind == TypeKind::Scalar ? 1 : type->kind == TypeKind::Vector ? type->cols : 0;
-        if (type->kind == TypeKind::Array && type->count.isConst() && type->element->kind == TypeKind::Scalar)
-            count = uint32_t(type->count.value);
-        const ir::Type* scalar = type->kind == TypeKind::Array ? type->element : type;
-        if (count == 0 || count > 8 || scalar->scalar != ScalarKind::Float) {
+    /// gl_ClipDistance / gl_CullDistance hold floats: a varying of 1-8 of them (a float, a vector, an array),
+    /// at `first` of the array all the entry's varyings of the semantic share (`total` elements).
+    bool distancePlace(const std::string& semantic, int index, ir::Type* type, bool input, uint32_t& count,
+                       uint32_t& first, uint32_t& total) {
+        count = distanceComponents(type);
+        if (count == 0 || count > 8) {
             report(where(), "the semantic '" + semantic + "' needs a float, a float vector or an array of floats");
             return false;
         }
-        if (index > 0) {
-            report(where(), "the semantic '" + semantic + "' with an index (several clip or cull varyings)");
+        const std::string base = splitSemantic(semantic).first;
+        if (m_distances.duplicated(base, index, input)) {
+            report(where(), "the semantic '" + semantic + "' is given to two " + (input ? "inputs" : "outputs"));
+            return false;
+        }
+        first = m_distances.offset(base, index, input);
+        total = m_distances.total(base, input);
+        if (total > 8) {
+            report(where(), "the " + std::string(base == "SV_CLIPDISTANCE" ? "clip" : "cull") +
+                                " distances of the entry point take " + std::to_string(total) + " floats (at most 8)");
             return false;
         }
         return true;
@@ -205,14 +220,15 @@ private:
     /// The value of an SV_ input, or null after an error.
     ir::Expr* systemValueRead(const SystemValue& sv, const std::string& semantic, int index, ir::Type* type) {
         if (sv.distances) {
-            uint32_t n = 0;
-            if (!distanceCount(semantic, index, type, n)) return nullptr;
-            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), n);
+            uint32_t n = 0, first = 0, total = 0;
+            if (!distancePlace(semantic, index, type, true, n, first, total)) return nullptr;
+            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), total);
             ir::Global* g = builtinGlobal(sv.name, array, true, sv,
-                                          std::string("in float ") + sv.name + "[" + std::to_string(n) + "];");
-            if (type->kind == TypeKind::Scalar) return element(globalRef(g), 0, type);
+                                          std::string("in float ") + sv.name + "[" + std::to_string(total) + "];");
+            if (type->kind == TypeKind::Scalar) return element(globalRef(g), first, type);
             ir::Expr* c = m_module.newExpr(ExprOp::Construct, type, SourceLoc{});
-            for (uint32_t i = 0; i < n; ++i) c->operands.push_back(element(globalRef(g), i, m_types.scalar(ScalarKind::Float)));
+            for (uint32_t i = 0; i < n; ++i)
+                c->operands.push_back(element(globalRef(g), first + i, m_types.scalar(ScalarKind::Float)));
             return c;
         }
         ir::Type* builtinType = m_types.vector(sv.scalar, sv.size);
@@ -233,13 +249,13 @@ private:
     void systemValueWrite(const SystemValue& sv, const std::string& semantic, int index, ir::Type* type,
                           ir::Expr* value) {
         if (sv.distances) {
-            uint32_t n = 0;
-            if (!distanceCount(semantic, index, type, n)) return;
-            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), n);
+            uint32_t n = 0, first = 0, total = 0;
+            if (!distancePlace(semantic, index, type, false, n, first, total)) return;
+            ir::Type* array = m_types.array(m_types.scalar(ScalarKind::Float), total);
             ir::Global* g = builtinGlobal(sv.name, array, false, sv,
-                                          std::string("out float ") + sv.name + "[" + std::to_string(n) + "];");
+                                          std::string("out float ") + sv.name + "[" + std::to_string(total) + "];");
             for (uint32_t i = 0; i < n; ++i)
-                assign(element(globalRef(g), i, m_types.scalar(ScalarKind::Float)),
+                assign(element(globalRef(g), first + i, m_types.scalar(ScalarKind::Float)),
                        i == 0 ? component(value, type, 0) : component(IrCloner(m_module).expr(value), type, i));
             return;
         }
@@ -428,6 +444,7 @@ private:
     DiagnosticSink& m_diagnostics;
     ir::Stage m_stage = ir::Stage::Compute;  // the resolved stage (set first thing in run)
     const ast::Decl* m_leafDecl = nullptr;  // the parameter or field of the varying being made (its attributes)
+    DistanceVaryings m_distances;
     ir::Function* m_main = nullptr;
     ir::Stmt* m_body = nullptr;
     uint32_t m_nextInput = 0, m_nextOutput = 0;

@@ -103,12 +103,21 @@ TEST(StmtsDiagnostics, ImageCompoundAssignments) {
                 "image-component.slang:3:35", "part of a storage image element");
 }
 
-TEST(StmtsDiagnostics, ClipDistancesWithAnIndex) {
+TEST(StmtsDiagnostics, ClipDistancesOverEight) {
+    // SV_ClipDistance0..N share gl_ClipDistance; GL and Vulkan guarantee 8 of them.
     expectE0002(compile("clip-index", R"(
-struct V { float4 p : SV_Position; float4 c1 : SV_ClipDistance1; };
-V vs(float4 p : POSITION) { V v; v.p = p; v.c1 = p; return v; }
+struct V { float4 p : SV_Position; float4 c0 : SV_ClipDistance0; float4 c1 : SV_ClipDistance1; float c2 : SV_ClipDistance2; };
+V vs(float4 p : POSITION) { V v; v.p = p; v.c0 = p; v.c1 = p; v.c2 = p.x; return v; }
 )", "glsl-vk", "vs", "vertex"),
-                "clip-index.slang:3:1", "several clip or cull varyings");
+                "clip-index.slang:3:1", "take 9 floats (at most 8)");
+}
+
+TEST(StmtsDiagnostics, ClipDistanceIndexTwice) {
+    expectE0002(compile("clip-twice", R"(
+struct V { float4 p : SV_Position; float c : SV_ClipDistance1; float d : SV_ClipDistance1; };
+V vs(float4 p : POSITION) { V v; v.p = p; v.c = p.x; v.d = p.y; return v; }
+)", "glsl-gl", "vs", "vertex"),
+                "clip-twice.slang:3:1", "'SV_ClipDistance1' is given to two outputs");
 }
 
 TEST(StmtsDiagnostics, BlendIndexOnAVertexOutput) {
