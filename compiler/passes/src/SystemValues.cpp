@@ -1,6 +1,7 @@
 // The table of system values. Slang's meanings: SV_VertexID and SV_InstanceID do not count the draw's first
-// vertex and instance on Vulkan (gl_VertexIndex - gl_BaseVertex, gl_InstanceIndex - gl_BaseInstance; GL's
-// gl_InstanceID already excludes the base instance), SV_VulkanVertexID / SV_VulkanInstanceID are the raw
+// vertex and instance on Vulkan (gl_VertexIndex - gl_BaseVertex, gl_InstanceIndex - gl_BaseInstance; on GL
+// gl_VertexID - gl_BaseVertex, and gl_InstanceID already excludes the base instance; a non-indexed GL draw's
+// first vertex is counted, GL has no builtin for it), SV_VulkanVertexID / SV_VulkanInstanceID are the raw
 // Vulkan indices; SV_Coverage is the sample mask; SV_DepthGreaterEqual / SV_DepthLessEqual write the depth
 // with a conservative-depth layout.
 #include "SystemValues.h"
@@ -77,6 +78,14 @@ const SystemValue* findSystemValue(const std::string& s, ir::Stage stage, bool i
                                  v.extension = "GL_ARB_shader_draw_parameters";
                                  return v;
                              }(),
+                             kRelativeVertexGl = [] {
+                                 // GL's gl_VertexID counts the base vertex of an indexed draw, as Vulkan's
+                                 // gl_VertexIndex does: subtracted the same way (llvmpipe has the extension).
+                                 SystemValue v = make("gl_VertexID", ScalarKind::Int, 1);
+                                 v.minus = "gl_BaseVertexARB";
+                                 v.extension = "GL_ARB_shader_draw_parameters";
+                                 return v;
+                             }(),
                              kRelativeInstance = [] {
                                  SystemValue v = make("gl_InstanceIndex", ScalarKind::Int, 1);
                                  v.minus = "gl_BaseInstanceARB";
@@ -92,7 +101,7 @@ const SystemValue* findSystemValue(const std::string& s, ir::Stage stage, bool i
     if (s == "SV_GROUPTHREADID") return cs && input ? &kLocalId : nullptr;
     if (s == "SV_GROUPID") return cs && input ? &kGroupId : nullptr;
     if (s == "SV_GROUPINDEX") return cs && input ? &kLocalIndex : nullptr;
-    if (s == "SV_VERTEXID") return vs && input ? (vulkan ? &kRelativeVertex : &kVertexId) : nullptr;
+    if (s == "SV_VERTEXID") return vs && input ? (vulkan ? &kRelativeVertex : &kRelativeVertexGl) : nullptr;
     if (s == "SV_INSTANCEID") return vs && input ? (vulkan ? &kRelativeInstance : &kInstanceId) : nullptr;
     if (s == "SV_VULKANVERTEXID") return vs && input ? (vulkan ? &kVertexIndex : &kVertexId) : nullptr;
     if (s == "SV_VULKANINSTANCEID") {

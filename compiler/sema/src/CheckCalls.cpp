@@ -440,9 +440,8 @@ Type* Checker::callIntrinsic(CallExpr* expr, const Callee& callee, const std::ve
     std::vector<Type*> params;
     if (callee.intrinsic->pattern == IntrinsicPattern::Unavailable) {
         error(DiagCode::NotAvailableYet, *expr,
-              quoted(callee.name) + " has no translation to SPIR-V or GLSL on these targets" +
-                  (callee.name == "noise" ? " (HLSL's noise exists for the legacy tx_1_0 profile only)"
-                                          : " (the shader debug output is not supported)"));
+              quoted(callee.name) + " has no translation to SPIR-V or GLSL on these targets (" +
+                  std::string(unavailableIntrinsicReason(callee.name)) + ")");
         return types.errorType();
     }
     Type* result = genericIntrinsic(*callee.intrinsic, args);  // `sin(x)` with x : T : __BuiltinFloatingPointType

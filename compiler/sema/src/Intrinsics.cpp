@@ -69,7 +69,15 @@ constexpr Intrinsic kIntrinsics[] = {
     {"dot4add_i8packed", P::Dot4Packed, E::Integer, ScalarKind::Int},
     // HLSL's, without a translation here: `noise` (deprecated, pre-SM4 only), the debug output functions.
     {"noise", P::Unavailable, E::Any}, {"printf", P::Unavailable, E::Any}, {"errorf", P::Unavailable, E::Any},
-    {"abort", P::Unavailable, E::Any},
+    {"abort", P::Unavailable, E::Any}, {"CheckAccessFullyMapped", P::Unavailable, E::Any},
+    {"EvaluateAttributeAtCentroid", P::Unavailable, E::Any}, {"EvaluateAttributeAtSample", P::Unavailable, E::Any},
+    {"EvaluateAttributeSnapped", P::Unavailable, E::Any}, {"GetRenderTargetSampleCount", P::Unavailable, E::Any},
+    {"GetRenderTargetSamplePosition", P::Unavailable, E::Any},
+    {"Process2DQuadTessFactorsAvg", P::Unavailable, E::Any}, {"Process2DQuadTessFactorsMax", P::Unavailable, E::Any},
+    {"Process2DQuadTessFactorsMin", P::Unavailable, E::Any}, {"ProcessIsolineTessFactors", P::Unavailable, E::Any},
+    {"ProcessQuadTessFactorsAvg", P::Unavailable, E::Any}, {"ProcessQuadTessFactorsMax", P::Unavailable, E::Any},
+    {"ProcessQuadTessFactorsMin", P::Unavailable, E::Any}, {"ProcessTriTessFactorsAvg", P::Unavailable, E::Any},
+    {"ProcessTriTessFactorsMax", P::Unavailable, E::Any}, {"ProcessTriTessFactorsMin", P::Unavailable, E::Any},
     {"detach", P::Map1, E::Any},  // autodiff: the value without its derivative (nothing to drop here)
     // Wave (subgroup) operations: GL_KHR_shader_subgroup_* in the GLSL, GroupNonUniform in SPIR-V.
     {"WaveGetLaneCount", P::LaneUInt, E::Any}, {"WaveGetLaneIndex", P::LaneUInt, E::Any},
@@ -129,6 +137,16 @@ bool unifyShape(const std::vector<Type*>& args, Type*& shape) {
 }
 
 }  // namespace
+
+std::string_view unavailableIntrinsicReason(std::string_view name) {
+    if (name == "noise") return "HLSL's noise exists for the legacy tx_1_0 profile only";
+    if (name == "printf" || name == "errorf" || name == "abort") return "the shader debug output is not supported";
+    if (name == "CheckAccessFullyMapped") return "the targets have no sparse residency status";
+    if (name.rfind("EvaluateAttribute", 0) == 0)
+        return "the entry's inputs reach its code as copies, not as interpolants (interpolateAt* needs those)";
+    if (name.rfind("GetRenderTarget", 0) == 0) return "the sample pattern is not queried on these targets";
+    return "tessellation stages are not supported on these targets";
+}
 
 bool isIntrinsicReference(const Intrinsic& in, size_t index, size_t argCount) {
     switch (in.pattern) {

@@ -1,5 +1,6 @@
 // entry vsMain
 #version 450 core
+#extension GL_ARB_shader_draw_parameters : require
 
 struct VsOut {
     vec4 position;
@@ -28,7 +29,7 @@ VsOut vsMain(uint id)
 
 void main()
 {
-    uint id = uint(gl_VertexID);
+    uint id = uint(gl_VertexID - gl_BaseVertexARB);
     VsOut result = vsMain(id);
     gl_Position = result.position;
     out_color = result.color;

@@ -1,5 +1,6 @@
 // entry vs
 #version 450 core
+#extension GL_ARB_shader_draw_parameters : require
 
 layout(location = 0) in vec3 in_p;
 layout(location = 0) out vec2 out_uv;
@@ -15,7 +16,7 @@ void vs(vec3 p, uint vid, out vec4 pos, out vec2 uv, out int layer)
 void main()
 {
     vec3 p = in_p;
-    uint vid = uint(gl_VertexID);
+    uint vid = uint(gl_VertexID - gl_BaseVertexARB);
     vec4 pos;
     vec2 uv;
     int layer;

@@ -1,5 +1,6 @@
 // entry vsMain
 #version 450 core
+#extension GL_ARB_shader_draw_parameters : require
 
 struct VsOut {
     vec4 position;
@@ -26,7 +27,7 @@ VsOut vsMain(vec3 position, uint vertex, uint instance)
 void main()
 {
     vec3 position = in_position;
-    uint vertex = uint(gl_VertexID);
+    uint vertex = uint(gl_VertexID - gl_BaseVertexARB);
     uint instance = uint(gl_InstanceID);
     VsOut result = vsMain(position, vertex, instance);
     gl_Position = result.position;

@@ -74,6 +74,9 @@ enum class IntrinsicPattern : uint8_t {
 /// never converted: the argument must have the parameter's type exactly.
 bool isIntrinsicReference(const struct Intrinsic& intrinsic, size_t index, size_t argCount);
 
+/// Why an Unavailable intrinsic has no translation on the SPIR-V and GLSL targets (for its E0002).
+std::string_view unavailableIntrinsicReason(std::string_view name);
+
 /// Which element types a pattern accepts (and so how mixed arguments are unified).
 enum class ElementClass : uint8_t { Float, Numeric, Integer, Any };
 
