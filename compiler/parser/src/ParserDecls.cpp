@@ -47,6 +47,11 @@ void ParserImpl::parseDeclarationAfterPrefix(const Container& container, Prefix&
         advance();  // an empty declaration
         return;
     }
+    if (t.is(TokenKind::ColonColon) && peekAt(1).is(TokenKind::Identifier)) {
+        Expr* type = parseType();  // `::NS::T f()`: a type named from the global scope
+        if (type->is<ErrorExpr>()) return;
+        return parseTypedDeclaration(container, prefix, type);
+    }
     if (!t.is(TokenKind::Identifier)) {
         errorExpected(DiagCode::ExpectedDeclaration, "a declaration");
         return;

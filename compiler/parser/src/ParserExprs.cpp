@@ -319,6 +319,7 @@ bool ParserImpl::isCast(const Expr* inner) const {
             return !isReservedWord(next.text) || keyword == Keyword::True || keyword == Keyword::False ||
                    keyword == Keyword::This || keyword == Keyword::ThisType;
         }
+        case TokenKind::ColonColon:  // `(int)::NS::kValue`: a global name after the type
         case TokenKind::IntegerLiteral:
         case TokenKind::FloatLiteral:
         case TokenKind::StringLiteral:

@@ -118,7 +118,8 @@ bool ParserImpl::atLocalDeclarationStart() {
         return true;  // a local `func` declaration (diagnosed as a local function)
     ModifierKind modifier;
     return modifierFromSpelling(t.text, modifier) && !isParameterOnlyModifier(modifier) &&
-           peekAt(1).is(TokenKind::Identifier);
+           (peekAt(1).is(TokenKind::Identifier) ||
+            (peekAt(1).is(TokenKind::ColonColon) && peekAt(2).is(TokenKind::Identifier)));
 }
 
 Stmt* ParserImpl::parseDeclOrExpressionStatement() {

@@ -217,7 +217,9 @@ ParserImpl::Prefix ParserImpl::parsePrefix(bool parameter) {
         // A modifier word is one only before another word (the type, or another modifier): `sample`,
         // `linear`, `point` ... stay usable as names.
         if (t.is(TokenKind::Identifier) && modifierFromSpelling(t.text, kind) &&
-            (parameter || !isParameterOnlyModifier(kind)) && peekAt(1).is(TokenKind::Identifier)) {
+            (parameter || !isParameterOnlyModifier(kind)) &&
+            (peekAt(1).is(TokenKind::Identifier) ||
+             (peekAt(1).is(TokenKind::ColonColon) && peekAt(2).is(TokenKind::Identifier)))) {
             written.push_back({kind, t.loc});
             prefix.modifiers.mask |= uint64_t(1) << unsigned(kind);
             advance();

@@ -69,3 +69,7 @@ def case_lexcore_asuint_double():
     words = lambda d: st.unpack('<II', st.pack('<d', d))
     v0 = st.unpack('<d', st.pack('<II', 0x12345678, 0x40090000))[0]
     return ints([*words(1.5), *words(v0), *words(-2.0)])
+
+
+def case_lexcore_global_scope_types():
+    return ints([10, 11, 3, 2, 1, 40])
