@@ -13,6 +13,13 @@ namespace facet::compiler::lower {
 
 namespace {
 
+/// Whether an intrinsic writes one of its arguments (atomics, sincos, modf ...): such a call has side effects.
+bool writesAnArgument(const sema::Intrinsic& intrinsic, size_t argCount) {
+    for (size_t i = 0; i < argCount; ++i)
+        if (sema::isIntrinsicReference(intrinsic, i, argCount)) return true;
+    return false;
+}
+
 Expr* stripParens(Expr* e) {
     while (auto* p = e->as<ParenExpr>()) e = p->inner;
     return e;
@@ -91,8 +98,7 @@ bool Lowerer::hasSideEffects(Expr* e) {
             const sema::Intrinsic* intrinsic = m_checker.resolvedIntrinsic(c);
             Decl* d = m_checker.resolvedDecl(c);
             if ((d && (d->is<FuncDecl>() || d->is<ConstructorDecl>())) ||
-                (intrinsic && (sema::isIntrinsicReference(*intrinsic, 0, c->args.size()) ||
-                               sema::isIntrinsicReference(*intrinsic, c->args.size() - 1, c->args.size()))))
+                (intrinsic && writesAnArgument(*intrinsic, c->args.size())))
                 return true;
             for (Expr* a : c->args)
                 if (hasSideEffects(a)) return true;

@@ -144,7 +144,7 @@ std::string_view unavailableIntrinsicReason(std::string_view name) {
     if (name == "printf" || name == "errorf" || name == "abort") return "the shader debug output is not supported";
     if (name == "CheckAccessFullyMapped") return "the targets have no sparse residency status";
     if (name.rfind("EvaluateAttribute", 0) == 0)
-        return "the entry's inputs reach its code as copies, not as interpolants (interpolateAt* needs those)";
+        return "the entry's inputs reach its code as copies, not as the interpolants interpolateAt* needs";
     if (name.rfind("GetRenderTarget", 0) == 0) return "the sample pattern is not queried on these targets";
     return "tessellation stages are not supported on these targets";
 }
