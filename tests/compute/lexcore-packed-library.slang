@@ -1,6 +1,7 @@
 // HLSL's byte-packed library functions: msad4 (masked sums of absolute byte differences at four alignments),
-// dot4add_u8packed / dot4add_i8packed, D3DCOLORtoUBYTE4, and HLSL 2021's elementwise and()/or().
-//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
+// dot4add_u8packed / dot4add_i8packed, D3DCOLORtoUBYTE4, HLSL 2021's elementwise and()/or(), and the
+// deprecated noise(), which Slang defines as 0 outside D3D9's texture shaders.
+//TEST_INPUT:ubuffer(data=[0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0], stride=4):out,name=outputBuffer
 RWStructuredBuffer<uint> outputBuffer;
 
 [numthreads(1, 1, 1)]
@@ -27,4 +28,5 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     outputBuffer[13] = or(false, true) ? 1u : 0u;
     outputBuffer[14] = msad4(0u, uint2(0xffffffffu, 0xffffffffu), uint4(7, 7, 7, 7)).y;
     outputBuffer[15] = all(and(int2(1, 2), int2(3, 0)) == bool2(true, false)) ? 1u : 0u;
+    outputBuffer[16] = uint(noise(float2(1.5, 2.5)) * 10.0 + noise(0.25) + 5.0);
 }

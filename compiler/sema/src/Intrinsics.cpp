@@ -68,8 +68,10 @@ constexpr Intrinsic kIntrinsics[] = {
     {"and", P::Logical2, E::Any}, {"or", P::Logical2, E::Any},
     {"dot4add_u8packed", P::Dot4Packed, E::Integer, ScalarKind::UInt},
     {"dot4add_i8packed", P::Dot4Packed, E::Integer, ScalarKind::Int},
-    // HLSL's, without a translation here: `noise` (deprecated, pre-SM4 only), the debug output functions.
-    {"noise", P::Unavailable, E::Any}, {"printf", P::Unavailable, E::Any}, {"errorf", P::Unavailable, E::Any},
+    // `noise` (deprecated, HLSL's legacy tx_1_0 only) is 0 on these targets, as Slang's core module defines it.
+    {"noise", P::VecToScalar, E::Float},
+    // HLSL's, without a translation here: the debug output functions, sparse status, attribute evaluation ...
+    {"printf", P::Unavailable, E::Any}, {"errorf", P::Unavailable, E::Any},
     {"abort", P::Unavailable, E::Any}, {"CheckAccessFullyMapped", P::Unavailable, E::Any},
     {"EvaluateAttributeAtCentroid", P::Unavailable, E::Any}, {"EvaluateAttributeAtSample", P::Unavailable, E::Any},
     {"EvaluateAttributeSnapped", P::Unavailable, E::Any}, {"GetRenderTargetSampleCount", P::Unavailable, E::Any},
@@ -140,7 +142,6 @@ bool unifyShape(const std::vector<Type*>& args, Type*& shape) {
 }  // namespace
 
 std::string_view unavailableIntrinsicReason(std::string_view name) {
-    if (name == "noise") return "HLSL's noise exists for the legacy tx_1_0 profile only";
     if (name == "printf" || name == "errorf" || name == "abort") return "the shader debug output is not supported";
     if (name == "CheckAccessFullyMapped") return "the targets have no sparse residency status";
     if (name.rfind("EvaluateAttribute", 0) == 0)

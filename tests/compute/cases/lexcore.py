@@ -61,6 +61,7 @@ def case_lexcore_packed_library():
     out += [0, 1]
     out.append(7)  # a zero reference masks every byte
     out.append(1)
+    out.append(5)  # noise() is 0
     return ints(out)
 
 

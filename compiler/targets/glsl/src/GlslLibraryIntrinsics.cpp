@@ -1,5 +1,5 @@
 // The HLSL intrinsics GLSL has no one function for: those with `out` results (sincos, modf, frexp, the
-// three-argument asuint), and msad4, D3DCOLORtoUBYTE4, and/or, dot4add_*. Each is a helper function per type
+// three-argument asuint), and msad4, D3DCOLORtoUBYTE4, and/or, dot4add_*, noise. Each is a helper function per type
 // where GLSL needs one, so every argument is evaluated once.
 #include "GlslWriter.h"
 
@@ -70,6 +70,13 @@ std::string GlslWriter::libraryIntrinsic(const ir::Expr* e) {
                    "    return acc;\n"
                    "}\n");
         return "facet_msad4(" + expr(ops[0]) + ", " + expr(ops[1]) + ", " + expr(ops[2]) + ")";
+    }
+    if (n == "noise") {
+        // Slang's core module: the deprecated noise() is 0 outside D3D9's texture shaders (its argument still
+        // evaluated, through a helper).
+        const std::string t = typeName(t0, e->loc);
+        needHelper("noise " + t, "float facet_noise(" + t + " x) { return 0.0; }\n");
+        return "facet_noise(" + expr(ops[0]) + ")";
     }
     if (n == "D3DCOLORtoUBYTE4") return "ivec4(" + operand(ops[0]) + ".zyxw * 255.001999)";  // Slang's scale
     if (n == "and" || n == "or") {
