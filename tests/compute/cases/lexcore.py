@@ -74,3 +74,21 @@ def case_lexcore_asuint_double():
 
 def case_lexcore_global_scope_types():
     return ints([10, 11, 3, 2, 1, 40])
+
+
+def half_round(x):
+    """x rounded to IEEE binary16, as a Python float."""
+    return struct.unpack('<e', struct.pack('<e', x))[0]
+
+
+def case_lexcore_half_arithmetic():
+    third = half_round(1.0 / 3.0)
+    return ints([3375, int(half_round(0.1) * 100000.0), int((1.5 + 2.5 + 3.5) * 10), 1,
+                 int((9.0 + 0.5625) * 10000), 3, int(r32(third * 1000000.0)), i(f(-2.5))])
+
+
+def case_lexcore_small_integers():
+    wrap16 = lambda x: ((x + 0x8000) & 0xFFFF) - 0x8000
+    wrap8 = lambda x: ((x + 0x80) & 0xFF) - 0x80
+    return ints([wrap16(32768), (65535 + 1) & 0xFFFF, (300 * 300) & 0xFFFF, 70000 & 0xFFFF, -15,
+                 wrap8(128), (200 + 100) & 0xFF, -3, 255 >> 4, wrap16(-30000) + wrap16(40000)])
