@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "RunOptions.h"
+#include "TestCommand.h"
 #include "TestDirectives.h"
 
 namespace facet::run {
@@ -159,43 +160,161 @@ TEST(Directives, StorageTexturesWithSlangsOptions) {
         "//TEST_INPUT: RWTexture2D(format=R32Uint, size=4, content = zero, mipMaps = 1):name outputTexture\n"
         "//TEST_INPUT: RWTexture2D(size=8, content=one):name=weights\n");
     ASSERT_EQ(d.inputs.size(), 2u);
-    EXPECT_EQ(d.inputs[0].value.kind, Kind::StorageTexture);
+    EXPECT_EQ(d.inputs[0].value.kind, Kind::Texture);
+    EXPECT_TRUE(d.inputs[0].value.texture.writable);
     EXPECT_EQ(d.inputs[0].name, "outputTexture");
-    EXPECT_EQ(d.inputs[0].value.textureFormat, "R32Uint");
-    EXPECT_EQ(d.inputs[0].value.textureSize, 4u);
-    EXPECT_FALSE(d.inputs[0].value.contentOne);
-    EXPECT_EQ(d.inputs[1].value.textureFormat, "");  // the element type's format
-    EXPECT_TRUE(d.inputs[1].value.contentOne);
+    EXPECT_EQ(d.inputs[0].value.texture.format, "R32Uint");
+    EXPECT_EQ(d.inputs[0].value.texture.size, 4u);
+    EXPECT_EQ(d.inputs[0].value.texture.content, TextureContent::Zero);
+    EXPECT_EQ(d.inputs[1].value.texture.format, "");  // the element type's format
+    EXPECT_EQ(d.inputs[1].value.texture.content, TextureContent::One);
 }
 
-TEST(DirectiveErrors, StorageTextureOptions) {
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, mipMaps=3):name=t\n").find("one mip level"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, arrayLength=2):name=t\n").find("unsupported option 'arrayLength'"),
+TEST(Directives, SampledTexturesAndSamplers) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: Texture2D(size=8, content=chessboard, mipMaps=2, format=R32_FLOAT):name=t\n"
+        "//TEST_INPUT: TextureCube(content=gradient, arrayLength=2):name=c\n"
+        "//TEST_INPUT: Texture3D(size=2, depth):name=v\n"
+        "//TEST_INPUT: Sampler:name=s\n"
+        "//TEST_INPUT: set cs = Sampler(depthCompare)\n"
+        "//TEST_INPUT: Sampler(filteringMode=point):name=p\n");
+    ASSERT_EQ(d.inputs.size(), 6u);
+    EXPECT_TRUE(d.inputs[5].value.pointFiltering);
+    EXPECT_FALSE(d.inputs[3].value.pointFiltering);
+    const TextureInput& t = d.inputs[0].value.texture;
+    EXPECT_EQ(t.dimension, 2u);
+    EXPECT_EQ(t.size, 8u);
+    EXPECT_EQ(t.mipMaps, 2u);
+    EXPECT_EQ(t.content, TextureContent::ChessBoard);
+    EXPECT_EQ(t.format, "R32_FLOAT");
+    EXPECT_FALSE(t.writable);
+    EXPECT_TRUE(d.inputs[1].value.texture.cube);
+    EXPECT_EQ(d.inputs[1].value.texture.size, 4u);  // Slang's default size
+    EXPECT_EQ(d.inputs[1].value.texture.arrayLength, 2u);
+    EXPECT_EQ(d.inputs[1].value.texture.content, TextureContent::Gradient);
+    EXPECT_EQ(d.inputs[2].value.texture.dimension, 3u);
+    EXPECT_TRUE(d.inputs[2].value.texture.depth);
+    EXPECT_EQ(d.inputs[3].value.kind, Kind::Sampler);
+    EXPECT_FALSE(d.inputs[3].value.depthCompare);
+    EXPECT_TRUE(d.inputs[4].value.depthCompare);
+}
+
+TEST(Directives, NamedFieldsArraysAndTrailingSemicolon) {
+    TestDirectives d = parseOk("//TEST_INPUT:set gCb = new{ values: [ new MyImpl{ val: 1 }, 2 ], scale: 2.5 };\n");
+    ASSERT_EQ(d.inputs.size(), 1u);
+    const InputValue& v = d.inputs[0].value;
+    EXPECT_EQ(v.kind, Kind::Object);
+    EXPECT_EQ(v.typeName, "");
+    ASSERT_EQ(v.fields.size(), 2u);
+    EXPECT_EQ(v.fields[0].fieldName, "values");
+    EXPECT_EQ(v.fields[0].kind, Kind::Array);
+    ASSERT_EQ(v.fields[0].fields.size(), 2u);
+    EXPECT_EQ(v.fields[0].fields[0].typeName, "MyImpl");
+    EXPECT_EQ(v.fields[0].fields[0].fields[0].fieldName, "val");
+    EXPECT_EQ(v.fields[1].fieldName, "scale");
+    EXPECT_EQ(v.fields[1].words, std::vector<uint32_t>{0x40200000u});
+    EXPECT_EQ(parseOk("//TEST_INPUT: set gCount = 4;\n").inputs[0].value.words, std::vector<uint32_t>{4});
+}
+
+TEST(Directives, HierarchicalBeginEnd) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: begin_object(type=Params):name=gParams\n"
+        "//TEST_INPUT: uniform(data=[5]):name=count\n"
+        "//TEST_INPUT: begin_array:name=values\n"
+        "//TEST_INPUT: uniform(data=[10])\n"
+        "//TEST_INPUT: end\n"
+        "//TEST_INPUT: end\n");
+    ASSERT_EQ(d.inputs.size(), 1u);
+    EXPECT_EQ(d.inputs[0].name, "gParams");
+    EXPECT_EQ(d.inputs[0].value.typeName, "Params");
+    ASSERT_EQ(d.inputs[0].value.fields.size(), 2u);
+    EXPECT_EQ(d.inputs[0].value.fields[0].fieldName, "count");
+    EXPECT_EQ(d.inputs[0].value.fields[1].kind, Kind::Array);
+    EXPECT_EQ(d.inputs[0].value.fields[1].fieldName, "values");
+    EXPECT_EQ(d.inputs[0].value.fields[1].fields.size(), 1u);
+    EXPECT_NE(parseError("//TEST_INPUT: end\n").find("'end' without a begin_object"), std::string::npos);
+}
+
+TEST(Directives, SpecializationArgumentsAndConformances) {
+    TestDirectives d = parseOk(
+        "//TEST_INPUT: globalSpecializationArg MyImpl\n"
+        "//TEST_INPUT: globalExistentialType Pair< int, 3 >\n"
+        "//TEST_INPUT: entryPointSpecializationArg Other\n"
+        "//TEST_INPUT: type MoreImpl\n"
+        "//TEST_INPUT: type_conformance Impl:IFoo = 3\n"
+        "//TEST_INPUT: type_conformance B : IFoo\n");
+    ASSERT_EQ(d.globalSpecializationArgs.size(), 2u);
+    EXPECT_EQ(d.globalSpecializationArgs[0].typeExpression, "MyImpl");
+    EXPECT_EQ(d.globalSpecializationArgs[1].typeExpression, "Pair<int,3>");
+    ASSERT_EQ(d.entryPointSpecializationArgs.size(), 2u);
+    EXPECT_EQ(d.entryPointSpecializationArgs[1].typeExpression, "MoreImpl");
+    ASSERT_EQ(d.conformances.size(), 2u);
+    EXPECT_EQ(d.conformances[0].derivedType, "Impl");
+    EXPECT_EQ(d.conformances[0].baseType, "IFoo");
+    EXPECT_EQ(d.conformances[0].id, 3);
+    EXPECT_EQ(d.conformances[1].id, -1);
+}
+
+TEST(Directives, TestCommandLines) {
+    TestDirectives d = parseOk(
+        "//TEST(compute, vulkan):COMPARE_COMPUTE_EX(filecheck-buffer=BUF):-vk -compute -shaderobj -Xslang "
+        "-matrix-layout-column-major\n"
+        "//TEST(compute):COMPARE_COMPUTE:-cpu -output-using-type\n"
+        "//TEST_DISABLED:COMPARE_COMPUTE:-dx12\n");
+    ASSERT_EQ(d.commands.size(), 2u);
+    EXPECT_EQ(d.commands[0].categories, "compute, vulkan");
+    EXPECT_EQ(d.commands[0].command, "COMPARE_COMPUTE_EX");
+    EXPECT_EQ(d.commands[0].commandArguments, "filecheck-buffer=BUF");
+    EXPECT_EQ(d.commands[0].options.size(), 5u);
+    const TestCommandLine* chosen = chooseTestCommand(d.commands, facet::rhi::Backend::GlEgl);
+    ASSERT_EQ(chosen, &d.commands[0]);  // no -gl line: the -vk one
+    facet::Result<HarnessSettings> settings = harnessSettingsOf(*chosen);
+    ASSERT_TRUE(settings.ok()) << settings.error().message;
+    EXPECT_EQ(settings.value().fileCheckPrefix, "BUF");
+    EXPECT_EQ(settings.value().compilerArguments, std::vector<std::string>{"-matrix-layout-column-major"});
+    facet::Result<HarnessSettings> typed = harnessSettingsOf(d.commands[1]);
+    ASSERT_TRUE(typed.ok());
+    EXPECT_TRUE(typed.value().outputUsingType);
+    TestDirectives bad = parseOk("//TEST:COMPARE_COMPUTE:-vk -frobnicate\n");
+    facet::Result<HarnessSettings> unknown = harnessSettingsOf(bad.commands[0]);
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_NE(unknown.error().message.find("t.slang:1:1: error: //TEST:COMPARE_COMPUTE: unknown option '-frobnicate'"),
+              std::string::npos)
+        << unknown.error().message;
+}
+
+TEST(DirectiveErrors, TextureOptions) {
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, sampleCount=four):name=t\n").find("multisampled"),
               std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(format=R32Uint):name=t\n").find("needs size=N"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, content=random):name=t\n").find("zero or one"),
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=0):name=t\n").find("needs size=N"), std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: RWTexture2D(size=4, content=random):name=t\n").find("zero, one, chessboard"),
+              std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: Texture2D(size=4, filter=point):name=t\n").find("unknown option 'filter'"),
               std::string::npos);
 }
 
 TEST(DirectiveErrors, UnsupportedKindIsNamedWithItsLocation) {
-    std::string message = parseError("\n//TEST_INPUT:Texture2D(size=4, content=one):name=t\n");
-    EXPECT_NE(message.find("t.slang:2:14: error: unsupported TEST_INPUT kind 'Texture2D'"), std::string::npos)
+    std::string message = parseError("\n//TEST_INPUT:TextureSampler2D(size=4, content=one):name=t\n");
+    EXPECT_NE(message.find("t.slang:2:14: error: the TEST_INPUT form 'TextureSampler2D' of Slang's harness is not "
+                           "supported"),
+              std::string::npos)
         << message;
+    message = parseError("//TEST_INPUT: Frobnicator(size=4):name=t\n");
+    EXPECT_NE(message.find("t.slang:1:15: error: unknown TEST_INPUT kind 'Frobnicator'"), std::string::npos) << message;
 }
 
 TEST(DirectiveErrors, UnsupportedValueInObjectForm) {
-    std::string message = parseError("//TEST_INPUT: set s = Sampler\n");
-    EXPECT_NE(message.find("t.slang:1:23: error: unsupported TEST_INPUT value 'Sampler'"), std::string::npos)
-        << message;
+    std::string message = parseError("//TEST_INPUT: set s = ubuffer(random(float, 32))\n");
+    EXPECT_NE(message.find("t.slang:1:31: error: ubuffer option 'random(...)'"), std::string::npos) << message;
 }
 
 TEST(DirectiveErrors, UnsupportedOptionAndFlag) {
-    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], format=R32):name=b\n").find("unsupported option 'format'"),
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], format=R32):name=b\n").find("ubuffer option 'format'"),
               std::string::npos);
     EXPECT_NE(
-        parseError("//TEST_INPUT:ubuffer(data=[1]):out,name=b,bind=3\n").find("unsupported TEST_INPUT flag 'bind'"),
+        parseError("//TEST_INPUT:ubuffer(data=[1]):out,name=b,bind=3\n").find("unknown TEST_INPUT flag 'bind'"),
         std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT:cbuffer(data=[1], stride=4):name=b\n").find("unsupported option 'stride'"),
+    EXPECT_NE(parseError("//TEST_INPUT:cbuffer(data=[1], stride=4):name=b\n").find("unknown option 'stride'"),
               std::string::npos);
 }
 
@@ -219,10 +338,20 @@ TEST(DirectiveErrors, MalformedText) {
     EXPECT_NE(parseError("//TEST_INPUT: set b = out new T{}\n").find("'out' applies to a ubuffer"), std::string::npos);
 }
 
+TEST(DirectiveErrors, HalfLiteralsAndUnstructuredCounts) {
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1.0h]):name=b\n").find("half literals are not supported"),
+              std::string::npos);
+    EXPECT_EQ(parseOk("//TEST_INPUT:ubuffer(data=[1 2], stride=0):name=b\n").inputs[0].value.stride, 0u);
+    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(stride=0, count=4):name=b\n").find("count=N needs a stride"),
+              std::string::npos);
+    EXPECT_NE(parseError("//TEST_INPUT: Sampler(filteringMode=cubic):name=s\n").find("point or linear"),
+              std::string::npos);
+}
+
 TEST(DirectiveErrors, StrideAndCountAreChecked) {
     EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1], stride=6):name=b\n").find("multiple of 4"), std::string::npos);
-    EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1 2 3], stride=8):name=b\n").find("whole number of 8-byte"),
-              std::string::npos);
+    // Data words are raw (as in Slang's harness): not a whole number of strides is no error.
+    EXPECT_EQ(parseOk("//TEST_INPUT:ubuffer(data=[1 2 3], stride=8):name=b\n").inputs[0].value.words.size(), 3u);
     EXPECT_NE(parseError("//TEST_INPUT:ubuffer(data=[1 2 3], count=2):name=b\n").find("do not fit"), std::string::npos);
 }
 
@@ -250,6 +379,41 @@ TEST(RunOptionsParsing, BackendsEntryIncludesAndDefines) {
     EXPECT_EQ(parseRunOptions({"--backend=vulkan", "-gl", "-vk", "a.slang"}).value().backend, rhi::Backend::Vulkan);
     EXPECT_EQ(parseRunOptions({"a.slang"}).value().entryPoint, "computeMain");
     EXPECT_TRUE(parseRunOptions({"--help"}).value().help);
+}
+
+TEST(RunOptionsParsing, CompilerOptionsAsFacetcTakesThem) {
+    // Options facet-run does not own go through facetc's table: flags, options with values, the input file.
+    Result<RunOptions> options = parseRunOptions(
+        {"-matrix-layout-column-major", "-warnings-disable", "114", "t.slang", "-specialize", "Impl", "-O2"});
+    ASSERT_TRUE(options.ok()) << options.message();
+    EXPECT_EQ(options.value().inputFile, "t.slang");
+    Result<CompilerSettings> settings = compilerSettings(options.value().compilerArguments);
+    ASSERT_TRUE(settings.ok()) << settings.message();
+    EXPECT_TRUE(settings.value().columnMajor);
+    EXPECT_EQ(settings.value().disabledWarnings, std::vector<int>{114});
+    EXPECT_EQ(settings.value().specializationArguments, std::vector<std::string>{"Impl"});
+    EXPECT_NE(parseRunOptions({"-target", "spirv", "t.slang"}).message().find("-target chooses facetc's outputs"),
+              std::string::npos);
+    // Slang's warning ids and code-generation choices change no result: dropped, with notes.
+    Result<CompilerSettings> dropped =
+        compilerSettings({"-Wno-41016", "-capability", "spirv_1_5", "-emit-spirv-directly", "t.slang"});
+    ASSERT_TRUE(dropped.ok()) << dropped.message();
+    EXPECT_EQ(dropped.value().notes.size(), 3u);
+    EXPECT_FALSE(compilerSettings({"-fvk-use-scalar-layout", "t.slang"}).ok());  // changes layouts: refused
+}
+
+TEST(RunOptionsParsing, HarnessOptionsAsSlangsTestsPassThem) {
+    Result<RunOptions> options = parseRunOptions({"-vk", "-compute", "-shaderobj", "-output-using-type", "-Xslang",
+                                                  "-matrix-layout-column-major", "-compute-dispatch", "2,3,1",
+                                                  "-profile", "sm_6_0", "t.slang"});
+    ASSERT_TRUE(options.ok()) << options.message();
+    EXPECT_TRUE(options.value().harness.outputUsingType);
+    EXPECT_EQ(options.value().harness.compilerArguments, std::vector<std::string>{"-matrix-layout-column-major"});
+    EXPECT_EQ(options.value().harness.dispatch, (std::array<uint32_t, 3>{2, 3, 1}));
+    EXPECT_EQ(options.value().inputFile, "t.slang");
+    EXPECT_NE(parseRunOptions({"-graphics", "t.slang"}).message().find("compute programs only"), std::string::npos);
+    EXPECT_NE(parseRunOptions({"-compute-dispatch", "2,0,1", "t.slang"}).message().find("three positive numbers"),
+              std::string::npos);
 }
 
 TEST(RunOptionsParsing, Errors) {
