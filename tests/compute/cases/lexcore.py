@@ -92,3 +92,12 @@ def case_lexcore_small_integers():
     wrap8 = lambda x: ((x + 0x80) & 0xFF) - 0x80
     return ints([wrap16(32768), (65535 + 1) & 0xFFFF, (300 * 300) & 0xFFFF, 70000 & 0xFFFF, -15,
                  wrap8(128), (200 + 100) & 0xFF, -3, 255 >> 4, wrap16(-30000) + wrap16(40000)])
+
+
+def case_lexcore_entry_texture_params():
+    # Slang's harness gradient, 4 texels wide: the red byte is int(x / 3 * 255) (in float32), as unorm.
+    byte = [int(r32(r32(x / r32(3.0)) * 255.0)) for x in range(4)]
+    value = [r32(b * r32(1.0 / 255)) for b in byte]
+    scaled = lambda v: int(round(v * 510.0))
+    return ints([scaled(value[1]), scaled(value[2]), scaled(value[3]), scaled(value[1]),
+                 scaled(value[0]), scaled(value[2]), scaled(value[3]), scaled((value[0] + value[1]) / 2)])
