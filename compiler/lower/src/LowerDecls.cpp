@@ -211,7 +211,7 @@ void Lowerer::declareFunction(CallableDecl& decl, Decl* owner, const std::string
         param.semantic = semanticOf(p->semantics);
         param.interpolation = interpolationOf(p->modifiers);
         param.isUniform = p->modifiers.has(ModifierKind::Uniform) ||
-                          (param.type && param.type->kind == TypeKind::Resource);
+                          (param.type && param.type->kind == TypeKind::Resource && !isOptionalType(param.type));
         param.decl = p;
         f->params.push_back(std::move(param));
     }
@@ -356,6 +356,7 @@ std::unique_ptr<ir::Module> Lowerer::run(const std::vector<ModuleDecl*>& modules
     buildWitnessTables();
     for (size_t i = 0; i < m_module->functions.size(); ++i)
         if (!m_module->functions[i]->body) lowerBody(*m_module->functions[i]);  // thunks come with their body
+    lowerExistentials();
     return std::move(m_module);
 }
 

@@ -98,6 +98,7 @@ Type* Checker::checkExprInner(Expr* expr) {
         case NodeKind::NameExpr: {
             auto* name = static_cast<NameExpr*>(expr);
             Found f = lookupName(name);
+            if (f.empty() && name->name.text() == "none") return noneType();  // Slang's empty Optional
             if (f.empty()) {
                 if (!reportDerivativeRequest(*expr, name->name.text()))
                     error(DiagCode::UndeclaredIdentifier, *expr, "undeclared identifier " + quoted(name->name.text()));
@@ -142,14 +143,7 @@ Type* Checker::checkExprInner(Expr* expr) {
         case NodeKind::AssignExpr: return checkAssign(static_cast<AssignExpr*>(expr));
         case NodeKind::ConditionalExpr: return checkConditional(static_cast<ConditionalExpr*>(expr));
         case NodeKind::CastExpr: return checkCast(static_cast<CastExpr*>(expr));
-        case NodeKind::TypeTestExpr: {
-            // `v is T` tests the dynamic type of an interface value; `v as T` yields it (Slang's Optional<T>,
-            // represented as T until optionals exist).
-            auto* test = static_cast<TypeTestExpr*>(expr);
-            checkValue(test->value);
-            Type* target = resolveType(test->targetType);
-            return test->isAs ? target : types.boolType();
-        }
+        case NodeKind::TypeTestExpr: return checkTypeTest(static_cast<TypeTestExpr*>(expr));
         default: return types.errorType();
     }
 }
@@ -158,6 +152,8 @@ Type* Checker::memberType(Type* base, Identifier member, const Expr& at) {
     bool staticAccess = base->kind == TypeKind::TypeOf || base->kind == TypeKind::Namespace;
     Type* owner = base->kind == TypeKind::TypeOf ? base->element : base;
     if (owner->isError()) return owner;
+    if (!staticAccess && owner->kind == TypeKind::Resource && owner->resource == ResourceKind::Optional)
+        return optionalMember(owner, member);
     if (!staticAccess && owner->kind == TypeKind::Resource) {
         if (isBlockResource(owner->resource) && owner->element) return memberType(owner->element, member, at);
         return types.overloads();  // a method of the resource: the call checks it
@@ -280,6 +276,7 @@ bool Checker::isLValue(Expr* expr) {
             if (expr->kind == NodeKind::MemberExpr) {
                 auto* m = static_cast<MemberExpr*>(expr);
                 Type* b = m->base->type;
+                if (b && isOptional(b)) return false;  // `hasValue` and `value` are read-only, as in Slang
                 if (b && b->isNumericShape()) {
                     // A swizzle is assignable when its base is and no component repeats; a matrix swizzle's
                     // components are its `_mRC` / `_RC` elements.
@@ -344,13 +341,9 @@ Type* Checker::checkExprAs(Expr* expr, Type* to, const char* what) {
 
 void Checker::requireConvertible(Expr* expr, Type* from, Type* to, const char* what) {
     if (from->kind == TypeKind::Struct) resolveHeader(from->decl);  // its base struct, for the conversion to it
-    if (convertible(from, to)) return;
-    Diagnostic& d = error(DiagCode::TypeMismatch, *expr,
-                          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
-    // Slang would box the value in an existential; Facet specializes instead, so say how to write that.
-    if (to->kind == TypeKind::Interface && !from->isError())
-        d.note(nameSpan(to->decl), "values of interface type are not supported; use a generic parameter '<T : " +
-                                       typeName(to) + ">' and a value of type T instead");
+    if (valueConversionCost(from, to) < kNoConversion) return;
+    error(DiagCode::TypeMismatch, *expr,
+          std::string("cannot convert ") + quoted(typeName(from)) + " to " + quoted(typeName(to)) + " in " + what);
 }
 
 }  // namespace facet::compiler::sema

@@ -131,6 +131,23 @@ public:
     /// Interfaces `type` is known to conform to (declared, from extensions, inherited, from bounds).
     void conformances(Type* type, std::vector<InterfaceDecl*>& out);
     bool conformsTo(Type* type, InterfaceDecl* interface);
+    // ---- Existentials.cpp: interface-typed values ----
+    /// The cost of converting `from` to the interface type `to` (an existential value, which Slang boxes):
+    /// the same interface, or a concrete type conforming to it; kNoConversion otherwise.
+    int existentialCost(Type* from, Type* to);
+    /// conversionCost, with the conversions to interface-typed values added.
+    int valueConversionCost(Type* from, Type* to);
+    /// `v is T` / `v as T`: the value's type must be an interface (or a generic) and T a conforming type.
+    Type* checkTypeTest(TypeTestExpr* test);
+    static bool isOptional(const Type* t) { return t->kind == TypeKind::Resource && t->resource == ResourceKind::Optional; }
+    /// The type of `none`: Optional<void>, which converts to every Optional<T>.
+    Type* noneType() { return types.resource(ResourceKind::Optional, types.voidType()); }
+    /// `o.hasValue` (bool) and `o.value` (T) of an Optional<T>.
+    Type* optionalMember(Type* optional, Identifier member);
+    /// `o == none` / `o != none` (either order): bool; anything else on an Optional is diagnosed.
+    Type* checkOptionalComparison(BinaryExpr* e, Type* a, Type* b);
+    /// `if (let x = o) then else`: o an Optional<T>; x, of type T, is visible in `then` only.
+    void checkIfLet(IfStmt* s);
     /// True when one of the bounds `type` is known by failed to resolve (it was diagnosed): what the type
     /// can do is unknown, so nothing more is reported about it.
     bool hasErrorBound(Type* type);
