@@ -118,7 +118,8 @@ bool ParserImpl::atLocalDeclarationStart() {
         return true;  // a local `func` declaration (diagnosed as a local function)
     ModifierKind modifier;
     return modifierFromSpelling(t.text, modifier) && !isParameterOnlyModifier(modifier) &&
-           peekAt(1).is(TokenKind::Identifier);
+           (peekAt(1).is(TokenKind::Identifier) ||
+            (peekAt(1).is(TokenKind::ColonColon) && peekAt(2).is(TokenKind::Identifier)));
 }
 
 Stmt* ParserImpl::parseDeclOrExpressionStatement() {
@@ -131,7 +132,8 @@ Stmt* ParserImpl::parseDeclOrExpressionStatement() {
         stmt->decls = popList<Decl>(decls);
         return finish(stmt);
     }
-    if (t.is(TokenKind::Identifier) && (!isReservedWord(t.text) || keywordOf(t.text) == Keyword::ThisType)) {
+    if ((t.is(TokenKind::Identifier) && (!isReservedWord(t.text) || keywordOf(t.text) == Keyword::ThisType)) ||
+        (t.is(TokenKind::ColonColon) && peekAt(1).is(TokenKind::Identifier))) {
         // `T x`, `A<B> c`, `M.Pattern p`, `float3 v[2]`: a type followed by a name. `a < b`, `f(x)`, `v.x = 1`
         // are not, and parse again as expressions.
         State state = save();
