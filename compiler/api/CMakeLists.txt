@@ -6,6 +6,7 @@ add_library(facet_compiler_api STATIC
   src/Session.cpp
   src/DefaultMatrixLayout.cpp
   src/ProgramCompiler.cpp
+  src/SpecializationParams.cpp
   src/JsonWriter.cpp
   src/ReflectionJson.cpp
   src/SlangShapeJson.cpp)

@@ -12,6 +12,7 @@ add_library(facet_compiler_sema STATIC
   src/WhereClauses.cpp
   src/ResolveTypes.cpp
   src/CheckDecls.cpp
+  src/SpecializationParams.cpp
   src/Conformance.cpp
   src/CheckExprs.cpp
   src/CheckOperators.cpp

@@ -9,6 +9,7 @@
 
 #include "DefaultMatrixLayout.h"
 #include "SessionImpl.h"
+#include "SpecializationParams.h"
 #include "facet/compiler/ast/Decl.h"
 #include "facet/compiler/layout/TypeLayout.h"
 #include "facet/compiler/layout/VertexInputs.h"
@@ -54,7 +55,8 @@ const layout::TextureSamplerUses& Session::Impl::textureSamplerUses() {
 }
 
 Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const EntryPointRef& entry,
-                                           const std::vector<ast::GenericArg>& args, const CompiledProgram& program) {
+                                           const std::vector<ast::GenericArg>& args, const CompiledProgram& program,
+                                           const ast::Substitution& globals) {
     const ir::Module& generic = *lowered;
     auto fn = generic.functionOf.find(entry.decl);
     if (fn == generic.functionOf.end() || fn->second == nullptr)
@@ -66,7 +68,7 @@ Result<Kernel> Session::Impl::compileKernel(const ProgramRequest& request, const
     if (entry.stage == Stage::Vertex) kernel.vertexInputs = layout::vertexInputs(*entry.decl, *checker, args);
     for (int i = 0; i < 3; ++i) kernel.numThreads[i] = entryFunction.numThreads[i];
     auto phase = Clock::now();
-    auto specialized = specializeEntryPoint(generic, entryFunction, args, *checker, diagnostics);
+    auto specialized = specializeEntryPoint(generic, entryFunction, args, *checker, diagnostics, globals);
     if (!specialized.ok()) return failure(specialized.message());
     ir::Function* specializedEntry = specialized.value()->findFunction(entryFunction.name);
     if (!specializedEntry) return makeError("entry point '" + entry.name + "' is missing after specialization");
@@ -162,19 +164,25 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
 
     // The binding layout every stage agrees on: globals of the first entry's module and its imports, then each
     // entry's uniform parameters in entry order (Slang's rule for programs of several entry points).
+    const std::vector<ast::ModuleDecl*> files = m_impl->programFiles(*request.entryPoints[0].module->decl());
     std::vector<layout::ShaderParameter> globals;
-    for (ast::ModuleDecl* file : m_impl->programFiles(*request.entryPoints[0].module->decl())) {
+    for (ast::ModuleDecl* file : files) {
         std::vector<layout::ShaderParameter> declared = layout::globalParameters(*file);
         globals.insert(globals.end(), declared.begin(), declared.end());
     }
-    // The request's arguments are the entries' generic parameters one entry after the other (Slang's rule
-    // for programs): entry i takes the slice after those of the entries before it.
-    size_t expected = 0;
-    std::string counts;
+    // The request's arguments are the program's global specialization parameters (type_params and
+    // interface-typed globals, in declaration order), then the entries' generic parameters one entry after
+    // the other (Slang's rule for programs): entry i takes the slice after those of the entries before it.
+    const std::vector<api::SpecializationParam> globalParams = api::globalSpecializationParams(files);
+    size_t expected = globalParams.size();
+    std::string counts = globalParams.empty() ? "" : "the globals " + std::to_string(globalParams.size());
     for (const EntryPointRef& entry : request.entryPoints) {
         expected += entry.genericParameterCount;
         counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
     }
+    if (request.args.empty() && expected != 0 &&
+        api::reportUnspecialized(m_impl->diagnostics, globalParams, request.entryPoints))
+        return m_impl->failure("the program is not specialized");
     if (request.args.size() != expected) {
         const ast::FuncDecl& first = *request.entryPoints[0].decl;
         m_impl->diagnostics.report(DiagCode::SpecializationArgumentCount,
@@ -184,13 +192,26 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
                                        std::to_string(request.args.size()) + " given");
         return m_impl->failure("wrong number of specialization arguments");
     }
+    ast::Substitution globalArgs;
+    if (!api::bindGlobalArguments(m_impl->diagnostics, *lowered.value(), checker, globalParams,
+                                  genericArgsOf(request.args, globalParams.size()), globalArgs))
+        return m_impl->failure("bad specialization arguments");
+    if (!globalArgs.empty())
+        for (layout::ShaderParameter& p : globals) {
+            if (p.type) p.type = checker.substitute(p.type, globalArgs);
+            for (FieldInfo& f : p.cbufferFields)
+                if (f.type) f.type = checker.substitute(f.type, globalArgs);
+        }
     std::vector<std::vector<ast::GenericArg>> argsOf;
-    size_t next = 0;
+    size_t next = globalParams.size();
     for (const EntryPointRef& entry : request.entryPoints) {
         std::vector<SpecializationArg> slice(request.args.begin() + long(next),
                                              request.args.begin() + long(next + entry.genericParameterCount));
         next += entry.genericParameterCount;
         argsOf.push_back(genericArgsOf(slice, slice.size()));
+        if (!api::checkExistentialEntryArguments(m_impl->diagnostics, *lowered.value(), checker,
+                                                 *request.entryPoints[argsOf.size() - 1].decl, argsOf.back()))
+            return m_impl->failure("bad specialization arguments");
     }
     std::vector<layout::ShaderParameter> entryParams;
     for (size_t e = 0; e < request.entryPoints.size(); ++e) {
@@ -212,7 +233,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         return result;
     }
     for (size_t e = 0; e < request.entryPoints.size(); ++e) {
-        auto kernel = m_impl->compileKernel(request, request.entryPoints[e], argsOf[e], *program);
+        auto kernel = m_impl->compileKernel(request, request.entryPoints[e], argsOf[e], *program, globalArgs);
         if (!kernel.ok()) return kernel.error();
         program->kernels.push_back(std::move(kernel.value()));
     }

@@ -49,7 +49,8 @@ struct Session::Impl {
     std::string requestKey(const ProgramRequest& request);
     /// One entry of a request: specialized, emitted, and for SPIR-V compiled, optimized and validated.
     Result<Kernel> compileKernel(const ProgramRequest& request, const EntryPointRef& entry,
-                                 const std::vector<ast::GenericArg>& args, const CompiledProgram& program);
+                                 const std::vector<ast::GenericArg>& args, const CompiledProgram& program,
+                                 const ast::Substitution& globals);
     /// Emitted code a downstream tool rejected: an internal error at the entry point, once, with the detail.
     Error internalError(const EntryPointRef& entry, const std::string& what, const std::string& detail);
 

@@ -143,6 +143,16 @@ void ParserImpl::parseDeclarationAfterPrefix(const Container& container, Prefix&
             return;
         }
         default: {
+            // `type_param T : IFoo;`: a global generic type parameter (Slang's), a specialization parameter
+            // of every program made from the module. `type_param` is an ordinary name anywhere else.
+            if (t.isIdentifier("type_param") && peekAt(1).is(TokenKind::Identifier) &&
+                (container.context == DeclContext::Module || container.context == DeclContext::Namespace) &&
+                (peekAt(2).is(TokenKind::Colon) || peekAt(2).is(TokenKind::Semicolon))) {
+                advance();
+                decl = parseGenericParam();
+                expect(TokenKind::Semicolon);
+                break;
+            }
             if (container.context == DeclContext::Struct && !container.structName.empty() &&
                 t.text == container.structName && peekAt(1).is(TokenKind::LParen)) {
                 decl = parseConstructor(container, prefix);  // `S(int a) { ... }` inside struct S

@@ -19,9 +19,16 @@ std::string argText(const GenericArg& a) {
 
 class Specializer {
 public:
-    Specializer(const ir::Module& source, SemanticChecker& checker, DiagnosticSink& diagnostics, SourceSpan at)
+    Specializer(const ir::Module& source, SemanticChecker& checker, DiagnosticSink& diagnostics, SourceSpan at,
+                Substitution globals = {})
         : m_source(source), m_checker(checker), m_types(checker.types()), m_diagnostics(diagnostics), m_at(at),
-          m_out(std::make_unique<ir::Module>()) {}
+          m_globalArgs(std::move(globals)), m_out(std::make_unique<ir::Module>()) {}
+
+    bool conforms(Type* type, const InterfaceDecl* iface) {
+        if (m_checker.isBuiltinConformance(type, iface)) return true;
+        Substitution subst;
+        return findTable(type, iface, nullptr, subst) != nullptr;
+    }
 
     bool run(const ir::Function& entry, const std::vector<GenericArg>& args) {
         if (args.size() != entry.generics.size()) {
@@ -57,12 +64,6 @@ private:
                 return fail("type '" + typeName(arg.type) + "' does not conform to '" + std::string(bound->name.text()) +
                             "', the bound of generic parameter '" + name + "'");
         return true;
-    }
-
-    bool conforms(Type* type, const InterfaceDecl* iface) {
-        if (m_checker.isBuiltinConformance(type, iface)) return true;
-        Substitution subst;
-        return findTable(type, iface, nullptr, subst) != nullptr;
     }
 
     /// The witness table by which concrete `subject` conforms to `iface` (with `ifaceArgs` when given), and
@@ -148,7 +149,7 @@ private:
                  f.qualifiedName + "'): is a generic function instantiating itself with growing arguments?");
             return nullptr;
         }
-        Substitution subst;
+        Substitution subst = m_globalArgs;
         for (size_t i = 0; i < f.generics.size() && i < args.size(); ++i) {
             subst.map.push_back({f.generics[i].decl, args[i]});
             // An interface's default body: its first generic parameter is the conforming type, `This`.
@@ -203,7 +204,7 @@ private:
         inst->name = typeName(t);
         inst->decl = def.decl;
         inst->type = t;
-        Substitution subst;
+        Substitution subst = m_globalArgs;
         for (size_t i = 0; i < def.generics.size() && i < t->args.size(); ++i) subst.map.push_back({def.generics[i].decl, t->args[i]});
         for (const ir::Field& field : def.fields) {
             ir::Field f = field;
@@ -220,7 +221,7 @@ private:
         std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>> key{g, {}};
         for (const GenericArg& a : args) key.second.push_back({a.type, a.type ? 0 : a.value.value});
         if (auto it = m_globals.find(key); it != m_globals.end()) return it->second;
-        Substitution subst;
+        Substitution subst = m_globalArgs;
         if (!args.empty())
             if (auto* owner = g->decl && g->decl->parent ? g->decl->parent->as<StructDecl>() : nullptr; owner && owner->generics)
                 for (size_t i = 0; i < owner->generics->params.size() && i < args.size(); ++i)
@@ -469,6 +470,7 @@ private:
     TypeContext& m_types;
     DiagnosticSink& m_diagnostics;
     SourceSpan m_at;
+    Substitution m_globalArgs;  // the program's global specialization parameters -> their arguments
     std::unique_ptr<ir::Module> m_out;
     std::map<Key, ir::Function*> m_cache;
     std::map<std::pair<const ir::Global*, std::vector<std::pair<const void*, int64_t>>>, ir::Global*> m_globals;
@@ -481,11 +483,19 @@ private:
 
 Result<std::unique_ptr<ir::Module>> specializeEntryPoint(const ir::Module& module, const ir::Function& entry,
                                                          const std::vector<ast::GenericArg>& args,
-                                                         SemanticChecker& checker, DiagnosticSink& diagnostics) {
+                                                         SemanticChecker& checker, DiagnosticSink& diagnostics,
+                                                         const ast::Substitution& globals) {
     SourceSpan at = entry.decl ? entry.decl->span : SourceSpan{};
-    Specializer specializer(module, checker, diagnostics, at);
+    Specializer specializer(module, checker, diagnostics, at, globals);
     if (!specializer.run(entry, args)) return makeError("cannot specialize entry point '" + entry.name + "'");
     return specializer.take();
+}
+
+bool conformsForSpecialization(const ir::Module& module, SemanticChecker& checker, ast::Type* type,
+                                const ast::InterfaceDecl* iface) {
+    DiagnosticSink none;
+    Specializer specializer(module, checker, none, SourceSpan{});
+    return specializer.conforms(type, iface);
 }
 
 }  // namespace facet::compiler

@@ -59,6 +59,7 @@ void Checker::resolveHeader(Decl* decl) {
                       v->syntax == VarSyntax::Let ? "'let " + std::string(v->name.text()) + "' needs an initial value: a let value cannot be assigned later"
                                                   : "'var " + std::string(v->name.text()) + "' needs a type or an initial value to take its type from");
             if (di.type->kind == TypeKind::Overloads || di.type->kind == TypeKind::TypeOf) di.type = types.errorType();
+            di.type = shaderParameterType(var, di.type);  // an interface-typed shader parameter (SpecializationParams.cpp)
             // `static const int N = 4;` is a compile-time integer (array sizes, generic arguments).
             const bool immutable = var->modifiers.has(ModifierKind::Const) ||
                                    (decl->is<VarDecl>() && static_cast<VarDecl*>(decl)->syntax == VarSyntax::Let);

@@ -93,6 +93,12 @@ public:
     /// Type of `this` inside an aggregate: the struct applied to its own parameters, `This` for an interface.
     Type* selfTypeOf(AggregateDecl* decl);
 
+    // ---- SpecializationParams.cpp -----------------------------------------------------------------
+    /// The type a variable or parameter is checked as: `declared`, except for an interface-typed shader
+    /// parameter (a global, a `uniform` entry-point parameter, ParameterBlock<I> / ConstantBuffer<I>), which
+    /// gets a generic type parameter of its own bounded by the interface (its `parent` is `var`).
+    Type* shaderParameterType(VarDeclBase* var, Type* declared);
+
     // ---- Lookup.cpp ------------------------------------------------------------------------------
     Found lookupName(std::string_view name);
     Found lookupMember(Type* type, std::string_view name);

@@ -22,11 +22,18 @@ namespace facet::compiler {
 /// How deep specializations may nest (a generic calling itself with ever larger arguments stops here).
 constexpr uint32_t kMaxSpecializationDepth = 64;
 
-/// Specializes `entry` of `module` with `args` (one per generic parameter of the entry, in order).
+/// Specializes `entry` of `module` with `args` (one per generic parameter of the entry, in order), and the
+/// program's global specialization parameters (`type_param`s, interface-typed globals) as `globals` maps them.
 /// Problems (wrong argument count, an argument that does not satisfy a bound, a missing witness, generic
 /// recursion) are reported to `diagnostics` at the entry point and give an error result.
 Result<std::unique_ptr<ir::Module>> specializeEntryPoint(const ir::Module& module, const ir::Function& entry,
                                                          const std::vector<ast::GenericArg>& args,
-                                                         SemanticChecker& checker, DiagnosticSink& diagnostics);
+                                                         SemanticChecker& checker, DiagnosticSink& diagnostics,
+                                                         const ast::Substitution& globals = {});
+
+/// True when concrete `type` conforms to `iface` as specialization finds it (a witness table of the module,
+/// or a builtin conformance): the check of a program's specialization arguments.
+bool conformsForSpecialization(const ir::Module& module, SemanticChecker& checker, ast::Type* type,
+                               const ast::InterfaceDecl* iface);
 
 }  // namespace facet::compiler

@@ -1,0 +1,151 @@
+#include "SpecializationParams.h"
+
+#include "facet/compiler/passes/Specialize.h"
+
+namespace facet::compiler::api {
+
+using namespace ast;
+
+namespace {
+
+std::vector<const InterfaceDecl*> boundsOf(const Decl* param) {
+    std::vector<const InterfaceDecl*> out;
+    if (param->checked)
+        for (const Type* b : param->checked->bases)
+            if (b->kind == TypeKind::Interface) out.push_back(static_cast<const InterfaceDecl*>(b->decl));
+    return out;
+}
+
+/// The synthesized parameter of an interface-typed global (its type, or its block's element, is a generic
+/// parameter whose parent is the global itself).
+const GenericTypeParamDecl* existentialParamOf(const VarDecl& var) {
+    const Type* t = var.checked ? var.checked->type : nullptr;
+    if (t && t->kind == TypeKind::Resource &&
+        (t->resource == ResourceKind::ParameterBlock || t->resource == ResourceKind::ConstantBuffer))
+        t = t->element;
+    if (!t || t->kind != TypeKind::GenericParam || !t->decl || t->decl->parent != &var) return nullptr;
+    return static_cast<const GenericTypeParamDecl*>(t->decl);
+}
+
+void collect(const ContainerDecl& container, std::vector<SpecializationParam>& out) {
+    for (const Decl* member : container.members) {
+        if (auto* ns = member->as<NamespaceDecl>()) {
+            collect(*ns, out);
+        } else if (auto* tp = member->as<GenericTypeParamDecl>()) {
+            out.push_back({tp, tp, boundsOf(tp), false});
+        } else if (auto* var = member->as<VarDecl>()) {
+            if (const GenericTypeParamDecl* p = existentialParamOf(*var)) out.push_back({p, var, boundsOf(p), true});
+        }
+    }
+}
+
+SourceSpan nameSpanOf(const Decl* decl) { return {decl->name.loc, uint32_t(decl->name.text().size())}; }
+
+const char* const kHowToSpecialize =
+    "(facetc -specialize, ProgramRequest::args: the global parameters first, then each entry point's)";
+
+/// E0423/E0422 for one argument of a parameter with `bounds`, described as `what` (located at `at`).
+bool checkArgument(DiagnosticSink& diagnostics, const ir::Module& module, SemanticChecker& checker,
+                   const std::vector<const InterfaceDecl*>& bounds, const GenericArg& arg, const std::string& what,
+                   SourceSpan at) {
+    const Type* t = arg.type;
+    if (!t || t->kind == TypeKind::Interface || t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated ||
+        t->kind == TypeKind::This || t->isError()) {
+        diagnostics.report(DiagCode::SpecializationArgumentNotType, at,
+                           what + " needs a concrete type as its specialization argument, not " +
+                               (t ? "'" + typeName(const_cast<Type*>(t)) + "'" : "the value " + std::to_string(arg.value.value)));
+        return false;
+    }
+    for (const InterfaceDecl* b : bounds)
+        if (!conformsForSpecialization(module, checker, arg.type, b)) {
+            diagnostics.report(DiagCode::SpecializationArgumentConformance, at,
+                               "type '" + typeName(arg.type) + "' does not conform to '" + std::string(b->name.text()) +
+                                   "': it cannot specialize " + what);
+            return false;
+        }
+    return true;
+}
+
+std::string describeGlobal(const SpecializationParam& p) {
+    return p.existential ? "shader parameter '" + p.name() + "' " + p.description() : p.description();
+}
+
+std::string describeEntryParam(const Decl* param) {
+    std::string bound;
+    if (param->checked)
+        for (const Type* b : param->checked->bases) bound += (bound.empty() ? "" : ", ") + typeName(const_cast<Type*>(b));
+    return "uniform parameter '" + std::string(param->parent->name.text()) + "' of interface type '" + bound + "'";
+}
+
+}  // namespace
+
+bool reportUnspecialized(DiagnosticSink& diagnostics, const std::vector<SpecializationParam>& globals,
+                         const std::vector<EntryPointRef>& entries) {
+    bool reported = false;
+    for (const SpecializationParam& p : globals) {
+        diagnostics.report(DiagCode::UnspecializedParameter, nameSpanOf(p.declaredBy),
+                           describeGlobal(p) + " is a specialization parameter, and the program gives it no type " +
+                               kHowToSpecialize);
+        reported = true;
+    }
+    for (const EntryPointRef& e : entries)
+        if (e.decl && e.decl->generics)
+            for (const Decl* param : e.decl->generics->params)
+                if (isExistentialEntryParam(param)) {
+                    diagnostics.report(DiagCode::UnspecializedParameter, nameSpanOf(param->parent),
+                                       describeEntryParam(param) + " of entry point '" + e.name +
+                                           "' is a specialization parameter, and the program gives it no type " +
+                                           kHowToSpecialize);
+                    reported = true;
+                }
+    return reported;
+}
+
+bool bindGlobalArguments(DiagnosticSink& diagnostics, const ir::Module& module, SemanticChecker& checker,
+                         const std::vector<SpecializationParam>& globals, const std::vector<GenericArg>& args,
+                         Substitution& out) {
+    bool ok = true;
+    for (size_t i = 0; i < globals.size() && i < args.size(); ++i) {
+        const SpecializationParam& p = globals[i];
+        if (!checkArgument(diagnostics, module, checker, p.bounds, args[i], describeGlobal(p), nameSpanOf(p.declaredBy))) {
+            ok = false;
+            continue;
+        }
+        out.map.push_back({p.param, args[i]});
+    }
+    return ok;
+}
+
+bool checkExistentialEntryArguments(DiagnosticSink& diagnostics, const ir::Module& module, SemanticChecker& checker,
+                                    const FuncDecl& entry, const std::vector<GenericArg>& args) {
+    if (!entry.generics) return true;
+    bool ok = true;
+    for (size_t i = 0; i < entry.generics->params.size() && i < args.size(); ++i) {
+        const Decl* param = entry.generics->params[i];
+        if (!isExistentialEntryParam(param)) continue;
+        std::vector<const InterfaceDecl*> bounds;
+        if (param->checked)
+            for (const Type* b : param->checked->bases)
+                if (b->kind == TypeKind::Interface) bounds.push_back(static_cast<const InterfaceDecl*>(b->decl));
+        ok &= checkArgument(diagnostics, module, checker, bounds, args[i], describeEntryParam(param),
+                            nameSpanOf(param->parent));
+    }
+    return ok;
+}
+
+std::string SpecializationParam::description() const {
+    std::string bound;
+    for (const InterfaceDecl* b : bounds) bound += (bound.empty() ? "" : ", ") + std::string(b->name.text());
+    if (existential) return "of interface type '" + bound + "'";
+    return "'type_param " + name() + (bound.empty() ? "" : " : " + bound) + "'";
+}
+
+std::vector<SpecializationParam> globalSpecializationParams(const std::vector<ModuleDecl*>& files) {
+    std::vector<SpecializationParam> out;
+    for (const ModuleDecl* file : files) collect(*file, out);
+    return out;
+}
+
+bool isExistentialEntryParam(const Decl* param) { return param && param->parent && param->parent->is<ParamDecl>(); }
+
+}  // namespace facet::compiler::api
