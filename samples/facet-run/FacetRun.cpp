@@ -28,17 +28,33 @@ Result<std::string> readFile(const std::string& path) {
 }
 
 /// The compute program for the backend: SPIR-V for Vulkan, GLSL 450 core for GL, with its binding layout.
-Result<const compiler::CompiledProgram*> compile(compiler::Session& session, const RunOptions& options) {
+/// The program's specialization arguments: the file's global ones, then its entry point's (Slang's order),
+/// each a type resolved in the module's scope.
+Result<std::vector<compiler::SpecializationArg>> specializationArgs(compiler::Session& session,
+                                                                    const compiler::Module& module,
+                                                                    const TestDirectives& directives) {
+    std::vector<compiler::SpecializationArg> args;
+    for (const auto* list : {&directives.globalSpecializationArgs, &directives.entryPointSpecializationArgs})
+        for (const std::string& text : *list) {
+            Result<compiler::TypeRef> type = session.findType(module, text);
+            if (!type.ok()) return makeError("specialization argument '" + text + "': " + type.message());
+            args.push_back(compiler::SpecializationArg::ofType(type.value()));
+        }
+    return args;
+}
+
+Result<const compiler::CompiledProgram*> compile(compiler::Session& session, const RunOptions& options,
+                                                 const TestDirectives& directives) {
     Result<compiler::Module*> module = session.loadModuleFromFile(options.inputFile);
     if (!module.ok()) return module.error();
     Result<compiler::EntryPointRef> entry =
         session.findEntryPoint(*module.value(), options.entryPoint, compiler::Stage::Compute);
     if (!entry.ok()) return entry.error();
-    if (entry.value().genericParameterCount != 0)
-        return makeError("entry point '" + options.entryPoint +
-                         "' has generic parameters: facet-run has no way to give their arguments");
+    Result<std::vector<compiler::SpecializationArg>> args = specializationArgs(session, *module.value(), directives);
+    if (!args.ok()) return args.error();
     compiler::ProgramRequest request;
     request.entryPoints.push_back(entry.value());
+    request.args = std::move(args.value());
     request.target = options.backend == rhi::Backend::Vulkan ? compiler::Target::Spirv : compiler::Target::GlslOpenGL;
     return session.compileProgram(request);
 }
@@ -66,7 +82,7 @@ Status run(const RunOptions& options) {
     sessionDesc.searchPaths = options.searchPaths;
     sessionDesc.defines = options.defines;
     compiler::Session session(sessionDesc);
-    Result<const compiler::CompiledProgram*> program = compile(session, options);
+    Result<const compiler::CompiledProgram*> program = compile(session, options, directives.value());
     if (!program.ok()) return program.error();
     if (options.printCode)
         for (const compiler::Kernel& kernel : program.value()->kernels) std::cerr << kernel.code << "\n";

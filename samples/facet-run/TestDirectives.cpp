@@ -371,6 +371,30 @@ Result<InputDirective> parseInputDirective(std::string_view text, const Directiv
     return parseClassicForm(in, std::move(directive));
 }
 
+namespace {
+
+/// `globalSpecializationArg TYPE` / `entryPointSpecializationArg TYPE` (Slang's test inputs): the type, as
+/// written up to the end of the line, joins the program's specialization arguments. False for other forms.
+bool parseSpecializationArg(std::string_view text, TestDirectives& out) {
+    auto trim = [](std::string_view t) {
+        size_t b = t.find_first_not_of(" \t"), e = t.find_last_not_of(" \t");
+        return b == std::string_view::npos ? std::string_view() : t.substr(b, e - b + 1);
+    };
+    text = trim(text);
+    for (auto [word, list] : {std::pair{std::string_view("globalSpecializationArg"), &out.globalSpecializationArgs},
+                              std::pair{std::string_view("entryPointSpecializationArg"), &out.entryPointSpecializationArgs}}) {
+        if (!text.starts_with(word) || text.size() == word.size() || (text[word.size()] != ' ' && text[word.size()] != '\t'))
+            continue;
+        std::string_view type = trim(text.substr(word.size()));
+        if (type.empty()) return false;  // the ordinary parser names the bad form
+        list->push_back(std::string(type));
+        return true;
+    }
+    return false;
+}
+
+}  // namespace
+
 Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_view source) {
     constexpr std::string_view kInput = "//TEST_INPUT";
     TestDirectives result;
@@ -389,6 +413,10 @@ Result<TestDirectives> parseTestDirectives(std::string_view path, std::string_vi
             if (after >= line.size() || line[after] != ':')
                 return makeError(location.text() + ": error: expected ':' after //TEST_INPUT");
             location.column += 1;
+            if (parseSpecializationArg(line.substr(after + 1), result)) {
+                lineStart = lineEnd + 1;
+                continue;
+            }
             Result<InputDirective> directive = parseInputDirective(line.substr(after + 1), location);
             if (!directive.ok()) return directive.error();
             result.inputs.push_back(std::move(directive.value()));

@@ -66,6 +66,10 @@ struct InputDirective {
 /// Everything a test file says about how to run it.
 struct TestDirectives {
     std::vector<InputDirective> inputs;
+    /// `//TEST_INPUT: globalSpecializationArg T` and `entryPointSpecializationArg T`, in order: the program's
+    /// specialization arguments are the global ones, then the entry point's (Slang's order).
+    std::vector<std::string> globalSpecializationArgs;
+    std::vector<std::string> entryPointSpecializationArgs;
 };
 
 /// Parses every `//TEST_INPUT` comment of `source` (the text of file `path`). `//TEST(...)` and

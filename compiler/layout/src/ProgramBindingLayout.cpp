@@ -60,8 +60,16 @@ Result<ProgramBindingLayout> layoutProgram(const std::vector<ShaderParameter>& g
                                            const std::vector<ShaderParameter>& entryParams, TypeLayoutBuilder& builder,
                                            const TextureSamplerUses& uses) {
     std::vector<const ShaderParameter*> loose, tops;
-    for (const auto* list : {&globals, &entryParams})
-        for (const ShaderParameter& p : *list) (isParameterBlock(p) ? tops : loose).push_back(&p);
+    for (const auto* list : {&globals, &entryParams}) {
+        // An interface-typed parameter's concrete data is "pending" (Slang's layout of existential
+        // parameters): after the ordinary data of its scope (the globals, then the entry parameters).
+        std::vector<const ShaderParameter*> pending;
+        for (const ShaderParameter& p : *list) {
+            if (isParameterBlock(p)) tops.push_back(&p);
+            else (p.pendingData ? pending : loose).push_back(&p);
+        }
+        loose.insert(loose.end(), pending.begin(), pending.end());
+    }
 
     ProgramBindingLayout program;
     if (!loose.empty()) {

@@ -10,6 +10,12 @@ namespace {
 
 Type* checkedType(const Decl* decl) { return decl->checked ? decl->checked->type : nullptr; }
 
+/// An interface-typed parameter (its checked type is a generic parameter the checker made for it).
+bool isExistential(const Decl* decl) {
+    Type* t = checkedType(decl);
+    return t && t->kind == TypeKind::GenericParam && t->decl && t->decl->parent == decl;
+}
+
 void collect(const ContainerDecl& container, std::vector<ShaderParameter>& out) {
     for (Decl* member : container.members) {
         if (auto* ns = member->as<NamespaceDecl>()) {
@@ -31,6 +37,7 @@ void collect(const ContainerDecl& container, std::vector<ShaderParameter>& out) 
             p.name = std::string(var->name.text());
             p.type = checkedType(var);
             p.modifiers = m;
+            p.pendingData = isExistential(var);
             out.push_back(std::move(p));
         }
     }
@@ -58,6 +65,7 @@ std::vector<ShaderParameter> entryPointParameters(const FuncDecl& entry, Semanti
         p.name = std::string(param->name.text());
         p.type = type;
         p.modifiers = param->modifiers;
+        p.pendingData = isExistential(param);
         out.push_back(std::move(p));
     }
     return out;

@@ -21,6 +21,9 @@ struct ShaderParameter {
     bool isCBuffer = false;
     std::vector<FieldInfo> cbufferFields;  // a cbuffer's members, laid out std140 as one uniform buffer
     int entryPoint = -1;  // a uniform parameter of an entry point: the entry's index in the program; -1: a global
+    /// An interface-typed parameter specialized to a concrete type: its data follows the ordinary loose data
+    /// of its scope (Slang's "pending" data of existential parameters).
+    bool pendingData = false;
 };
 
 /// The shader parameters a module declares, in declaration order (namespaces included): globals that are not
