@@ -175,7 +175,7 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
     // the other (Slang's rule for programs): entry i takes the slice after those of the entries before it.
     const std::vector<api::SpecializationParam> globalParams = api::globalSpecializationParams(files);
     size_t expected = globalParams.size();
-    std::string counts = globalParams.empty() ? "" : "the globals " + std::to_string(globalParams.size());
+    std::string counts = globalParams.empty() ? "" : "the global parameters " + std::to_string(globalParams.size());
     for (const EntryPointRef& entry : request.entryPoints) {
         expected += entry.genericParameterCount;
         counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
@@ -187,7 +187,8 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         const ast::FuncDecl& first = *request.entryPoints[0].decl;
         m_impl->diagnostics.report(DiagCode::SpecializationArgumentCount,
                                    SourceSpan{first.name.loc, uint32_t(first.name.text().size())},
-                                   "the program's entry points take " + std::to_string(expected) +
+                                   std::string(globalParams.empty() ? "the program's entry points take " : "the program takes ") +
+                                       std::to_string(expected) +
                                        " specialization argument(s) (" + counts + "), " +
                                        std::to_string(request.args.size()) + " given");
         return m_impl->failure("wrong number of specialization arguments");

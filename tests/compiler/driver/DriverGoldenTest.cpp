@@ -1,5 +1,6 @@
 // The diagnostics corpus through the driver, exactly as `facetc FILE` runs it from the repository root: for
-// each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file.
+// each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file. A
+// file whose first line is `//FACETC-ARGS: ...` runs with those options (the program corpus compiles).
 // FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
 #include <gtest/gtest.h>
 
@@ -23,8 +24,12 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator("tests/diagnostics/" + GetParam())) {
         if (entry.path().extension() != ".slang") continue;
-        Options options;
-        options.inputFiles = {entry.path().generic_string()};
+        // A program's codes (tests/diagnostics/program) need a compile: its first line gives the options.
+        std::vector<std::string> args = facet::test::facetcArgumentsOf(facet::test::readText(entry.path()));
+        args.insert(args.begin(), entry.path().generic_string());
+        auto parsed = parseOptions(args);
+        ASSERT_TRUE(parsed.ok()) << entry.path() << ": " << parsed.message();
+        Options options = parsed.value();
         FacetcResult result = runFacetc(options);
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".expected");
@@ -35,7 +40,7 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     EXPECT_GT(checked, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor"));
+INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "program"));
 
 }  // namespace
 }  // namespace facet::compiler::driver
