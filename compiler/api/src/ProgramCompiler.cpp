@@ -180,9 +180,38 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         expected += entry.genericParameterCount;
         counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
     }
-    if (request.args.empty() && expected != 0 &&
+    program->specializationParams = api::describeSpecializationParams(globalParams, request.entryPoints, request.args);
+    // Laid out without arguments (reflection of an unspecialized program): only interface-typed parameters
+    // may be unspecialized; they are reported in specializationParams and take no bindings.
+    const bool unspecializedLayout = request.args.empty() && expected != 0 && !request.code.generateCode &&
+                                     expected == program->specializationParams.size();
+    if (!unspecializedLayout && request.args.empty() && expected != 0 &&
         api::reportUnspecialized(m_impl->diagnostics, globalParams, request.entryPoints))
         return m_impl->failure("the program is not specialized");
+    if (unspecializedLayout) {
+        auto existential = [](const layout::ShaderParameter& p) { return api::isUnspecializedExistential(p.type); };
+        globals.erase(std::remove_if(globals.begin(), globals.end(), existential), globals.end());
+        std::vector<layout::ShaderParameter> entryParams;
+        for (size_t e = 0; e < request.entryPoints.size(); ++e)
+            for (layout::ShaderParameter& p : layout::entryPointParameters(*request.entryPoints[e].decl, checker))
+                if (!existential(p)) {
+                    p.entryPoint = int(e);
+                    entryParams.push_back(std::move(p));
+                }
+        layout::TypeLayoutBuilder builder(checker, layout::LayoutOptions{layoutMatrixLayout(m_impl->desc.defaultMatrixLayout)});
+        auto bindings = layout::layoutProgram(globals, entryParams, builder, m_impl->textureSamplerUses());
+        if (!bindings.ok()) {
+            // A parameter whose type uses a type_param has no layout until it is known.
+            api::reportUnspecialized(m_impl->diagnostics, globalParams, request.entryPoints);
+            return m_impl->failure(bindings.message());
+        }
+        program->bindings = std::move(bindings.value());
+        program->layoutSeconds = secondsSince(phase);
+        m_impl->keepWarnings();
+        const CompiledProgram* result = program.get();
+        m_impl->programs.emplace(key, std::move(program));
+        return result;
+    }
     if (request.args.size() != expected) {
         const ast::FuncDecl& first = *request.entryPoints[0].decl;
         m_impl->diagnostics.report(DiagCode::SpecializationArgumentCount,

@@ -197,6 +197,23 @@ std::string reflectionJson(const CompiledProgram& program, const std::string& so
     json.beginArray("types");
     for (const layout::TypeLayout* s : structs) writeStruct(json, *s);
     json.endArray();
+    if (!program.specializationParams.empty()) {
+        // The program's interface-typed parameters and type_params, in the order of its specialization
+        // arguments, with the type each was specialized to ("argument", absent when unspecialized).
+        json.beginArray("specializationParameters");
+        for (size_t i = 0; i < program.specializationParams.size(); ++i) {
+            const SpecializationParamInfo& p = program.specializationParams[i];
+            json.beginObject({}, true);
+            json.field("index", int64_t(i));
+            json.field("name", p.name);
+            json.field("kind", p.isTypeParam ? "typeParam" : "interface");
+            json.field("interface", p.interfaces.empty() ? std::string() : p.interfaces[0]);
+            if (p.entryPoint >= 0) json.field("entryPoint", p.entryPoint);
+            if (!p.argument.empty()) json.field("argument", p.argument);
+            json.endObject();
+        }
+        json.endArray();
+    }
     json.endObject();
     return json.text();
 }

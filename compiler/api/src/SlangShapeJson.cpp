@@ -466,6 +466,14 @@ void writeSlangParameters(JsonWriter& json, const CompiledProgram& program, int 
             ++count;
         }
     }
+    // Unspecialized interface-typed parameters (a program laid out without arguments): slangc's existential
+    // slots, one type parameter and one object parameter each, numbered in specialization order.
+    std::vector<size_t> existential;
+    for (size_t i = 0; i < program.specializationParams.size(); ++i) {
+        const SpecializationParamInfo& p = program.specializationParams[i];
+        if (!p.isTypeParam && p.argument.empty() && p.entryPoint == entryPoint) existential.push_back(i);
+    }
+    count += existential.size();
     if (count == 0 && !always) return;
     json.beginArray("parameters");
     // Loose parameters first (Facet's binding order): their bytes at offsets of the $Globals uniform buffer
@@ -491,6 +499,24 @@ void writeSlangParameters(JsonWriter& json, const CompiledProgram& program, int 
         writeEntries(json, {spaceEntry(b.vkSet, bi)}, scope);
         json.beginObject("type");
         writeBlockTypeBody(json, bindings, bi);
+        json.endObject();
+        json.endObject();
+    }
+    for (size_t i : existential) {
+        const SpecializationParamInfo& p = program.specializationParams[i];
+        json.beginObject();
+        json.field("name", p.name);
+        json.beginArray("bindings");
+        for (const char* kind : {"existentialTypeParam", "existentialObjectParam"}) {
+            json.beginObject({}, true);
+            json.field("kind", kind);
+            json.field("index", int64_t(i));
+            json.endObject();
+        }
+        json.endArray();
+        json.beginObject("type", true);
+        json.field("kind", "interface");
+        json.field("name", p.interfaces.empty() ? std::string() : p.interfaces[0]);
         json.endObject();
         json.endObject();
     }

@@ -133,6 +133,44 @@ bool checkExistentialEntryArguments(DiagnosticSink& diagnostics, const ir::Modul
     return ok;
 }
 
+std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vector<SpecializationParam>& globals,
+                                                                  const std::vector<EntryPointRef>& entries,
+                                                                  const std::vector<SpecializationArg>& args) {
+    std::vector<SpecializationParamInfo> out;
+    size_t next = 0;
+    auto argumentAt = [&](size_t i) { return i < args.size() && !args[i].isValue ? args[i].type.name() : std::string(); };
+    for (const SpecializationParam& p : globals) {
+        SpecializationParamInfo info;
+        info.name = p.name();
+        info.isTypeParam = !p.existential;
+        for (const InterfaceDecl* b : p.bounds) info.interfaces.push_back(std::string(b->name.text()));
+        info.argument = argumentAt(next++);
+        out.push_back(std::move(info));
+    }
+    for (size_t e = 0; e < entries.size(); ++e) {
+        const FuncDecl* f = entries[e].decl;
+        for (size_t i = 0; f && f->generics && i < f->generics->params.size(); ++i, ++next) {
+            const Decl* param = f->generics->params[i];
+            if (!isExistentialEntryParam(param)) continue;
+            SpecializationParamInfo info;
+            info.name = std::string(param->parent->name.text());
+            for (const InterfaceDecl* b : boundsOf(param)) info.interfaces.push_back(std::string(b->name.text()));
+            info.entryPoint = int(e);
+            info.argument = argumentAt(next);
+            out.push_back(std::move(info));
+        }
+    }
+    return out;
+}
+
+bool isUnspecializedExistential(const Type* t) {
+    if (t && t->kind == TypeKind::Resource &&
+        (t->resource == ResourceKind::ParameterBlock || t->resource == ResourceKind::ConstantBuffer))
+        t = t->element;
+    return t && t->kind == TypeKind::GenericParam && t->decl && t->decl->parent &&
+           (t->decl->parent->is<VarDecl>() || t->decl->parent->is<ParamDecl>());
+}
+
 std::string SpecializationParam::description() const {
     std::string bound;
     for (const InterfaceDecl* b : bounds) bound += (bound.empty() ? "" : ", ") + std::string(b->name.text());

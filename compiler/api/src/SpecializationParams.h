@@ -28,6 +28,15 @@ std::vector<SpecializationParam> globalSpecializationParams(const std::vector<as
 /// True when generic parameter `param` of an entry point stands for an interface-typed uniform parameter.
 bool isExistentialEntryParam(const ast::Decl* param);
 
+/// What reflection reports of the program's interface-typed parameters and type_params, with `args` (the
+/// request's, empty when unspecialized) in Slang's order.
+std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vector<SpecializationParam>& globals,
+                                                                  const std::vector<EntryPointRef>& entries,
+                                                                  const std::vector<SpecializationArg>& args);
+/// True when `param` (a layout parameter of a program laid out unspecialized) is an interface-typed one,
+/// directly or as the element of its block: it has no layout until specialized.
+bool isUnspecializedExistential(const ast::Type* type);
+
 /// A request without arguments for a program that has specialization parameters: E0421 at each global one
 /// and each interface-typed entry parameter, naming it; true when any was reported (a program whose only
 /// parameters are entry generics gets the argument-count error instead).

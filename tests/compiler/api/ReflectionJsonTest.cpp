@@ -3,6 +3,7 @@
 //   //REFLECT-FILE: PATH          the module to load instead of this file (relative to it)
 //   //REFLECT-ENTRY: NAME STAGE   an entry point of the program (several allowed)
 //   //REFLECT-SPECIALIZE: A,B<C>  the generic arguments, split at top-level commas
+//   //REFLECT-NO-CODEGEN: yes     lay the program out only (an unspecialized program's reflection)
 // The bindings must not depend on the target: the JSON for GLSL (Vulkan and GL) equals the SPIR-V one but
 // for the "target" line.
 #include <gtest/gtest.h>
@@ -41,6 +42,7 @@ struct Header {
     fs::path file;
     std::vector<std::pair<std::string, Stage>> entries;
     std::vector<std::string> args;
+    bool noCodegen = false;
 };
 
 Header readHeader(const fs::path& golden) {
@@ -53,6 +55,7 @@ Header readHeader(const fs::path& golden) {
         std::string value = line.substr(line.find(':') + 2);
         if (key == "FILE") header.file = golden.parent_path() / value;
         if (key == "SPECIALIZE") header.args = splitTopLevelCommas(value);
+        if (key == "NO-CODEGEN") header.noCodegen = true;
         if (key == "ENTRY") {
             std::string name = value.substr(0, value.find(' '));
             std::string stage = value.substr(value.find(' ') + 1);
@@ -72,6 +75,7 @@ Result<std::string> reflect(const Header& header, Target target) {
     if (!module.ok()) return module.error();
     ProgramRequest request;
     request.target = target;
+    request.code.generateCode = !header.noCodegen;
     for (const auto& [name, stage] : header.entries) {
         auto entry = session.findEntryPoint(*module.value(), name, stage);
         if (!entry.ok()) return entry.error();

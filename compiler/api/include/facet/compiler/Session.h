@@ -136,9 +136,24 @@ struct ProgramRequest {
     CodeOptions code;
 };
 
-/// A compiled, fully specialized program: its stages and the binding layout every stage agrees on.
+/// A specialization parameter of a program other than an entry point's own generic parameters: an
+/// interface-typed shader parameter (a global, a ParameterBlock<I> / ConstantBuffer<I> global, a `uniform`
+/// entry-point parameter; Slang's existential parameters) or a `type_param`. In the program's order: the
+/// global ones in declaration order, then each entry point's.
+struct SpecializationParamInfo {
+    std::string name;                     // "gMaterial", or the type_param's name
+    bool isTypeParam = false;
+    std::vector<std::string> interfaces;  // the interface it is declared with (a type_param's bounds)
+    int entryPoint = -1;                  // a uniform parameter of entry point i; -1: global
+    std::string argument;                 // the concrete type it was specialized to; empty: unspecialized
+};
+
+/// A compiled program: its stages and the binding layout every stage agrees on. Fully specialized, except a
+/// request without arguments that only lays the program out (CodeOptions::generateCode false): then its
+/// unspecialized interface-typed parameters are in specializationParams only, not in the bindings.
 struct CompiledProgram {
     Target target = Target::Spirv;
+    std::vector<SpecializationParamInfo> specializationParams;
     std::vector<Kernel> kernels;
     layout::ProgramBindingLayout bindings;
     double lowerSeconds = 0;   // lowering the loaded modules to IR, when this request was the one that did it
