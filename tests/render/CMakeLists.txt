@@ -1,6 +1,7 @@
 # facet-render: every scene x design x backend renders the same image (and the built-in scene matches its
 # stored reference); the command line renders the built-in scene and refuses malformed scenes cleanly.
-add_executable(facet_render_image_tests RenderImageTest.cpp BlockLayoutCompatTest.cpp FaceCullingTest.cpp)
+add_executable(facet_render_image_tests RenderImageTest.cpp BlockLayoutCompatTest.cpp FaceCullingTest.cpp
+               InterfaceParamsRenderTest.cpp)
 target_link_libraries(facet_render_image_tests PRIVATE facet_render facet_test_harness facet_test_main)
 target_compile_definitions(facet_render_image_tests PRIVATE FACET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 facet_add_gtest(facet_render_image_tests)
@@ -8,7 +9,7 @@ facet_add_gtest(facet_render_image_tests)
 # The CLI: the README's demo command (built-in scene, default design), each design on each backend with
 # validation on, and the help text.
 foreach(backend vulkan gl-egl gl-osmesa)
-  foreach(design blocks preprocessor uber)
+  foreach(design blocks preprocessor uber interfaces)
     add_test(NAME FacetRender.${design}.${backend}
              COMMAND facet-render --backend ${backend} --design ${design} --width 160 --height 90 --frames 2
                      --validation --output ${CMAKE_BINARY_DIR}/test-output/facet-render-${design}-${backend}.png)

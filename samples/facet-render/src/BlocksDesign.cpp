@@ -29,10 +29,23 @@ struct TypedBlock {
     Ref<ParameterBlock> block;
 };
 
+/// Where a forward pass takes its material and light environment. Both programs take the two types as their
+/// specialization arguments in that order: forward.slang as forwardFragment<M, L>'s generic parameters,
+/// forward_interfaces.slang as its interface-typed globals gMaterial and gLightEnv (global arguments come
+/// first, and the entry points have none).
+struct ForwardProgram {
+    DesignKind kind;
+    const char* module;
+    const char* materialBlock;
+    const char* lightsBlock;
+};
+constexpr ForwardProgram kGenericEntry{DesignKind::Blocks, "forward", "material", "lights"};
+constexpr ForwardProgram kInterfaceGlobals{DesignKind::Interfaces, "forward_interfaces", "gMaterial", "gLightEnv"};
+
 class BlocksDesign final : public ShadingDesign {
 public:
-    explicit BlocksDesign(DesignContext& context) : m_context(context) {}
-    DesignKind kind() const override { return DesignKind::Blocks; }
+    BlocksDesign(DesignContext& context, const ForwardProgram& program) : m_context(context), m_program(program) {}
+    DesignKind kind() const override { return m_program.kind; }
     uint32_t variantCount() const override { return uint32_t(m_variants.size()); }
 
     Status load() override {
@@ -40,11 +53,11 @@ public:
         const Scene& scene = m_context.scene;
         m_lights = composeLightEnvironment(scene);
         // forward names every library type; quad_light is data driven: only when the scene has quad lights.
-        std::vector<std::string> imports = {"forward"};
+        std::vector<std::string> imports = {m_program.module};
         if (m_lights.hasQuadLights) imports.push_back("quad_light");
-        auto scope = makeScopeModule(shaders, "blocks", imports);
+        auto scope = makeScopeModule(shaders, std::string(designName(m_program.kind)), imports);
         if (!scope.ok()) return scope.error();
-        auto forward = shaders.module("forward");
+        auto forward = shaders.module(m_program.module);
         if (!forward.ok()) return forward.error();
         auto vertex = shaders.session().findEntryPoint(*forward.value(), "forwardVertex");
         if (!vertex.ok()) return vertex.error();
@@ -178,8 +191,8 @@ private:
         BlockIndices indices;
         const std::pair<const char*, uint32_t*> parameters[] = {{"gCamera", &indices.camera},
                                                                 {"gDraw", &indices.transform},
-                                                                {"material", &indices.material},
-                                                                {"lights", &indices.lights}};
+                                                                                {m_program.materialBlock, &indices.material},
+                                                                {m_program.lightsBlock, &indices.lights}};
         for (const auto& [name, index] : parameters) {
             auto found = variant.blockIndex(name);
             if (!found.ok()) return found.error();
@@ -232,6 +245,7 @@ private:
     }
 
     DesignContext& m_context;
+    const ForwardProgram& m_program;
     LightEnvironment m_lights;
     std::vector<fc::EntryPointRef> m_entries;
     reflect::TypeIdRegistry m_typeIds;
@@ -248,7 +262,11 @@ private:
 }  // namespace
 
 std::unique_ptr<ShadingDesign> createBlocksDesign(DesignContext& context) {
-    return std::make_unique<BlocksDesign>(context);
+    return std::make_unique<BlocksDesign>(context, kGenericEntry);
+}
+
+std::unique_ptr<ShadingDesign> createInterfacesDesign(DesignContext& context) {
+    return std::make_unique<BlocksDesign>(context, kInterfaceGlobals);
 }
 
 }  // namespace facet::render

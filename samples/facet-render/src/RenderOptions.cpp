@@ -9,12 +9,13 @@ std::string_view designName(DesignKind design) {
         case DesignKind::Uber: return "uber";
         case DesignKind::Preprocessor: return "preprocessor";
         case DesignKind::Blocks: return "blocks";
+        case DesignKind::Interfaces: return "interfaces";
     }
     return "?";
 }
 
 bool parseDesign(std::string_view name, DesignKind& out) {
-    for (DesignKind d : {DesignKind::Uber, DesignKind::Preprocessor, DesignKind::Blocks})
+    for (DesignKind d : {DesignKind::Uber, DesignKind::Preprocessor, DesignKind::Blocks, DesignKind::Interfaces})
         if (designName(d) == name) {
             out = d;
             return true;

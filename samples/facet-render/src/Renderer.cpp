@@ -99,6 +99,7 @@ Status Renderer::initialize(const RenderOptions& options) {
         case DesignKind::Uber: m_design = createUberDesign(*m_context); break;
         case DesignKind::Preprocessor: m_design = createPreprocessorDesign(*m_context); break;
         case DesignKind::Blocks: m_design = createBlocksDesign(*m_context); break;
+        case DesignKind::Interfaces: m_design = createInterfacesDesign(*m_context); break;
     }
     Status loaded = m_design->load();
     if (!loaded.ok()) return makeError(std::string(designName(options.design)) + " design: " + loaded.message());

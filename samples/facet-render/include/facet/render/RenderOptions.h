@@ -15,6 +15,7 @@ enum class DesignKind : uint8_t {
     Uber,          // one shader, tagged-union lights, dynamic material layers, one block filled per draw
     Preprocessor,  // #define/typedef-pasted variants in a string-keyed cache, parameters at global scope
     Blocks,        // generics + parameter blocks: blocks built once, variants looked up by type IDs
+    Interfaces,    // Blocks with the material and lights as interface-typed ParameterBlock globals
 };
 std::string_view designName(DesignKind design);
 bool parseDesign(std::string_view name, DesignKind& out);

@@ -66,6 +66,9 @@ protected:
 };
 
 std::unique_ptr<ShadingDesign> createBlocksDesign(DesignContext& context);
+/// The blocks design over shaderlib/scene/forward_interfaces.slang: the material and the light environment are
+/// interface-typed ParameterBlock globals, specialized by the program's global arguments.
+std::unique_ptr<ShadingDesign> createInterfacesDesign(DesignContext& context);
 std::unique_ptr<ShadingDesign> createUberDesign(DesignContext& context);
 std::unique_ptr<ShadingDesign> createPreprocessorDesign(DesignContext& context);
 
