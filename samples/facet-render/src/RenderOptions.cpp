@@ -34,7 +34,7 @@ usage: facet-render [options]
   --width N, --height N        image size in pixels (default 960 x 540)
   --output FILE.png            where the last frame is written (default facet-render.png; "" for none)
   --frames N                   frames to render (default 1); the timing summary covers all of them
-  --design uber|preprocessor|blocks
+  --design uber|preprocessor|blocks|interfaces
                                the shading-system design (default blocks; docs/renderer.md)
   --camera N                   the scene camera to use (default: the first, else a view that frames the scene)
   --window                     show the frames in a window (needs a display; not with gl-osmesa)
@@ -95,7 +95,7 @@ Result<RenderOptions> parseRenderOptions(const std::vector<std::string>& args, b
         } else if (arg == "--design") {
             FACET_TRY(value(text));
             if (!parseDesign(text, options.design))
-                return makeError("--design: unknown design '" + text + "' (uber, preprocessor or blocks)");
+                return makeError("--design: unknown design '" + text + "' (uber, preprocessor, blocks or interfaces)");
         } else if (arg == "--camera") {
             FACET_TRY(value(text));
             uint32_t camera = 0;
