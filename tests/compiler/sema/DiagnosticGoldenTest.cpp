@@ -65,6 +65,10 @@ TEST(SemaDiagnosticFiles, EachMatchesItsExpectedOutput) {
 TEST(SemaDiagnosticFiles, EverySemaCodeHasAFile) {
     std::set<std::string> covered;
     for (const fs::path& f : corpus()) covered.insert(f.filename().string().substr(0, 5));
+    // Codes of the program's specialization (E0421-E0423) need a compile, not a check: their files are in
+    // tests/diagnostics/program, run through facetc by the driver's golden test.
+    for (const auto& entry : fs::directory_iterator(fs::path(FACET_SOURCE_DIR) / "tests/diagnostics/program"))
+        if (entry.path().extension() == ".slang") covered.insert(entry.path().filename().string().substr(0, 5));
     for (DiagCode code : allDiagCodes()) {
         unsigned n = unsigned(code);
         if (n < 300 || n >= 600) continue;
