@@ -24,8 +24,8 @@ bool isEntryPoint(const Decl& decl) {
 }
 
 /// A declaration that the application binds: a global that is not the shader's own storage, or a `uniform`
-/// parameter of an entry point.
-bool isShaderParameterSite(const VarDeclBase& var) {
+/// parameter of an entry point (a block-typed one is uniform without the word).
+bool isShaderParameterSite(const VarDeclBase& var, bool blockTyped) {
     const ModifierSet& m = var.modifiers;
     if (var.is<VarDecl>()) {
         if (!var.parent || !(var.parent->is<ModuleDecl>() || var.parent->is<NamespaceDecl>())) return false;
@@ -33,18 +33,20 @@ bool isShaderParameterSite(const VarDeclBase& var) {
         return !m.has(ModifierKind::Static) && !m.has(ModifierKind::Groupshared) && !m.has(ModifierKind::Const);
     }
     if (var.is<ParamDecl>())
-        return m.has(ModifierKind::Uniform) && var.parent && var.parent->is<FuncDecl>() && isEntryPoint(*var.parent);
+        return (m.has(ModifierKind::Uniform) || blockTyped) && var.parent && var.parent->is<FuncDecl>() &&
+               isEntryPoint(*var.parent);
     return false;
 }
 
 }  // namespace
 
 Type* Checker::shaderParameterType(VarDeclBase* var, Type* declared) {
-    if (!declared || !isShaderParameterSite(*var)) return declared;
+    if (!declared) return declared;
     Type* iface = declared;
     const bool inBlock = declared->kind == TypeKind::Resource &&
                          (declared->resource == ResourceKind::ParameterBlock ||
                           declared->resource == ResourceKind::ConstantBuffer);
+    if (!isShaderParameterSite(*var, inBlock)) return declared;
     if (inBlock) iface = declared->element;
     if (!iface || iface->kind != TypeKind::Interface || !iface->decl) return declared;
 

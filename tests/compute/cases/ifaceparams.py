@@ -22,3 +22,9 @@ def case_ifaceparams_type_param():
 def case_ifaceparams_block():
     # gSource = Table{values=[5 6 7 8], scale=10}, gShift = Offset{1000}, filter = Scaled{3}
     return ints([(v * 10 + 1000) * 3 for v in [5, 6, 7, 8]])
+
+
+def case_ifaceparams_entry_block():
+    # G = Twice (2x), E = Plus (x + 5), source = Pair{a=40, b=2}
+    g, e = (lambda x: 2 * x), (lambda x: x + 5)
+    return ints([g(40), e(2), e(g(40 + 2))])
