@@ -180,6 +180,8 @@ Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& req
         expected += entry.genericParameterCount;
         counts += (counts.empty() ? "" : ", ") + entry.name + " " + std::to_string(entry.genericParameterCount);
     }
+    if (api::reportInterfacesInsideParameters(m_impl->diagnostics, checker, files, request.entryPoints))
+        return m_impl->failure("an interface inside a shader parameter");
     program->specializationParams = api::describeSpecializationParams(globalParams, request.entryPoints, request.args);
     // Laid out without arguments (reflection of an unspecialized program): only interface-typed parameters
     // may be unspecialized; they are reported in specializationParams and take no bindings.

@@ -77,7 +77,83 @@ std::string describeEntryParam(const Decl* param) {
     return "uniform parameter '" + std::string(param->parent->name.text()) + "' of interface type '" + bound + "'";
 }
 
+/// Where an interface sits inside `t` ("an array element", "field 'light' of 'Scene'"), or empty when none does.
+std::string interfaceInside(SemanticChecker& checker, Type* t, std::string& iface, uint32_t depth = 0) {
+    if (!t || depth > 32) return {};
+    switch (t->kind) {
+        case TypeKind::Interface:
+            iface = typeName(t);
+            return "itself";
+        case TypeKind::Array: {
+            std::string where = interfaceInside(checker, t->element, iface, depth + 1);
+            return where == "itself" ? "an array element" : where;
+        }
+        case TypeKind::Resource: {
+            // A structured buffer of an interface is dynamic data, not a specialization parameter: left to
+            // the layout of interface-typed values.
+            if (t->resource != ResourceKind::ParameterBlock && t->resource != ResourceKind::ConstantBuffer) return {};
+            std::string where = interfaceInside(checker, t->element, iface, depth + 1);
+            return where == "itself" ? "the element of '" + typeName(t) + "'" : where;
+        }
+        case TypeKind::Struct:
+            for (const FieldInfo& f : checker.fieldsOf(t)) {
+                std::string where = interfaceInside(checker, f.type, iface, depth + 1);
+                if (!where.empty())
+                    return where == "itself" ? "field '" + std::string(f.name) + "' of '" + typeName(t) + "'" : where;
+            }
+            return {};
+        default: return {};
+    }
+}
+
+bool reportInside(DiagnosticSink& diagnostics, SemanticChecker& checker, const VarDeclBase& var, const char* what) {
+    Type* t = var.checked ? var.checked->type : nullptr;
+    std::string iface;
+    std::string where = interfaceInside(checker, t, iface);
+    if (where.empty()) return false;
+    diagnostics.report(DiagCode::NotAvailableYet, nameSpanOf(&var),
+                       std::string(what) + " '" + std::string(var.name.text()) + "' holds interface type '" + iface +
+                           "' in " + (where == "itself" ? "a cbuffer" : where) +
+                           ": only a shader parameter of the interface type itself, or a ParameterBlock / "
+                           "ConstantBuffer of it, is a specialization parameter so far");
+    return true;
+}
+
+bool reportInsideContainer(DiagnosticSink& diagnostics, SemanticChecker& checker, const ContainerDecl& container) {
+    bool reported = false;
+    for (const Decl* member : container.members) {
+        if (auto* ns = member->as<NamespaceDecl>()) {
+            reported |= reportInsideContainer(diagnostics, checker, *ns);
+        } else if (auto* cb = member->as<CBufferDecl>()) {
+            for (const Decl* field : cb->members)
+                if (auto* var = field->as<VarDecl>()) reported |= reportInside(diagnostics, checker, *var, "cbuffer member");
+        } else if (auto* var = member->as<VarDecl>()) {
+            const ModifierSet& m = var->modifiers;
+            if (m.has(ModifierKind::Static) || m.has(ModifierKind::Groupshared) || m.has(ModifierKind::Const) ||
+                var->syntax != VarSyntax::Typed)
+                continue;
+            reported |= reportInside(diagnostics, checker, *var, "shader parameter");
+        }
+    }
+    return reported;
+}
+
 }  // namespace
+
+bool reportInterfacesInsideParameters(DiagnosticSink& diagnostics, SemanticChecker& checker,
+                                      const std::vector<ModuleDecl*>& files, const std::vector<EntryPointRef>& entries) {
+    bool reported = false;
+    for (const ModuleDecl* file : files) reported |= reportInsideContainer(diagnostics, checker, *file);
+    for (const EntryPointRef& e : entries)
+        if (e.decl)
+            for (const ParamDecl* p : e.decl->params) {
+                const Type* t = p->checked ? p->checked->type : nullptr;
+                const bool resource = t && t->kind == TypeKind::Resource;
+                if (p->modifiers.has(ModifierKind::Uniform) || resource)
+                    reported |= reportInside(diagnostics, checker, *p, "uniform parameter");
+            }
+    return reported;
+}
 
 bool reportUnspecialized(DiagnosticSink& diagnostics, const std::vector<SpecializationParam>& globals,
                          const std::vector<EntryPointRef>& entries) {

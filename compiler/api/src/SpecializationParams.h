@@ -37,6 +37,13 @@ std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vec
 /// directly or as the element of its block: it has no layout until specialized.
 bool isUnspecializedExistential(const ast::Type* type);
 
+/// E0002 at each shader parameter of the program (a global, a cbuffer member, an entry point's uniform
+/// parameter) that holds an interface other than as its own type or its block's element (an array of them, a
+/// struct field, a buffer's element): those are not specialization parameters yet. True when any was reported.
+bool reportInterfacesInsideParameters(DiagnosticSink& diagnostics, SemanticChecker& checker,
+                                      const std::vector<ast::ModuleDecl*>& files,
+                                      const std::vector<EntryPointRef>& entries);
+
 /// A request without arguments for a program that has specialization parameters: E0421 at each global one
 /// and each interface-typed entry parameter, naming it; true when any was reported (a program whose only
 /// parameters are entry generics gets the argument-count error instead).
