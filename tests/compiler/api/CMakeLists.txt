@@ -1,7 +1,7 @@
 # The public compiler API (facet/compiler/Session.h): loading, finding entry points and types, block layouts of
 # specialized generic types before any entry point is specialized, and compiling programs for every target.
 add_executable(facet_compiler_api_tests SessionTest.cpp SessionCacheTest.cpp CompileProgramTest.cpp ReflectionJsonTest.cpp
-               ReflectionJsonSchemaTest.cpp QualifiedEntryPointTest.cpp VertexInputsTest.cpp)
+               ReflectionJsonSchemaTest.cpp QualifiedEntryPointTest.cpp VertexInputsTest.cpp SpecializationParamsTest.cpp)
 target_link_libraries(facet_compiler_api_tests PRIVATE facet_compiler_api facet_test_main nlohmann_json::nlohmann_json)
 target_compile_definitions(facet_compiler_api_tests PRIVATE FACET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 facet_add_gtest(facet_compiler_api_tests)
