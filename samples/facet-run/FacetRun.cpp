@@ -28,18 +28,40 @@ Result<std::string> readFile(const std::string& path) {
 }
 
 /// The compute program for the backend: SPIR-V for Vulkan, GLSL 450 core for GL, with its binding layout.
-/// The program's specialization arguments: the file's global ones, then its entry point's (Slang's order),
-/// each a type resolved in the module's scope.
+/// The program's specialization arguments, each a type resolved in the module's scope: the file's global ones,
+/// then its entry point's (Slang's order). With `globalExistentialType` / `entryPointExistentialType` lines, those
+/// give the interface-typed parameters (in order) and the specialization arguments the others.
 Result<std::vector<compiler::SpecializationArg>> specializationArgs(compiler::Session& session,
                                                                     const compiler::Module& module,
+                                                                    const compiler::EntryPointRef& entry,
                                                                     const TestDirectives& directives) {
-    std::vector<compiler::SpecializationArg> args;
-    for (const auto* list : {&directives.globalSpecializationArgs, &directives.entryPointSpecializationArgs})
-        for (const std::string& text : *list) {
-            Result<compiler::TypeRef> type = session.findType(module, text);
-            if (!type.ok()) return makeError("specialization argument '" + text + "': " + type.message());
-            args.push_back(compiler::SpecializationArg::ofType(type.value()));
+    std::vector<std::string> texts;
+    if (directives.globalExistentialTypes.empty() && directives.entryPointExistentialTypes.empty()) {
+        texts = directives.globalSpecializationArgs;
+        texts.insert(texts.end(), directives.entryPointSpecializationArgs.begin(),
+                     directives.entryPointSpecializationArgs.end());
+    } else {
+        size_t next[4] = {0, 0, 0, 0};  // global args, global existentials, entry args, entry existentials
+        const std::vector<std::string>* lists[4] = {&directives.globalSpecializationArgs, &directives.globalExistentialTypes,
+                                                    &directives.entryPointSpecializationArgs,
+                                                    &directives.entryPointExistentialTypes};
+        for (const compiler::SpecializationParamInfo& p : session.specializationParameters({entry})) {
+            const size_t which = (p.entryPoint >= 0 ? 2 : 0) + (p.isTypeParam ? 0 : 1);
+            if (next[which] >= lists[which]->size())
+                return makeError("no type is given for specialization parameter '" + p.name + "' (" +
+                                 (which % 2 ? "an ExistentialType line" : "a SpecializationArg line") + ")");
+            texts.push_back((*lists[which])[next[which]++]);
         }
+        for (size_t i = 0; i < 4; ++i)
+            if (next[i] != lists[i]->size())
+                return makeError("more specialization types are given than the program has parameters for");
+    }
+    std::vector<compiler::SpecializationArg> args;
+    for (const std::string& text : texts) {
+        Result<compiler::TypeRef> type = session.findType(module, text);
+        if (!type.ok()) return makeError("specialization argument '" + text + "': " + type.message());
+        args.push_back(compiler::SpecializationArg::ofType(type.value()));
+    }
     return args;
 }
 
@@ -50,7 +72,7 @@ Result<const compiler::CompiledProgram*> compile(compiler::Session& session, con
     Result<compiler::EntryPointRef> entry =
         session.findEntryPoint(*module.value(), options.entryPoint, compiler::Stage::Compute);
     if (!entry.ok()) return entry.error();
-    Result<std::vector<compiler::SpecializationArg>> args = specializationArgs(session, *module.value(), directives);
+    Result<std::vector<compiler::SpecializationArg>> args = specializationArgs(session, *module.value(), entry.value(), directives);
     if (!args.ok()) return args.error();
     compiler::ProgramRequest request;
     request.entryPoints.push_back(entry.value());

@@ -382,7 +382,9 @@ bool parseSpecializationArg(std::string_view text, TestDirectives& out) {
     };
     text = trim(text);
     for (auto [word, list] : {std::pair{std::string_view("globalSpecializationArg"), &out.globalSpecializationArgs},
-                              std::pair{std::string_view("entryPointSpecializationArg"), &out.entryPointSpecializationArgs}}) {
+                              std::pair{std::string_view("entryPointSpecializationArg"), &out.entryPointSpecializationArgs},
+                              std::pair{std::string_view("globalExistentialType"), &out.globalExistentialTypes},
+                              std::pair{std::string_view("entryPointExistentialType"), &out.entryPointExistentialTypes}}) {
         if (!text.starts_with(word) || text.size() == word.size() || (text[word.size()] != ' ' && text[word.size()] != '\t'))
             continue;
         std::string_view type = trim(text.substr(word.size()));

@@ -70,6 +70,11 @@ struct TestDirectives {
     /// specialization arguments are the global ones, then the entry point's (Slang's order).
     std::vector<std::string> globalSpecializationArgs;
     std::vector<std::string> entryPointSpecializationArgs;
+    /// Slang's older forms, `globalExistentialType T` / `entryPointExistentialType T`: the types of the
+    /// interface-typed parameters alone (the specialization arguments then give the type_params and generic
+    /// parameters), in order.
+    std::vector<std::string> globalExistentialTypes;
+    std::vector<std::string> entryPointExistentialTypes;
 };
 
 /// Parses every `//TEST_INPUT` comment of `source` (the text of file `path`). `//TEST(...)` and

@@ -144,6 +144,12 @@ std::string Session::Impl::requestKey(const ProgramRequest& request) {
     return key + "|" + loweredKey;
 }
 
+std::vector<SpecializationParamInfo> Session::specializationParameters(const std::vector<EntryPointRef>& entries) {
+    if (entries.empty() || !entries[0].module) return {};
+    const std::vector<ast::ModuleDecl*> files = m_impl->programFiles(*entries[0].module->decl());
+    return api::describeSpecializationParams(api::globalSpecializationParams(files), entries, {}, true);
+}
+
 Result<const CompiledProgram*> Session::compileProgram(const ProgramRequest& request) {
     if (request.entryPoints.empty()) return makeError("compileProgram: the request names no entry point");
     for (const SpecializationArg& a : request.args)

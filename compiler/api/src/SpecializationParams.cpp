@@ -211,7 +211,8 @@ bool checkExistentialEntryArguments(DiagnosticSink& diagnostics, const ir::Modul
 
 std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vector<SpecializationParam>& globals,
                                                                   const std::vector<EntryPointRef>& entries,
-                                                                  const std::vector<SpecializationArg>& args) {
+                                                                  const std::vector<SpecializationArg>& args,
+                                                                  bool withEntryGenerics) {
     std::vector<SpecializationParamInfo> out;
     size_t next = 0;
     auto argumentAt = [&](size_t i) { return i < args.size() && !args[i].isValue ? args[i].type.name() : std::string(); };
@@ -227,7 +228,17 @@ std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vec
         const FuncDecl* f = entries[e].decl;
         for (size_t i = 0; f && f->generics && i < f->generics->params.size(); ++i, ++next) {
             const Decl* param = f->generics->params[i];
-            if (!isExistentialEntryParam(param)) continue;
+            if (!isExistentialEntryParam(param)) {
+                if (!withEntryGenerics) continue;
+                SpecializationParamInfo info;
+                info.name = std::string(param->name.text());
+                info.isTypeParam = true;
+                for (const InterfaceDecl* b : boundsOf(param)) info.interfaces.push_back(std::string(b->name.text()));
+                info.entryPoint = int(e);
+                info.argument = argumentAt(next);
+                out.push_back(std::move(info));
+                continue;
+            }
             SpecializationParamInfo info;
             info.name = std::string(param->parent->name.text());
             for (const InterfaceDecl* b : boundsOf(param)) info.interfaces.push_back(std::string(b->name.text()));

@@ -32,7 +32,8 @@ bool isExistentialEntryParam(const ast::Decl* param);
 /// request's, empty when unspecialized) in Slang's order.
 std::vector<SpecializationParamInfo> describeSpecializationParams(const std::vector<SpecializationParam>& globals,
                                                                   const std::vector<EntryPointRef>& entries,
-                                                                  const std::vector<SpecializationArg>& args);
+                                                                  const std::vector<SpecializationArg>& args,
+                                                                  bool withEntryGenerics = false);
 /// True when `param` (a layout parameter of a program laid out unspecialized) is an interface-typed one,
 /// directly or as the element of its block: it has no layout until specialized.
 bool isUnspecializedExistential(const ast::Type* type);

@@ -28,3 +28,9 @@ def case_ifaceparams_entry_block():
     # G = Twice (2x), E = Plus (x + 5), source = Pair{a=40, b=2}
     g, e = (lambda x: 2 * x), (lambda x: x + 5)
     return ints([g(40), e(2), e(g(40 + 2))])
+
+
+def case_ifaceparams_existential_type():
+    # gOp = Adder{amount=10}, S = Halver (x / 2, integers here are non-negative), local = Negator{sign=-1}
+    op, s, local = (lambda x: x + 10), (lambda x: x // 2), (lambda x: -x)
+    return ints([op(4), s(op(20)), local(s(op(0)))])

@@ -191,6 +191,11 @@ public:
     /// and GL indices, GL combined pairs. It depends on T alone (the same before and after any specialization).
     Result<const layout::BlockBindingLayout*> parameterBlockLayout(TypeRef type);
 
+    /// The specialization parameters of a program made of `entries` (ProgramRequest::args in this order):
+    /// the global ones, then each entry's generic parameters: those it declares (isTypeParam, with their
+    /// names) and its interface-typed uniform parameters.
+    std::vector<SpecializationParamInfo> specializationParameters(const std::vector<EntryPointRef>& entries);
+
     /// Specializes the request's entry points, runs the target passes and emits code. Cached by the request's
     /// content (entry points by module path and name, arguments by type, target and code options).
     Result<const CompiledProgram*> compileProgram(const ProgramRequest& request);
