@@ -24,6 +24,7 @@ struct ShaderParameter {
     /// An interface-typed parameter specialized to a concrete type: its data follows the ordinary loose data
     /// of its scope (Slang's "pending" data of existential parameters).
     bool pendingData = false;
+    SourceSpan span;      // its name in the source (layout refusals are reported there)
 };
 
 /// The shader parameters a module declares, in declaration order (namespaces included): globals that are not
