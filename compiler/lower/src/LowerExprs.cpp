@@ -59,6 +59,8 @@ ir::Expr* Lowerer::coerce(ir::Expr* e, Type* to) {
     };
     // A ParameterBlock<T> or ConstantBuffer<T> read as the T it holds (sema's block-to-element conversion).
     if (isBlock(from) && from->element == to) return wrap(ExprOp::Deref, e, to);
+    // A value boxed in an interface-typed value, whatever its type (a generic one is refused when boxed).
+    if (to->kind == TypeKind::Interface) return wrap(ExprOp::Convert, e, to);
     // A struct read as the struct it inherits from: its base part (a field access, so still assignable).
     if (StructDecl* target = structOf(to); target && structOf(from) && structOf(from) != target)
         if (ir::Expr* base = upcast(e, target)) return base;
@@ -199,6 +201,13 @@ ir::Expr* Lowerer::lowerName(Expr* expr, Decl* decl) {
 }
 
 ir::Expr* Lowerer::lowerMember(Expr* expr, Expr* base, Identifier member) {
+    if (isOptionalType(base->type)) {
+        // `o.hasValue`, `o.value`: read from its representation by LowerExistentials.cpp.
+        ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
+        e->name = member.text() == "hasValue" ? "$optional.hasValue" : "$optional.value";
+        e->operands.push_back(lowerExpr(base));
+        return e;
+    }
     Decl* decl = m_checker.resolvedDecl(expr);
     if (decl && decl->is<VarDecl>() && decl->modifiers.has(ModifierKind::Static) && decl->parent &&
         decl->parent->is<InterfaceDecl>() && base->type) {
@@ -385,7 +394,10 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             e->floatValue = static_cast<FloatLiteralExpr*>(expr)->value;
             return e;
         }
-        case NodeKind::NameExpr: return lowerName(expr, m_checker.resolvedDecl(expr));
+        case NodeKind::NameExpr:
+            if (isOptionalType(expr->type) && !m_checker.resolvedDecl(expr))
+                return newExpr(ExprOp::Construct, expr->type, *expr);  // `none`: filled in by LowerExistentials.cpp
+            return lowerName(expr, m_checker.resolvedDecl(expr));
         case NodeKind::ThisExpr: {
             ir::Expr* self = thisRef(expr->span.begin);
             return self ? self : unsupported(*expr, "`this` here", expr->type);
@@ -448,7 +460,19 @@ ir::Expr* Lowerer::lowerExpr(Expr* expr) {
             if (auto* call = static_cast<InitListExpr*>(expr)->construction) return lowerCall(call);
             return unsupported(*expr, "an initializer list outside a declaration", expr->type);
         case NodeKind::StringLiteralExpr: return unsupported(*expr, "strings", expr->type);
-        case NodeKind::TypeTestExpr: return unsupported(*expr, "`is` and `as`", expr->type);
+        case NodeKind::TypeTestExpr: {
+            // `v is T` on an interface-typed value: a test of its conformance ID (LowerExistentials.cpp).
+            auto* test = static_cast<TypeTestExpr*>(expr);
+            Type* valueType = test->value->type;
+            if (!valueType || valueType->kind != TypeKind::Interface)
+                return unsupported(*expr, test->isAs ? "`as` on a generic value" : "`is` on a generic value", expr->type);
+            ir::Expr* e = newExpr(ExprOp::Intrinsic, expr->type, *expr);
+            e->name = test->isAs ? "$as" : "$is";
+            e->subject = test->targetType->type && test->targetType->type->kind == TypeKind::TypeOf ? test->targetType->type->element
+                                                                                                     : test->targetType->type;
+            e->operands.push_back(lowerExpr(test->value));
+            return e;
+        }
         default: return unsupported(*expr, std::string("the expression ") + std::string(nodeKindName(expr->kind)), expr->type);
     }
 }

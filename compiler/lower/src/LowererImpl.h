@@ -37,6 +37,14 @@ public:
     void lowerBody(ir::Function& function);
     std::vector<ir::GenericParam> genericsOf(GenericParamList* list);
 
+    // ---- LowerExistentials.cpp: interface-typed values as tagged words, calls on them dispatched -------
+    void lowerExistentials();
+    /// `if (let x = o) then else`: { var o' = o; if (o'.hasValue) { var x = o'.value; then } else else }.
+    ir::Stmt* lowerIfLet(IfStmt* stmt);
+    static bool isOptionalType(const Type* t) {
+        return t && t->kind == TypeKind::Resource && t->resource == ResourceKind::Optional;
+    }
+
     // ---- LowerExprs.cpp ---------------------------------------------------------------------------
     ir::Expr* lowerExpr(Expr* expr);
     /// `expr` converted to `to` (explicit Convert/Splat); unchanged when it already has that type.

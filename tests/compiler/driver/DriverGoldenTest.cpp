@@ -1,7 +1,8 @@
 // The diagnostics corpus through the driver, exactly as `facetc FILE` runs it from the repository root: for
 // each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file. A
-// file whose first line is `//FACETC-ARGS: ...` runs with those options (the program corpus compiles).
-// FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
+// file whose first line is `//FACETC-ARGS: ...` runs with those options (the program corpus compiles);
+// tests/diagnostics/lower runs as `facetc FILE --emit=ir` (the lowering reports them). FACET_UPDATE_GOLDEN=1
+// rewrites the .expected files instead.
 #include <gtest/gtest.h>
 
 #include "Golden.h"
@@ -30,6 +31,8 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
         auto parsed = parseOptions(args);
         ASSERT_TRUE(parsed.ok()) << entry.path() << ": " << parsed.message();
         Options options = parsed.value();
+        // The lowering's diagnostics (interface-typed values, LowerExistentials.cpp) need the lowered module.
+        if (GetParam() == "lower") options.emit = EmitKind::Ir;
         FacetcResult result = runFacetc(options);
         std::filesystem::path expectedPath = entry.path();
         expectedPath.replace_extension(".expected");
@@ -40,7 +43,7 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     EXPECT_GT(checked, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "program"));
+INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "lower", "program"));
 
 }  // namespace
 }  // namespace facet::compiler::driver
