@@ -206,6 +206,15 @@ bool ExistentialLowering::wordsOf(Type* t, uint32_t& words, std::string& why, in
 void ExistentialLowering::addConformer(Type* iface, Type* from, SourceLoc loc) {
     Existential& x = existentialOf(iface);
     if (from == iface || x.find(from)) return;
+    // An interface-typed shader parameter is checked as a generic parameter of its own, whose parent is the
+    // parameter (sema SpecializationParams.cpp): copying it is E0436, as for one of interface type.
+    if (from->kind == TypeKind::GenericParam && from->decl && from->decl->parent &&
+        (from->decl->parent->is<ast::VarDecl>() || from->decl->parent->is<ast::ParamDecl>())) {
+        m_diagnostics.report(DiagCode::ExistentialShaderParameter, SourceSpan{loc, 1},
+                             "an interface-typed shader parameter of type " + quoted(ast::typeName(iface)) +
+                                 " can only be called here, not copied into an interface-typed value");
+        return;
+    }
     if (from->kind == TypeKind::GenericParam || from->kind == TypeKind::Associated || from->kind == TypeKind::This ||
         mentionsAbstractType(from)) {
         m_diagnostics.report(DiagCode::ExistentialFromGeneric, SourceSpan{loc, 1},
