@@ -2,11 +2,14 @@
 # statements, generics and conformance).
 add_library(facet_compiler_sema STATIC
   src/Type.cpp
+  src/IntExprs.cpp
   src/BuiltinTypes.cpp
   src/Intrinsics.cpp
   src/Conversions.cpp
   src/SemanticChecker.cpp
   src/Modules.cpp
+  src/Access.cpp
+  src/RayTracingModule.cpp
   src/Lookup.cpp
   src/Extensions.cpp
   src/WhereClauses.cpp
@@ -26,6 +29,10 @@ add_library(facet_compiler_sema STATIC
   src/FieldQuery.cpp
   src/ControlFlow.cpp
   src/CoreInterfaces.cpp
-  src/GenericMath.cpp)
+  src/GenericMath.cpp
+  src/CoreMethodCalls.cpp
+  src/UserAttributes.cpp
+  src/UnsupportedNames.cpp
+  src/Reinterpret.cpp)
 target_include_directories(facet_compiler_sema PUBLIC include)
 target_link_libraries(facet_compiler_sema PUBLIC facet_compiler_parser)

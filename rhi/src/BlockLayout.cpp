@@ -14,6 +14,8 @@ std::string_view slotKindName(SlotKind kind) {
         case SlotKind::UniformBuffer: return "uniform buffer";
         case SlotKind::StorageBuffer: return "storage buffer";
         case SlotKind::StorageImage: return "storage image";
+        case SlotKind::UniformTexelBuffer: return "uniform texel buffer";
+        case SlotKind::StorageTexelBuffer: return "storage texel buffer";
     }
     return "unknown";
 }
@@ -25,6 +27,8 @@ static GlBindingClass glClassOf(SlotKind kind) {
         case SlotKind::UniformBuffer: return GlBindingClass::UniformBuffer;
         case SlotKind::StorageBuffer: return GlBindingClass::StorageBuffer;
         case SlotKind::StorageImage: return GlBindingClass::ImageUnit;
+        case SlotKind::UniformTexelBuffer: return GlBindingClass::TextureUnit;  // a buffer texture
+        case SlotKind::StorageTexelBuffer: return GlBindingClass::ImageUnit;    // a buffer texture as an image
         case SlotKind::SampledTexture:
         case SlotKind::Sampler: return GlBindingClass::Count;
     }
@@ -191,6 +195,10 @@ BlockLayoutBuilder& BlockLayoutBuilder::storageBuffer(std::string name, bool wri
 }
 BlockLayoutBuilder& BlockLayoutBuilder::storageImage(std::string name, TextureType type) {
     return add(std::move(name), SlotKind::StorageImage, 1, type, true, false);
+}
+BlockLayoutBuilder& BlockLayoutBuilder::texelBuffer(std::string name, bool writable, uint32_t count) {
+    return add(std::move(name), writable ? SlotKind::StorageTexelBuffer : SlotKind::UniformTexelBuffer, count,
+               TextureType::Texture2D, writable, false);
 }
 BlockLayoutBuilder& BlockLayoutBuilder::stages(ShaderStageFlags stages) {
     m_stages = stages;

@@ -39,6 +39,12 @@ Result<rhi::Format> textureFormat(const SlotContents& contents, const layout::Sl
         if (element) {
             const bool isUint = element->scalar == compiler::ast::ScalarKind::UInt;
             const uint32_t n = element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+            // RWTexture2D<unorm float4>: the compiler declares rgba8, so the image is RGBA8Unorm.
+            const compiler::ast::TexelNorm norm = compiler::ast::texelNormOf(slot.resource.type);
+            if (norm == compiler::ast::TexelNorm::Unorm && n == 4) return rhi::Format::RGBA8Unorm;
+            if (norm != compiler::ast::TexelNorm::None)
+                return makeError(contents.location + ": error: the RHI has no image format for " +
+                                 compiler::ast::typeName(slot.resource.type) + " (unorm float4 only)");
             if (isUint && n == 1) return rhi::Format::R32Uint;
             if (!isUint && n == 1) return rhi::Format::R32Float;
             if (!isUint && n == 4) return rhi::Format::RGBA32Float;
@@ -90,6 +96,25 @@ Result<rhi::Ref<rhi::Texture>> makeTexture(rhi::Device& device, const SlotConten
 
 /// Slang's harness sampler: linear filtering (point with filteringMode=point), wrap addressing; a comparison
 /// sampler compares with Less.
+/// The texel format of a typed buffer's element (Buffer<float>: R32Float ...), the RHI's formats only.
+Result<rhi::Format> texelFormatOf(const layout::SlotLayout& slot) {
+    using compiler::ast::ScalarKind;
+    const compiler::ast::Type* element = slot.resource.type ? slot.resource.type->element : nullptr;
+    const uint32_t n = element && element->kind == compiler::ast::TypeKind::Vector ? element->cols : 1;
+    const compiler::ast::TexelNorm norm = compiler::ast::texelNormOf(slot.resource.type);
+    if (norm == compiler::ast::TexelNorm::Unorm && n == 4) return rhi::Format::RGBA8Unorm;
+    if (element && norm == compiler::ast::TexelNorm::None && (n == 1 || n == 4)) {
+        switch (element->scalar) {
+            case ScalarKind::Float: return n == 1 ? rhi::Format::R32Float : rhi::Format::RGBA32Float;
+            case ScalarKind::UInt: return n == 1 ? rhi::Format::R32Uint : rhi::Format::RGBA32Uint;
+            case ScalarKind::Int: return n == 1 ? rhi::Format::R32Sint : rhi::Format::RGBA32Sint;
+            default: break;
+        }
+    }
+    return makeError("typed buffer '" + slot.name + "' of " + (element ? compiler::ast::typeName(element) : "?") +
+                     ": facet-run binds typed buffers of 32-bit scalars and 4-vectors, and of unorm float4, only");
+}
+
 Result<rhi::Ref<rhi::Sampler>> makeSampler(rhi::Device& device, const SlotContents& contents, const std::string& label) {
     rhi::SamplerDesc desc;
     desc.minFilter = desc.magFilter = desc.mipFilter = contents.pointFiltering ? rhi::Filter::Nearest : rhi::Filter::Linear;
@@ -140,6 +165,19 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
                     elements.push_back(nullptr);
                     continue;
                 }
+                if (slots[s].kind == layout::SlotKind::CombinedTextureSampler) {
+                    // TextureSampler2D: the texture with Slang's harness's default sampler (linear filtering).
+                    Result<rhi::Ref<rhi::Texture>> texture = makeTexture(device, contents.slots[s][e], slots[s], label);
+                    if (!texture.ok()) return texture.error();
+                    Result<rhi::Ref<rhi::Sampler>> sampler = device.createSampler(rhi::SamplerDesc{});
+                    if (!sampler.ok()) return fail("sampler of '" + label + "'", sampler.error());
+                    Status bound = block.value()->setCombined(s, texture.value(), sampler.value(), e);
+                    if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
+                    created.images.push_back(texture.value());
+                    created.samplers.push_back(sampler.value());
+                    elements.push_back(nullptr);
+                    continue;
+                }
                 if (slots[s].kind == layout::SlotKind::Sampler) {
                     Result<rhi::Ref<rhi::Sampler>> sampler = makeSampler(device, contents.slots[s][e], label);
                     if (!sampler.ok()) return fail("sampler '" + label + "'", sampler.error());
@@ -151,8 +189,13 @@ Result<DeviceInputs> createInputs(rhi::Device& device, const rhi::reflect::Refle
                 }
                 Result<rhi::Ref<rhi::Buffer>> buffer = makeBuffer(device, contents.slots[s][e], uniform, label);
                 if (!buffer.ok()) return fail("buffer '" + label + "'", buffer.error());
-                Status bound = uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)
-                                       : block.value()->setStorageBuffer(s, buffer.value(), 0, 0, e);
+                const bool texels = slots[s].kind == layout::SlotKind::UniformTexelBuffer ||
+                                    slots[s].kind == layout::SlotKind::StorageTexelBuffer;
+                Result<rhi::Format> format = texels ? texelFormatOf(slots[s]) : Result<rhi::Format>(rhi::Format::Undefined);
+                if (!format.ok()) return fail("binding '" + label + "'", format.error());
+                Status bound = texels    ? block.value()->setTexelBuffer(s, buffer.value(), format.value(), 0, 0, e)
+                               : uniform ? block.value()->setUniformBuffer(s, buffer.value(), 0, 0, e)
+                                         : block.value()->setStorageBuffer(s, buffer.value(), 0, 0, e);
                 if (!bound.ok()) return fail("binding '" + label + "'", bound.error());
                 elements.push_back(buffer.value());
             }

@@ -47,6 +47,7 @@ struct KindInfo {
     uint32_t dimension;
     bool cube;
     bool writable;
+    bool combined = false;  // TextureSampler*: a combined texture-sampler (Sampler2D)
 };
 
 // The kinds of Slang's harness that facet-run makes (parseVal in shader-input-layout.cpp).
@@ -57,6 +58,10 @@ constexpr KindInfo kKinds[] = {
     {"TextureCube", KindClass::Texture, 2, true, false},   {"RWTexture1D", KindClass::Texture, 1, false, true},
     {"RWTexture2D", KindClass::Texture, 2, false, true},   {"RWTexture3D", KindClass::Texture, 3, false, true},
     {"RWTextureCube", KindClass::Texture, 2, true, true},  {"Sampler", KindClass::Sampler, 0, false, false},
+    {"TextureSampler1D", KindClass::Texture, 1, false, false, true},
+    {"TextureSampler2D", KindClass::Texture, 2, false, false, true},
+    {"TextureSampler3D", KindClass::Texture, 3, false, false, true},
+    {"TextureSamplerCube", KindClass::Texture, 2, true, false, true},
 };
 
 const KindInfo* findKind(std::string_view word) {
@@ -66,8 +71,7 @@ const KindInfo* findKind(std::string_view word) {
 }
 
 // Kinds Slang's harness has that facet-run does not make: named in the error so the test's author knows.
-constexpr const char* kUnsupportedKinds[] = {"TextureSampler1D", "TextureSampler2D", "TextureSampler3D",
-                                             "TextureSamplerCube", "AccelerationStructure", "RWTextureBuffer",
+constexpr const char* kUnsupportedKinds[] = {"AccelerationStructure", "RWTextureBuffer",
                                              "array", "specialize", "dynamic",
                                              "render_targets"};
 
@@ -169,6 +173,7 @@ Result<InputValue> parseKindValue(DirectiveReader& in, std::string_view kindName
             value.texture.cube = kind->cube;
             value.texture.writable = kind->writable;
             value.texture.kindName = kind->name;
+            value.texture.combined = kind->combined;
             break;
         case KindClass::Sampler:
             value.kind = InputValue::Kind::Sampler;

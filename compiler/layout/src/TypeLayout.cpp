@@ -24,10 +24,13 @@ Error inField(std::string_view field, Type* owner, const Error& inner) {
 }
 
 TextureShape shapeOf(ResourceKind kind) {
-    switch (kind) {
+    switch (combinedTextureKind(kind)) {
         case ResourceKind::Texture1D:
         case ResourceKind::RWTexture1D:
             return TextureShape::Texture1D;
+        case ResourceKind::Texture1DArray:
+        case ResourceKind::RWTexture1DArray:
+            return TextureShape::Texture1DArray;
         case ResourceKind::Texture2D:
         case ResourceKind::RWTexture2D:
             return TextureShape::Texture2D;
@@ -76,6 +79,8 @@ const char* textureShapeName(TextureShape shape) {
             return "none";
         case TextureShape::Texture1D:
             return "Texture1D";
+        case TextureShape::Texture1DArray:
+            return "Texture1DArray";
         case TextureShape::Texture2D:
             return "Texture2D";
         case TextureShape::Texture2DArray:
@@ -158,7 +163,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutNode(Type* type, const LayoutRules& 
             return node;
         }
         case TypeKind::Array: {
-            if (type->count.kind == IntVal::Kind::Param) return notConcrete(type, "its length is a generic parameter");
+            if (type->count.isSymbolic()) return notConcrete(type, "its length is a generic parameter");
             if (type->count.isConst() && type->count.value <= 0)
                 return makeError("array type '" + typeName(type) + "' has no elements");
             Result<TypeLayout> elem = layoutNode(type->element, rules, matrixLayout, depth + 1);
@@ -236,6 +241,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
     node.textureShape = shapeOf(type->resource);
     switch (type->resource) {
         case ResourceKind::Texture1D:
+        case ResourceKind::Texture1DArray:
         case ResourceKind::Texture2D:
         case ResourceKind::Texture2DArray:
         case ResourceKind::Texture3D:
@@ -244,6 +250,7 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
             node.resourceClass = ResourceClass::SampledTexture;
             return node;
         case ResourceKind::RWTexture1D:
+        case ResourceKind::RWTexture1DArray:
         case ResourceKind::RWTexture2D:
         case ResourceKind::RWTexture2DArray:
         case ResourceKind::RWTexture3D:
@@ -289,10 +296,27 @@ Result<TypeLayout> TypeLayoutBuilder::layoutResource(Type* type, uint32_t depth)
         }
         case ResourceKind::Buffer:
         case ResourceKind::RWBuffer:
-            return makeError("'" + typeName(type) +
-                             "': typed buffers have no binding kind in Facet yet (use StructuredBuffer)");
+            // A texel buffer: Vulkan UNIFORM/STORAGE_TEXEL_BUFFER, GL a buffer texture on a texture or image unit.
+            node.resourceClass = ResourceClass::TexelBuffer;
+            node.writable = type->resource == ResourceKind::RWBuffer;
+            return node;
         case ResourceKind::String:
             return makeError("'string' has no layout");
+        case ResourceKind::Sampler1D:
+        case ResourceKind::Sampler1DArray:
+        case ResourceKind::Sampler2D:
+        case ResourceKind::Sampler2DArray:
+        case ResourceKind::Sampler3D:
+        case ResourceKind::SamplerCube:
+        case ResourceKind::SamplerCubeArray:
+            // One binding holding the texture and its sampler (Vulkan COMBINED_IMAGE_SAMPLER, a GL texture unit).
+            node.resourceClass = ResourceClass::CombinedTextureSampler;
+            return node;
+        case ResourceKind::RaytracingAccelerationStructure:
+            // No binding on these targets (no ray tracing): a module declaring one still lays out, and code
+            // that reaches it is refused by the GLSL emitter (E0002).
+            node.hasResources = false;
+            return node;
         case ResourceKind::Optional:
             return makeError("'" + typeName(type) + "' is a value of code, not a shader parameter: it has no layout");
     }

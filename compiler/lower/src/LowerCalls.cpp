@@ -3,6 +3,8 @@
 // bound (WitnessCall, resolved by specialization).
 #include "LowererImpl.h"
 
+#include "facet/compiler/sema/CoreMethods.h"
+
 namespace facet::compiler::lower {
 
 namespace {
@@ -26,6 +28,9 @@ bool isByReference(const ir::Param& p) { return p.direction != ir::ParamDirectio
 }  // namespace
 
 ir::Expr* Lowerer::lowerCall(CallExpr* call) {
+    if (sema::CoreMethod method = m_checker.coreMethod(call); method != sema::CoreMethod::None)
+        return lowerCoreMethod(call, method);
+    if (Expr* expansion = m_checker.reinterpretExpansion(call)) return lowerInit(expansion, call->type);
     std::vector<ir::Expr*> args;
     for (Expr* a : call->args) args.push_back(lowerExpr(a));
     std::vector<Type*> argTypes;
@@ -55,15 +60,11 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
     auto* staticCallee = named->as<StaticMemberExpr>();
     Expr* baseExpr = memberCallee ? memberCallee->base : staticCallee ? staticCallee->base : nullptr;
 
-    // `arr.getCount()`: the array type's element count (the checker admits constants and plain parameters).
+    // `arr.getCount()`: the array type's element count (a constant, or an expression of generic value
+    // parameters that specialization folds).
     if (!decl && memberCallee && baseExpr->type && baseExpr->type->kind == TypeKind::Array &&
-        memberCallee->member.text() == "getCount") {
-        const IntVal& count = baseExpr->type->count;
-        if (count.isConst()) return constInt(count.value, call->type, call->span.begin);
-        ir::Expr* e = newExpr(ExprOp::GenericValue, call->type, *call);
-        e->decl = count.param;
-        return e;
-    }
+        memberCallee->member.text() == "getCount")
+        return lowerIntVal(baseExpr->type->count, call->type, call->span.begin);
 
     if (!decl && baseExpr) {
         if (Type* t = typedByteAddressType(call, "Load")) return lowerTypedByteAddressLoad(call, t);
@@ -106,6 +107,9 @@ ir::Expr* Lowerer::lowerCall(CallExpr* call) {
         // `T(x)` on a generic T (the core interfaces' conversion): one argument, converted.
         if (type && namesType && args.size() == 1 && (isSymbolicType(type) || isSymbolicType(args[0]->type)))
             return coerce(args[0], type);
+        // `T()` with T : IDefaultInitializable: the default of whatever type T becomes.
+        if (type && namesType && args.empty() && isTypeParameter(type) && m_checker.isDefaultInitializable(type))
+            return genericDefault(type, call->span.begin);
         if (!type || !namesType || !type->isNumericShape())
             return unsupported(*call, "this call", call->type);
         if (args.size() == 1 && (args[0]->type->kind == TypeKind::Scalar || args[0]->type->sameShape(type))) return coerce(args[0], type);

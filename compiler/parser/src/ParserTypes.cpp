@@ -61,6 +61,12 @@ Expr* ParserImpl::parseType() {
             }
             expectClosing(TokenKind::RBracket, open);
             type = finish(array);
+        } else if (k == TokenKind::Star && pointerDeclaratorFollows()) {
+            // `T* p`: Slang has pointers only on SPIR-V, C++ and CUDA, none of which Facet targets.
+            Token star = advance();
+            reportMisuse(DiagCode::NotAvailableYet, star.span(),
+                         "pointer types ('T*') are not supported: Slang generates pointers only for SPIR-V, C++ "
+                         "and CUDA, and Facet's targets are GLSL for Vulkan and for OpenGL");
         } else {
             break;
         }
@@ -75,8 +81,16 @@ GenericAppExpr* ParserImpl::parseGenericArgs(Expr* base) {
     ++m_genericDepth;
     size_t args = mark();
     if (!at(TokenKind::Greater) && !at(TokenKind::GreaterGreater)) {
-        do push(parseAssignment());
-        while (accept(TokenKind::Comma));
+        size_t index = 0;
+        do {
+            // `unorm float4`: the element modifier of a texture or typed buffer, kept beside the argument.
+            if ((atWord("unorm") || atWord("snorm")) && peekAt(1).is(TokenKind::Identifier)) {
+                if (index < 16) app->argNorms |= (atWord("unorm") ? 1u : 2u) << (2 * index);
+                advance();
+            }
+            push(parseAssignment());
+            ++index;
+        } while (accept(TokenKind::Comma));
     }
     --m_genericDepth;
     app->args = popList<Expr>(args);

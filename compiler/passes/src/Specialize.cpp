@@ -131,11 +131,7 @@ private:
         return best;
     }
 
-    static IntVal substituteValue(const IntVal& v, const Substitution& s) {
-        if (v.kind != IntVal::Kind::Param) return v;
-        const GenericArg* a = s.find(v.param);
-        return a ? v.applied(a->value) : v;
-    }
+    IntVal substituteValue(const IntVal& v, const Substitution& s) { return m_types.substituteInt(v, s); }
 
     /// The cache key of a (function, arguments) pair: types are hash-consed, so their addresses identify them.
     using Key = std::pair<const ir::Function*, std::vector<std::pair<const void*, int64_t>>>;
@@ -319,10 +315,76 @@ private:
                     break;
                 }
                 case ExprOp::WitnessCall: resolveWitness(*in, *out); break;
-                case ExprOp::Binary: checkGenericComparison(*out); break;
+                case ExprOp::Construct:
+                    if (in->operands.empty() && in->index == ir::kDefaultOfTypeParameter && isTypeParameter(in->type))
+                        defaultOf(*out);
+                    break;
+                case ExprOp::Binary:
+                    if (out->index != 0) readComparisonAsSlang(*out);
+                    if (out->op == ExprOp::Binary) checkGenericComparison(*out);
+                    break;
                 default: break;
             }
             return out;
+        }
+
+        static bool isTypeParameter(const Type* t) {
+            return t && (t->kind == TypeKind::GenericParam || t->kind == TypeKind::Associated || t->kind == TypeKind::This);
+        }
+
+        /// The default of a type parameter (`T t;`, `T()` with T : IDefaultInitializable; ir::Module's
+        /// defaultInitOf), now that T is known: zero for a builtin type, the struct's default function.
+        void defaultOf(ir::Expr& e) {
+            Type* t = e.type;
+            if (!t) return;
+            if (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector || t->kind == TypeKind::Matrix) {
+                ir::Expr* zero = s.m_out->newExpr(isFloatScalar(t->scalar) ? ExprOp::ConstFloat : ExprOp::ConstInt,
+                                                  s.m_types.scalar(t->scalar), e.loc);
+                e.index = 0;
+                if (t->kind == TypeKind::Scalar) {
+                    e = *zero;
+                    return;
+                }
+                e.op = ExprOp::Splat;
+                e.operands = {zero};
+                return;
+            }
+            if (t->kind == TypeKind::Struct) {
+                auto it = s.m_source.defaultInitOf.find(t->decl);
+                if (it != s.m_source.defaultInitOf.end()) {
+                    e.op = ExprOp::Call;
+                    e.index = 0;
+                    e.callee = s.specialize(*it->second, t->args, depth + 1);
+                    return;
+                }
+            }
+            s.m_diagnostics.report(DiagCode::NotAvailableYet, SourceSpan{e.loc, 0},
+                                   "the default value of a type parameter that is '" + typeName(t) + "' is not supported yet");
+            s.m_failed = true;
+        }
+
+        /// `a.lessThan(b)` / `a.equals(b)` written on a generic T (Ir.h's kCompare*), now that T is known: on
+        /// a vector, Slang's core module compares the first elements, or all of them (`all(a == b)`).
+        void readComparisonAsSlang(ir::Expr& e) {
+            const uint32_t how = e.index;
+            e.index = 0;
+            if (e.operands.size() != 2 || !e.operands[0]->type || e.operands[0]->type->kind != TypeKind::Vector) return;
+            Type* vector = e.operands[0]->type;
+            if (how == ir::kCompareAllElements) {
+                ir::Expr* equal = s.m_out->newExpr(ExprOp::Binary, s.m_types.withElement(vector, ScalarKind::Bool), e.loc);
+                equal->binaryOp = e.binaryOp;
+                equal->operands = e.operands;
+                e.op = ExprOp::Intrinsic;
+                e.name = "all";
+                e.operands = {equal};
+                return;
+            }
+            for (ir::Expr*& operand : e.operands) {
+                ir::Expr* first = s.m_out->newExpr(ExprOp::Index, s.m_types.scalar(vector->scalar), e.loc);
+                ir::Expr* zero = s.m_out->newExpr(ExprOp::ConstInt, s.m_types.scalar(ScalarKind::Int), e.loc);
+                first->operands = {operand, zero};
+                operand = first;
+            }
         }
 
         /// A comparison written on a generic `T : IComparable` gives one bool; specialized with a vector it
@@ -402,10 +464,7 @@ private:
             for (const GenericArg& a : args) {
                 GenericArg b = a;
                 if (a.type) b.type = s.type(a.type, subst);
-                else if (a.value.kind == IntVal::Kind::Param) {
-                    const GenericArg* v = subst.find(a.value.param);
-                    if (v) b.value = a.value.applied(v->value);
-                }
+                else b.value = s.m_types.substituteInt(a.value, subst);
                 out.push_back(b);
             }
             return out;
@@ -446,7 +505,7 @@ private:
             for (const GenericArg& a : entry->second.args) {
                 GenericArg b = a;
                 if (a.type) b.type = s.type(s.m_checker.substitute(a.type, tableSubst), subst);
-                else b.value = substituteValue(a.value, tableSubst);
+                else b.value = s.substituteValue(a.value, tableSubst);
                 args.push_back(b);
             }
             for (const GenericArg& a : substituteArgs(in.genericArgs)) args.push_back(a);

@@ -31,17 +31,20 @@ constexpr ScalarSpelling kScalars[] = {
 struct ResourceSpelling {
     std::string_view name;
     ResourceKind kind;
-    bool hasElement;  // takes `<T>` (defaulting to float4 for textures)
+    bool hasElement;     // takes `<T>` (defaulting to float4 for textures)
+    bool depth = false;  // DepthTexture2D...: a texture whose element defaults to float (its depth)
 };
 
 constexpr ResourceSpelling kResources[] = {
     {"Texture1D", ResourceKind::Texture1D, true},
+    {"Texture1DArray", ResourceKind::Texture1DArray, true},
     {"Texture2D", ResourceKind::Texture2D, true},
     {"Texture2DArray", ResourceKind::Texture2DArray, true},
     {"Texture3D", ResourceKind::Texture3D, true},
     {"TextureCube", ResourceKind::TextureCube, true},
     {"TextureCubeArray", ResourceKind::TextureCubeArray, true},
     {"RWTexture1D", ResourceKind::RWTexture1D, true},
+    {"RWTexture1DArray", ResourceKind::RWTexture1DArray, true},
     {"RWTexture2D", ResourceKind::RWTexture2D, true},
     {"RWTexture2DArray", ResourceKind::RWTexture2DArray, true},
     {"RWTexture3D", ResourceKind::RWTexture3D, true},
@@ -56,6 +59,23 @@ constexpr ResourceSpelling kResources[] = {
     {"ConstantBuffer", ResourceKind::ConstantBuffer, true},
     {"ParameterBlock", ResourceKind::ParameterBlock, true},
     {"string", ResourceKind::String, false},
+    // Combined texture-samplers (Slang's Sampler2D<T = float4>: a texture and a sampler in one binding).
+    {"Sampler1D", ResourceKind::Sampler1D, true},
+    {"Sampler1DArray", ResourceKind::Sampler1DArray, true},
+    {"Sampler2D", ResourceKind::Sampler2D, true},
+    {"Sampler2DArray", ResourceKind::Sampler2DArray, true},
+    {"Sampler3D", ResourceKind::Sampler3D, true},
+    {"SamplerCube", ResourceKind::SamplerCube, true},
+    {"SamplerCubeArray", ResourceKind::SamplerCubeArray, true},
+    // Depth textures (Slang's DepthTexture2D<T = float>): sampled textures of depth, compared with
+    // SampleCmp through a SamplerComparisonState; on these targets the texture of the same shape.
+    {"DepthTexture1D", ResourceKind::Texture1D, true, true},
+    {"DepthTexture1DArray", ResourceKind::Texture1DArray, true, true},
+    {"DepthTexture2D", ResourceKind::Texture2D, true, true},
+    {"DepthTexture2DArray", ResourceKind::Texture2DArray, true, true},
+    {"DepthTextureCube", ResourceKind::TextureCube, true, true},
+    {"DepthTextureCubeArray", ResourceKind::TextureCubeArray, true, true},
+    {"RaytracingAccelerationStructure", ResourceKind::RaytracingAccelerationStructure, false},
     {"Optional", ResourceKind::Optional, true},
 };
 
@@ -72,6 +92,7 @@ struct BuiltinName {
     uint32_t rows = 0, cols = 0;
     ResourceKind resource = ResourceKind::Texture2D;
     bool defaultElement = false;  // a texture without `<T>`: float4
+    bool depthElement = false;    // DepthTexture2D without `<T>`: float
 };
 
 /// Every builtin type name, spelled out once: every name the checker cannot find in a scope ends here
@@ -98,12 +119,13 @@ const std::unordered_map<std::string_view, BuiltinName>& builtinNames() {
         add("matrix", {BuiltinName::Kind::Matrix, ScalarKind::Float, 4, 4});  // and `matrix` float4x4
         for (const ResourceSpelling& r : kResources) {
             bool texture = r.kind <= ResourceKind::RWTexture3D || r.kind == ResourceKind::Buffer ||
-                           r.kind == ResourceKind::RWBuffer;
+                           r.kind == ResourceKind::RWBuffer || isCombinedSampler(r.kind);
             // StructuredBuffer, ConstantBuffer, ParameterBlock need their <T>: no type by the name alone.
             if (!r.hasElement || texture) {
                 BuiltinName n{BuiltinName::Kind::Resource};
                 n.resource = r.kind;
                 n.defaultElement = r.hasElement;
+                n.depthElement = r.depth;
                 add(std::string(r.name), n);
             }
         }
@@ -125,7 +147,8 @@ Type* builtinTypeNamed(TypeContext& types, std::string_view name) {
         case BuiltinName::Kind::Vector: return types.vector(n.scalar, n.rows);
         case BuiltinName::Kind::Matrix: return types.matrix(n.scalar, n.rows, n.cols);
         case BuiltinName::Kind::Resource:
-            return types.resource(n.resource, n.defaultElement ? types.vector(ScalarKind::Float, 4) : nullptr);
+            if (!n.defaultElement) return types.resource(n.resource, nullptr);
+            return types.resource(n.resource, n.depthElement ? types.floatType() : types.vector(ScalarKind::Float, 4));
     }
     return nullptr;
 }
@@ -148,6 +171,7 @@ bool isBlockResource(ResourceKind kind) {
 bool isRWResource(ResourceKind kind) {
     switch (kind) {
         case ResourceKind::RWTexture1D:
+        case ResourceKind::RWTexture1DArray:
         case ResourceKind::RWTexture2D:
         case ResourceKind::RWTexture2DArray:
         case ResourceKind::RWTexture3D:

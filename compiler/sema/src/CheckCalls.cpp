@@ -25,6 +25,7 @@ bool isTypeDecl(const Decl* d) {
 }  // namespace
 
 Type* Checker::checkCall(CallExpr* expr) {
+    if (isReinterpretCall(expr)) return checkReinterpret(expr);
     // The callee first, so diagnostics come in source order; its resolution needs no argument types.
     Callee callee = resolveCallee(expr->callee);
     if (callee.value) {
@@ -52,6 +53,7 @@ Type* Checker::checkCall(CallExpr* expr) {
         case Callee::Kind::Functions: return callFunctions(expr, callee, args);
         case Callee::Kind::Intrinsic: return callIntrinsic(expr, callee, args);
         case Callee::Kind::Construct: return construct(expr, callee.type, args);
+        case Callee::Kind::CoreMethod: return callCoreMethod(expr, callee, args);
         case Callee::Kind::ArrayCount: return callArrayCount(expr, callee.type);
         case Callee::Kind::ResourceMethod: {
             for (Type* a : args)
@@ -190,6 +192,10 @@ Callee Checker::resolveCallee(Expr* expr) {
                 return c;
             }
             Found f = lookupMember(owner, member.text());
+            if (f.decls.empty() && base->kind != TypeKind::TypeOf && coreMethodCallee(owner, member.text(), c)) {
+                expr->type = types.overloads();  // `a.add(b)`: a core interface's requirement
+                return c;
+            }
             if (f.decls.empty()) {
                 expr->type = memberType(base, member, *expr);  // diagnoses the missing member
                 return c;
@@ -267,9 +273,9 @@ bool Checker::unify(Type* param, Type* arg, GenericParamList* generics, Substitu
                 a.value = value;
                 subst.map.push_back({dim.param, a});
             };
-            bind(param->symCols, arg->symCols.kind == IntVal::Kind::Param ? arg->symCols : IntVal::constant(arg->cols));
+            bind(param->symCols, arg->symCols.isSymbolic() ? arg->symCols : IntVal::constant(arg->cols));
             if (param->kind == TypeKind::Matrix)
-                bind(param->symRows, arg->symRows.kind == IntVal::Kind::Param ? arg->symRows : IntVal::constant(arg->rows));
+                bind(param->symRows, arg->symRows.isSymbolic() ? arg->symRows : IntVal::constant(arg->rows));
             return true;
         }
         case TypeKind::Resource:
@@ -535,11 +541,6 @@ Type* Checker::callArrayCount(CallExpr* expr, Type* array) {
     if (count.kind == IntVal::Kind::None) {
         error(DiagCode::NotAvailableYet, *expr,
               "getCount() of an unsized array is not supported yet: its length is known only at run time");
-        return types.errorType();
-    }
-    if (count.kind == IntVal::Kind::Param && !count.isPlainParam()) {
-        error(DiagCode::NotAvailableYet, *expr,
-              "getCount() of an array whose size is an expression of generic parameters is not supported yet");
         return types.errorType();
     }
     return types.intType();

@@ -5,6 +5,7 @@
 // CheckStmts.cpp.
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -12,6 +13,7 @@
 
 #include "facet/compiler/sema/Builtins.h"
 #include "facet/compiler/sema/Conversions.h"
+#include "facet/compiler/sema/CoreMethods.h"
 #include "facet/compiler/sema/SemanticChecker.h"
 #include "CoreInterfaces.h"
 
@@ -22,6 +24,9 @@ using namespace ast;
 /// One level of name visibility: a module, namespace, aggregate body, generic parameter list, function or
 /// block. Aggregate scopes (selfType set) find their names through member lookup on that type, so members
 /// added by extensions and requirements inherited from bounds are visible unqualified too.
+/// A declaration's visibility (Slang's access modifiers).
+enum class Access : uint8_t { Private, Internal, Public };
+
 struct Scope {
     Scope* parent = nullptr;
     /// Each name's declarations in declaration order. A map of lists, not a multimap: a multimap walks every
@@ -43,12 +48,13 @@ struct Found {
 
 /// What the callee of a call denotes.
 struct Callee {
-    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct, ArrayCount };
+    enum class Kind : uint8_t { Error, Functions, Intrinsic, ResourceMethod, Construct, ArrayCount, CoreMethod };
     Kind kind = Kind::Error;
     std::vector<Decl*> functions;
     Substitution subst;
     const Intrinsic* intrinsic = nullptr;
-    Type* type = nullptr;  // ResourceMethod: the resource; Construct: the type constructed; ArrayCount: the array
+    /// ResourceMethod: the resource; Construct: the type constructed; ArrayCount: the array; CoreMethod: `this`.
+    Type* type = nullptr;
     std::string_view name;
     std::vector<GenericArg> explicitArgs;
     bool hasExplicitArgs = false;
@@ -61,6 +67,8 @@ public:
 
     void checkModule(ModuleDecl& module);
     ModuleLoader loader;
+    ModuleLocator locator;
+    void ignoreAccessIn(const ModuleDecl& module) { m_unrestricted.insert(&module); }
     IncludeLoader includeLoader;
     // ---- Modules.cpp -----------------------------------------------------------------------------
     /// The files of the module whose primary file is `primary`: it and those it `__include`s (transitively,
@@ -69,12 +77,36 @@ public:
     /// Checks the modules the files of `module` import (each once) and returns a scope holding their
     /// declarations (null when there are none).
     Scope* importScope(ModuleDecl& module, const std::vector<ModuleDecl*>& files);
+    /// The module an import names (through the locator or the loader), diagnosing one not found and a file
+    /// that is a part of another module; null then.
+    ModuleDecl* findImported(const ImportDecl* imp);
+    // ---- Access.cpp: public / internal / private ----------------------------------------------------
+    /// Records which module the files and root scope belong to, whether it is a legacy module (everything
+    /// public), and diagnoses misplaced access modifiers.
+    void noteModuleFiles(ModuleDecl& primary, const std::vector<ModuleDecl*>& files, Scope* root);
+    ModuleDecl* moduleOfDecl(const Decl* decl) const;
+    ModuleDecl* moduleOfScope(const Scope* at) const;
+    Access accessOf(const Decl* decl) const;
+    /// The type whose code sees a private member (for an extension's member, the extended type).
+    const Decl* privateOwner(const Decl* member);
+    /// Whether `decl` may be named from the current scope.
+    bool isAccessible(const Decl* decl);
+    /// Diagnoses a use of `decl` at `at` that its access does not allow (once per expression).
+    void checkAccess(const Expr& at, Decl* decl);
+    std::string moduleName(const ModuleDecl* module) const;
 
     TypeContext types;
     /// Where the checker records what an expression resolved to: the expression's own slot.
+    /// Recording a resolution also checks that the declaration is accessible there (Access.cpp).
+    struct ResolvedSlot {
+        Checker* checker;
+        Expr* expr;
+        void operator=(Decl* decl);
+    };
     struct ResolvedSlots {
-        Decl*& operator[](const Expr* e) { return const_cast<Expr*>(e)->resolvedDecl; }
-    } resolved;
+        Checker* checker;
+        ResolvedSlot operator[](const Expr* e) { return {checker, const_cast<Expr*>(e)}; }
+    } resolved{this};
     std::unordered_map<const CallExpr*, std::vector<GenericArg>> callGenericArgs;
     std::unordered_map<const CallExpr*, const Intrinsic*> callIntrinsics;
 
@@ -189,7 +221,31 @@ public:
     void checkDecl(Decl* decl);
     /// Attribute arguments are literals or free-standing words (`[domain("tri")]`, `[numthreads(8, 8, 1)]`):
     /// they are typed, but a word that names nothing is no error.
-    void checkAttributes(ArenaSpan<Attribute*> attributes);
+    /// `target` is the declaration the attributes are written on (null for a statement's).
+    void checkAttributes(ArenaSpan<Attribute*> attributes, const Decl* target = nullptr);
+    // ---- UserAttributes.cpp ------------------------------------------------------------------------
+    /// `[__AttributeUsage(_AttributeTargets.X)]`: checks its argument (E0342); false for other attributes.
+    bool checkAttributeUsage(Attribute* usage);
+    /// `[Name(args)]` where `NameAttribute` is a user attribute struct: checks where it is written (E0344) and
+    /// its arguments against the struct's fields (E0343). False when no such struct is in scope.
+    bool checkUserAttribute(Attribute* attribute, const Decl* target);
+    // ---- UnsupportedNames.cpp ----------------------------------------------------------------------
+    /// An undeclared name that is a Slang core feature Facet lacks (`Ptr`, `Tuple` ...): reports E0002.
+    bool reportUnsupportedName(const Node& at, std::string_view name);
+    // ---- Reinterpret.cpp ---------------------------------------------------------------------------
+    /// One 32-bit scalar leaf of a flattened type: its kind and (for the source value) how to read it.
+    struct Leaf32 {
+        ScalarKind kind;
+        Expr* access = nullptr;
+    };
+    /// `reinterpret<T>(v)` where no user declaration named `reinterpret` is in scope.
+    bool isReinterpretCall(const CallExpr* call);
+    /// Checks the call and records its expansion (reinterpretExpansions); E0345 for what it cannot do.
+    Type* checkReinterpret(CallExpr* call);
+    bool reinterpretLeaves(Type* type, Expr* access, std::vector<Leaf32>& out, const Node& at, uint32_t depth);
+    Expr* reinterpretExpr(Expr* base, const char* member);
+    Expr* reinterpretCall(const char* function, Expr* arg);
+    std::unordered_map<const CallExpr*, Expr*> reinterpretExpansions;
     void checkVarDecl(VarDeclBase* var);
     void checkCallableBody(CallableDecl* callable);
     /// The bodies of a property's or subscript's accessors: `get` returns the value type, `set` sees the
@@ -302,6 +358,11 @@ public:
     Type* genericIntrinsic(const Intrinsic& intrinsic, const std::vector<Type*>& args);
     /// `T.maxValue` / `T.minValue` (IRangedValue): the type of the value, or null.
     Type* rangedValue(Type* owner, std::string_view member);
+    // ---- CoreMethodCalls.cpp: `a.add(b)`, `t.toInt()` (the core interfaces' requirement methods) ----------
+    /// True (and `c` set) when `name` is a requirement method of a core interface that `owner` conforms to.
+    bool coreMethodCallee(Type* owner, std::string_view name, Callee& c);
+    Type* callCoreMethod(CallExpr* expr, const Callee& callee, const std::vector<Type*>& args);
+    std::unordered_map<const CallExpr*, CoreMethod> coreMethodCalls;
     /// E0350 when a struct or extension declares a core interface that only builtin types can conform to.
     void checkCoreConformance(AggregateDecl* agg, uint32_t baseIndex, InterfaceDecl* iface);
     /// E0352 when `name` (undeclared) is one of the autodiff operators that request a derivative
@@ -362,8 +423,16 @@ private:
         Scope* root = nullptr;
         bool checking = false;
     };
-    std::unordered_map<std::string, LoadedModule> m_modules;  // by import name
+    std::unordered_map<const ModuleDecl*, LoadedModule> m_modules;  // by primary file (one per file, however named)
     std::unordered_map<const ModuleDecl*, Scope*> m_moduleRoots;
+    std::unordered_map<std::string, ModuleDecl*> m_loadedByName;  // what a plain ModuleLoader returned
+    std::unordered_map<const ModuleDecl*, ModuleDecl*> m_primaryOf;  // each file -> its module's primary file
+    std::unordered_map<const Scope*, ModuleDecl*> m_moduleOfRoot;    // each module's root scope -> its primary file
+    std::unordered_set<const ModuleDecl*> m_legacyModules;           // written without access modifiers
+    /// Uses already diagnosed, by (where, what): a call and its callee name resolve to the same declaration.
+    std::set<std::pair<uint64_t, const Decl*>> m_accessReported;
+    std::unordered_set<const ModuleDecl*> m_unrestricted;  // SemanticChecker::ignoreAccessIn
+    bool m_anyAccessControl = false;  // some module checked so far writes an access modifier
     /// The one scope all blocks of a namespace share, by (enclosing scope, name): a reopened block sees what
     /// the earlier ones declared.
     std::map<std::pair<Scope*, std::string_view>, Scope*> m_namespaceScopes;
@@ -371,6 +440,9 @@ private:
     /// The roots a module re-exports to its importers (`__exported import`, transitively), by primary file.
     std::unordered_map<const ModuleDecl*, std::vector<Scope*>> m_exports;
     uint32_t m_importDepth = 0;
+    ModuleDecl* m_rayTracingModule = nullptr;  // the implicit ray-tracing import, once loaded (RayTracingModule.h)
+    size_t m_rayTracingScanned = 0;             // source files scanned for its names so far
+    bool m_rayTracingMentioned = false;         // one of them names something it declares
     static constexpr uint32_t kMaxBaseDepth = 32;  // struct inheritance chains (a cycle is cut here)
     uint32_t m_baseDepth = 0;  // (type, requirement) pairs already diagnosed  // every struct and extension, for the conformance pass
     friend class ScopeGuard;

@@ -18,6 +18,8 @@ SemanticChecker::SemanticChecker(ast::AstContext& context, const SourceManager& 
 SemanticChecker::~SemanticChecker() = default;
 void SemanticChecker::checkModule(ast::ModuleDecl& module) { m_impl->checkModule(module); }
 void SemanticChecker::setModuleLoader(ModuleLoader loader) { m_impl->loader = std::move(loader); }
+void SemanticChecker::ignoreAccessIn(const ast::ModuleDecl& module) { m_impl->ignoreAccessIn(module); }
+void SemanticChecker::setModuleLocator(ModuleLocator locator) { m_impl->locator = std::move(locator); }
 void SemanticChecker::setIncludeLoader(IncludeLoader loader) { m_impl->includeLoader = std::move(loader); }
 ast::TypeContext& SemanticChecker::types() { return m_impl->types; }
 const std::vector<ast::GenericArg>& SemanticChecker::genericArguments(const ast::CallExpr* call) const {
@@ -29,9 +31,21 @@ const sema::Intrinsic* SemanticChecker::resolvedIntrinsic(const ast::CallExpr* c
     auto it = m_impl->callIntrinsics.find(call);
     return it == m_impl->callIntrinsics.end() ? nullptr : it->second;
 }
+ast::Expr* SemanticChecker::reinterpretExpansion(const ast::CallExpr* call) const {
+    auto it = m_impl->reinterpretExpansions.find(call);
+    return it == m_impl->reinterpretExpansions.end() ? nullptr : it->second;
+}
+
 const ast::CallExpr* SemanticChecker::operatorCall(const ast::Expr* expr) const {
     auto it = m_impl->operatorCalls.find(expr);
     return it == m_impl->operatorCalls.end() ? nullptr : it->second;
+}
+sema::CoreMethod SemanticChecker::coreMethod(const ast::CallExpr* call) const {
+    auto it = m_impl->coreMethodCalls.find(call);
+    return it == m_impl->coreMethodCalls.end() ? sema::CoreMethod::None : it->second;
+}
+bool SemanticChecker::isDefaultInitializable(ast::Type* type) {
+    return (m_impl->coreSetOf(type) & sema::coreBit(sema::CoreInterface::IDefaultInitializable)) != 0;
 }
 ast::Decl* SemanticChecker::resolvedDecl(const ast::Expr* expr) const {
     return expr->resolvedDecl;
@@ -182,9 +196,13 @@ void Checker::checkModule(ModuleDecl& module) {
     if (m_moduleRoots.count(&module)) return;  // already checked (imported twice, or checked directly)
     // The side tables grow with the AST; sized up front they do not rehash (measurable on large modules).
     m_moduleRoots[&module] = nullptr;  // an include cycle back to this file is not checked again
+    m_modules[&module].checking = true;  // an import of it from what it imports is a cycle
     std::vector<ModuleDecl*> files = moduleFiles(module);
     scope = importScope(module, files);
     Scope* root = pushScope();
+    m_modules[&module].checking = false;
+    m_modules[&module].root = root;
+    noteModuleFiles(module, files, root);
     size_t firstExtension = m_allExtensions.size();
     size_t firstAggregate = m_aggregates.size();
     // The files of one module share one scope: a part sees the primary file's declarations and vice versa.

@@ -14,6 +14,7 @@ const char* const kReserved[] = {
     "varying",
     "buffer",
     "shared",
+    "packed",  // Mesa's GLSL compiler lexes the block-layout qualifier `packed` as a keyword everywhere
     "coherent",
     "volatile",
     "restrict",
@@ -87,6 +88,7 @@ const char* const kReserved[] = {
     "mediump",
     "highp",
     "precision",
+    "packed",  // reserved in GLSL (a shader variable of that name is renamed)
     "sampler",
     "samplerShadow",
     "texture",

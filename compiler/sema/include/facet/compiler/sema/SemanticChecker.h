@@ -5,6 +5,7 @@
 // something was diagnosed) and every declaration a DeclInfo.
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -14,6 +15,7 @@
 
 namespace facet::compiler::sema {
 struct Scope;
+enum class CoreMethod : uint8_t;
 }
 
 namespace facet::compiler::ast {
@@ -60,6 +62,28 @@ using ModuleLoader = std::function<ast::ModuleDecl*(std::string_view name)>;
 /// when there is none. A loader may return the same ModuleDecl for the same file; each is collected once.
 using IncludeLoader = std::function<ast::ModuleDecl*(std::string_view path, SourceLoc from)>;
 
+/// What an `import` asks for, as a ModuleLocator sees it.
+struct ModuleRequest {
+    std::string_view name;    // `a.b` as "a.b"; the string of `import "dir/file.slang";`
+    bool isFileName = false;  // the string form (a path, perhaps without its .slang)
+    SourceLoc from;           // the import: the importing file's folder is searched first
+};
+/// What a ModuleLocator found: the module, or null and, for the error, what it tried ("looked for x.slang,
+/// y.slang in: dirA, dirB").
+struct ModuleLookup {
+    ast::ModuleDecl* module = nullptr;
+    std::string searched;
+};
+/// The full form of ModuleLoader (the driver's and the Session's): one lookup per request; the same file
+/// reached by two spellings must be the same ModuleDecl (the checker checks it once).
+using ModuleLocator = std::function<ModuleLookup(const ModuleRequest& request)>;
+
+/// `a.b` as "a.b", or the string of the `"file"` form.
+std::string moduleReferenceName(const ast::ModuleReferenceDecl& ref);
+/// The files an `__include` may name, in the order tried: `__include a.b_c;` is a/b-c.slang (Slang maps an
+/// identifier's underscores to hyphens), then a/b_c.slang; `__include "part";` is part.slang, then part.
+std::vector<std::string> includePathCandidates(const ast::IncludeDecl& include);
+
 /// One data member of a concrete struct type, as the layout stage needs it: its type with the struct's generic
 /// arguments substituted and associated types normalised. The declaration belongs to the AST.
 struct FieldInfo {
@@ -81,6 +105,12 @@ public:
     void checkModule(ast::ModuleDecl& module);
     /// How `import` finds modules; without one, every import is diagnosed as not found.
     void setModuleLoader(ModuleLoader loader);
+    /// The same with the request's form and place and a description of what was searched (used over the
+    /// plain loader when both are set).
+    void setModuleLocator(ModuleLocator locator);
+    /// Code in `module` may name every declaration of what it imports, whatever its access (the Session's type
+    /// queries, which resolve names as inside the module they query). Call before checking it.
+    void ignoreAccessIn(const ast::ModuleDecl& module);
     /// How `__include` finds the other files of a module; without one, every include is diagnosed.
     void setIncludeLoader(IncludeLoader loader);
 
@@ -95,6 +125,14 @@ public:
     /// operands are the call's arguments, or its callee's base and arguments for an instance operator); null
     /// for builtin operators. A compound assignment's call is to `operator+=` itself or to `operator+`.
     const ast::CallExpr* operatorCall(const ast::Expr* expr) const;
+    /// The core interface requirement a method call resolved to (`a.add(b)` on an int, `t.toInt()` on a
+    /// `T : IInteger`: sema/CoreMethods.h); CoreMethod::None for other calls.
+    sema::CoreMethod coreMethod(const ast::CallExpr* call) const;
+    /// True when type parameter `type` conforms to IDefaultInitializable (through its bounds).
+    bool isDefaultInitializable(ast::Type* type);
+    /// `reinterpret<T>(v)`: the expression it expands to (an initializer list of T's leaves, or one leaf for
+    /// a scalar T), to be lowered as an initializer of T; null for other calls.
+    ast::Expr* reinterpretExpansion(const ast::CallExpr* call) const;
     ast::TypeContext& types();
 
     // Queries for the passes after checking (lowering to IR, specialization); see WitnessQuery.cpp.

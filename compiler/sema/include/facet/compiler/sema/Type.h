@@ -40,31 +40,56 @@ inline bool isFloatScalar(ScalarKind k) { return k == ScalarKind::Half || k == S
 inline bool isIntegerScalar(ScalarKind k) { return k != ScalarKind::Bool && !isFloatScalar(k); }
 
 /// The builtin opaque types; the table in Builtins.cpp says their names, element types and methods.
+/// Ranges matter: Texture1D..TextureCubeArray are the sampled textures, RWTexture1D..RWTexture3D the storage
+/// images, Sampler1D..SamplerCubeArray the combined texture-samplers (each the texture of the same shape with
+/// its sampler: see combinedTextureKind).
 enum class ResourceKind : uint8_t {
-    Texture1D, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
-    RWTexture1D, RWTexture2D, RWTexture2DArray, RWTexture3D,
+    Texture1D, Texture1DArray, Texture2D, Texture2DArray, Texture3D, TextureCube, TextureCubeArray,
+    RWTexture1D, RWTexture1DArray, RWTexture2D, RWTexture2DArray, RWTexture3D,
     SamplerState, SamplerComparisonState,
     StructuredBuffer, RWStructuredBuffer, ByteAddressBuffer, RWByteAddressBuffer, Buffer, RWBuffer,
     ConstantBuffer, ParameterBlock,
     String,  // `string`: the type of string literals (Slang has it; no operations beyond copies)
+    Sampler1D, Sampler1DArray, Sampler2D, Sampler2DArray, Sampler3D, SamplerCube, SamplerCubeArray,
+    RaytracingAccelerationStructure,  // known to the checker; no target here has ray tracing
     /// `Optional<T>`: what `v as T` gives (`hasValue`, `value`); `none` is Optional<void>. A value type, given
     /// its representation by lowering (LowerExistentials.cpp); never a shader parameter.
     Optional,
 };
 
+struct IntExpr;
+
+
+/// `unorm` / `snorm` on a texture or typed buffer element (`RWTexture2D<unorm float4>`): its texels are stored
+/// as normalized 8-bit integers, read as floats in [0, 1] / [-1, 1]. Kept in a resource type's `rows`.
+enum class TexelNorm : uint32_t { None = 0, Unorm = 1, Snorm = 2 };
+inline TexelNorm texelNormOf(const class Type* resource);
+
+/// Sampler2D, SamplerCube, ...: a texture and its sampler in one binding (GLSL sampler2D).
+inline bool isCombinedSampler(ResourceKind k) { return k >= ResourceKind::Sampler1D && k <= ResourceKind::SamplerCubeArray; }
+/// The texture kind of the same shape as a combined texture-sampler (Sampler2D: Texture2D); other kinds as they are.
+inline ResourceKind combinedTextureKind(ResourceKind k) {
+    if (!isCombinedSampler(k)) return k;
+    return ResourceKind(uint8_t(ResourceKind::Texture1D) + (uint8_t(k) - uint8_t(ResourceKind::Sampler1D)));
+}
+
 /// A compile-time integer: a vector size, an array size, a generic value argument. It is a constant, or a
 /// generic value parameter (`let N : int`) whose value is only known at specialization, or an affine function
-/// of one (`N * 2`, `N + 1`, `2 * N - 1`): scale * N + value.
+/// of one (`N * 2`, `N + 1`, `2 * N - 1`): scale * N + value, or any other integer expression of them
+/// (`N * M`, `N / 2 + 1`, `N << 1`, `N > 4 ? 2 : 1`): an IntExpr, interned by the TypeContext.
 struct IntVal {
-    enum class Kind : uint8_t { None, Const, Param };
+    enum class Kind : uint8_t { None, Const, Param, Expr };
     Kind kind = Kind::None;
     int64_t value = 0;  // Const: the value; Param: the offset added to scale * param
     const GenericValueParamDecl* param = nullptr;
     int64_t scale = 1;  // Param only
+    const IntExpr* expr = nullptr;  // Expr only (one object per distinct expression: compared by address)
 
     static IntVal constant(int64_t v) { return {Kind::Const, v, nullptr, 1}; }
     static IntVal ofParam(const GenericValueParamDecl* p) { return {Kind::Param, 0, p, 1}; }
     bool isConst() const { return kind == Kind::Const; }
+    /// Known only at specialization: a parameter, an affine function of one, or an expression of several.
+    bool isSymbolic() const { return kind == Kind::Param || kind == Kind::Expr; }
     /// The parameter itself (`N`), not a function of it.
     bool isPlainParam() const { return kind == Kind::Param && scale == 1 && value == 0; }
     /// This value once its parameter is known to be `arg` (a constant, or another parameter's affine value).
@@ -75,8 +100,20 @@ struct IntVal {
                 int64_t(uint64_t(scale) * uint64_t(arg.scale))};
     }
     bool operator==(const IntVal& o) const {
-        return kind == o.kind && value == o.value && param == o.param && scale == o.scale;
+        return kind == o.kind && value == o.value && param == o.param && scale == o.scale && expr == o.expr;
     }
+};
+
+/// An integer expression of generic value parameters that is not affine in one of them; its operands are
+/// IntVals (b and c unused by the unary operators; c is the else value of Select, a the condition).
+struct IntExpr {
+    enum class Op : uint8_t {
+        Add, Sub, Mul, Div, Mod, Shl, Shr, BitAnd, BitOr, BitXor,
+        Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, LogicalAnd, LogicalOr,
+        Neg, BitNot, Not, Select,
+    };
+    Op op = Op::Add;
+    IntVal a, b, c;
 };
 
 /// One argument of a generic application: a type, or a value.
@@ -91,7 +128,7 @@ public:
     TypeKind kind = TypeKind::Error;
     ScalarKind scalar = ScalarKind::Float;  // Scalar; the element of Vector and Matrix
     ResourceKind resource = ResourceKind::Texture2D;
-    uint32_t rows = 0;       // Matrix rows
+    uint32_t rows = 0;       // Matrix rows; Resource: the element's TexelNorm (RWTexture2D<unorm float4>)
     uint32_t cols = 0;       // Vector size, Matrix columns
     IntVal count;            // Array size (None when unsized)
     /// Vector/Matrix dimensions given by a generic value parameter (`vector<float, N>`): Param here, and
@@ -107,7 +144,7 @@ public:
     bool isError() const { return kind == TypeKind::Error; }
     bool isNumericShape() const { return kind == TypeKind::Scalar || kind == TypeKind::Vector || kind == TypeKind::Matrix; }
     /// A vector or matrix with a dimension only known at specialization.
-    bool hasSymbolicDims() const { return symRows.kind == IntVal::Kind::Param || symCols.kind == IntVal::Kind::Param; }
+    bool hasSymbolicDims() const { return symRows.isSymbolic() || symCols.isSymbolic(); }
     /// Same vector/matrix shape (kind and dimensions, symbolic ones included), whatever the element.
     bool sameShape(const Type* o) const {
         return kind == o->kind && rows == o->rows && cols == o->cols && symRows == o->symRows && symCols == o->symCols;
@@ -115,6 +152,10 @@ public:
     /// Scalar, vector or matrix: the scalar kind of its elements.
     ScalarKind elementScalar() const { return scalar; }
 };
+
+inline TexelNorm texelNormOf(const Type* resource) {
+    return resource && resource->kind == TypeKind::Resource ? TexelNorm(resource->rows) : TexelNorm::None;
+}
 
 /// The scalar an enum type is stored and computed as: its underlying type (int when none is written).
 inline ScalarKind enumScalar(const Type* t) {
@@ -161,12 +202,19 @@ public:
     Type* genericParam(GenericTypeParamDecl* decl) { return declType(TypeKind::GenericParam, decl); }
     Type* associated(Type* base, AssociatedTypeDecl* decl);
     Type* thisType(InterfaceDecl* decl) { return declType(TypeKind::This, decl); }
-    Type* resource(ResourceKind kind, Type* element);
+    Type* resource(ResourceKind kind, Type* element, TexelNorm norm = TexelNorm::None);
     Type* typeOf(Type* type);
     Type* overloads() { return m_overloads; }
     Type* namespaceType(Decl* decl) { return declType(TypeKind::Namespace, decl); }
     /// A scalar, vector or matrix with `shape`'s shape and `element`'s scalar kind.
     Type* withElement(Type* shape, ScalarKind element);
+
+    /// `op` applied to compile-time integers: folded when they are constants, kept affine in one parameter
+    /// where it is (`N * 2 + 1`), an interned IntExpr otherwise. False when it has no value (a constant
+    /// division by zero).
+    bool intOp(IntExpr::Op op, const IntVal& a, const IntVal& b, const IntVal& c, IntVal& out);
+    /// `v` with its generic value parameters replaced as `subst` says (and folded).
+    IntVal substituteInt(const IntVal& v, const Substitution& subst);
 
     /// `type` with generic parameters and `This` replaced as `subst` says. Associated types of a base that
     /// becomes concrete stay Associated here; the checker resolves them (it knows the member types).
@@ -200,6 +248,16 @@ private:
     Type* substituteShared(Type* type, const Substitution& subst, SubstitutionMemo& done);
 
     std::deque<Type> m_types;
+    std::deque<IntExpr> m_intExprs;
+    struct IntExprHash {
+        size_t operator()(const IntExpr* e) const;
+    };
+    struct IntExprEqual {
+        bool operator()(const IntExpr* a, const IntExpr* b) const {
+            return a->op == b->op && a->a == b->a && a->b == b->b && a->c == b->c;
+        }
+    };
+    std::unordered_set<const IntExpr*, IntExprHash, IntExprEqual> m_intExprSet;
     struct IdentityHash {
         size_t operator()(const Type* t) const;
     };
