@@ -1,6 +1,8 @@
 // The diagnostics corpus through the driver, exactly as `facetc FILE` runs it from the repository root: for
-// each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file.
-// tests/diagnostics/lower runs as `facetc FILE --emit=ir` (the lowering reports them). FACET_UPDATE_GOLDEN=1 rewrites the .expected files instead.
+// each tests/diagnostics/<folder>/*.slang the formatted diagnostics must equal the sibling .expected file. A
+// file whose first line is `//FACETC-ARGS: ...` runs with those options (the program corpus compiles);
+// tests/diagnostics/lower runs as `facetc FILE --emit=ir` (the lowering reports them). FACET_UPDATE_GOLDEN=1
+// rewrites the .expected files instead.
 #include <gtest/gtest.h>
 
 #include "Golden.h"
@@ -23,8 +25,12 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     size_t checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator("tests/diagnostics/" + GetParam())) {
         if (entry.path().extension() != ".slang") continue;
-        Options options;
-        options.inputFiles = {entry.path().generic_string()};
+        // A program's codes (tests/diagnostics/program) need a compile: its first line gives the options.
+        std::vector<std::string> args = facet::test::facetcArgumentsOf(facet::test::readText(entry.path()));
+        args.insert(args.begin(), entry.path().generic_string());
+        auto parsed = parseOptions(args);
+        ASSERT_TRUE(parsed.ok()) << entry.path() << ": " << parsed.message();
+        Options options = parsed.value();
         // The lowering's diagnostics (interface-typed values, LowerExistentials.cpp) need the lowered module.
         if (GetParam() == "lower") options.emit = EmitKind::Ir;
         FacetcResult result = runFacetc(options);
@@ -37,7 +43,7 @@ TEST_P(DriverGolden, DiagnosticsMatchExpectedFiles) {
     EXPECT_GT(checked, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "lower"));
+INSTANTIATE_TEST_SUITE_P(Corpus, DriverGolden, ::testing::Values("lexer", "preprocessor", "lower", "program"));
 
 }  // namespace
 }  // namespace facet::compiler::driver
