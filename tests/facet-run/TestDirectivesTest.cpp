@@ -294,8 +294,8 @@ TEST(DirectiveErrors, TextureOptions) {
 }
 
 TEST(DirectiveErrors, UnsupportedKindIsNamedWithItsLocation) {
-    std::string message = parseError("\n//TEST_INPUT:TextureSampler2D(size=4, content=one):name=t\n");
-    EXPECT_NE(message.find("t.slang:2:14: error: the TEST_INPUT form 'TextureSampler2D' of Slang's harness is not "
+    std::string message = parseError("\n//TEST_INPUT:RWTextureBuffer(size=4):name=t\n");
+    EXPECT_NE(message.find("t.slang:2:14: error: the TEST_INPUT form 'RWTextureBuffer' of Slang's harness is not "
                            "supported"),
               std::string::npos)
         << message;

@@ -249,7 +249,7 @@ TEST(LayoutAgreement, LooseUniformsAndCBuffers) {
 }
 
 TEST(LayoutAgreement, ThePapersForwardPass) {
-    checkAgreement(golden("forward-pass"), "forwardPass", glsl::Stage::Fragment,
+    checkAgreement(golden("forward-shading"), "forwardPass", glsl::Stage::Fragment,
                    {"TexturedLambertian", "LightPair<DirectionalLight, LightArray<PointLight, 3> >"});
 }
 

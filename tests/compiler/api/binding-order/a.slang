@@ -1,5 +1,5 @@
 // Imports b; imported by main.slang (tests/compiler/api/binding-order/main.slang).
 module a;
 import b;
-struct AData { float4 v; };
+public struct AData { public float4 v; };
 public ParameterBlock<AData> gA;

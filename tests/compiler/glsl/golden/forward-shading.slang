@@ -1,4 +1,6 @@
 //FACETC-ARGS: -entry forwardPass -stage fragment -specialize TexturedLambertian,LightPair<DirectionalLight,LightArray<PointLight,3>>
+// (Named forward-shading, not forward-pass: `import forward_pass;` in paper-forward-pass.slang looks here first and, by
+// Slang's file-name rule, would find a forward-pass.slang before the -I folder's forward_pass.slang.)
 // The paper's forward pass specialized: M.Pattern becomes Lambertian, every witness call a direct call,
 // N folds to 3, and each specialized function appears once (PointLight's illuminate is shared).
 struct Geometry { float3 position; float3 normal; float2 uv; };
