@@ -25,6 +25,14 @@ bool isAccessControlled(const Decl& decl) {
     return decl.parent->is<ModuleDecl>() || decl.parent->is<NamespaceDecl>() || decl.parent->is<AggregateDecl>();
 }
 
+template <typename Visit>
+void forEachContainedDecl(ContainerDecl& container, const Visit& visit) {
+    for (Decl* member : container.members) {
+        visit(member);
+        if (auto* inner = member->as<ContainerDecl>()) forEachContainedDecl(*inner, visit);
+    }
+}
+
 const char* accessWord(Access access) {
     switch (access) {
         case Access::Private: return "private";
@@ -41,9 +49,9 @@ void Checker::noteModuleFiles(ModuleDecl& primary, const std::vector<ModuleDecl*
     bool controlled = false;
     for (ModuleDecl* file : files) {
         m_primaryOf[file] = &primary;
-        ast::walkPreorder(*file, [&](const Node& node) {
-            auto* decl = node.as<Decl>();
-            if (decl == nullptr) return;
+        // Access modifiers are written on declarations of containers (the module, namespaces, structs,
+        // interfaces, extensions, enums): only those are visited, not every expression of every body.
+        forEachContainedDecl(*file, [&](Decl* decl) {
             int written = int(decl->modifiers.has(ModifierKind::Public)) + int(decl->modifiers.has(ModifierKind::Internal)) +
                           int(decl->modifiers.has(ModifierKind::Private));
             if (written == 0) return;
@@ -156,7 +164,8 @@ std::string Checker::moduleName(const ModuleDecl* module) const {
 
 void Checker::ResolvedSlot::operator=(Decl* decl) {
     expr->resolvedDecl = decl;
-    if (decl) checker->checkAccess(*expr, decl);
+    // No module of the session writes an access modifier: everything is public (the common case, kept cheap).
+    if (decl && checker->m_anyAccessControl) checker->checkAccess(*expr, decl);
 }
 
 }  // namespace facet::compiler::sema

@@ -140,7 +140,12 @@ public:
     void addDefaultImplementations(Type* type, std::string_view name, Found& found);
     /// `name` among the members of the namespaces that the `using`s of scope `at` name.
     Found lookupThroughUsings(Scope* at, std::string_view name);
-    std::vector<ExtensionDecl*>& extensionsOf(const Decl* target) { return m_extensions[target]; }
+    /// The extensions of struct or interface `target` (none: an empty list; nothing is inserted).
+    const std::vector<ExtensionDecl*>& extensionsOf(const Decl* target) const {
+        static const std::vector<ExtensionDecl*> kNone;
+        auto it = m_extensions.find(target);
+        return it == m_extensions.end() ? kNone : it->second;
+    }
     // ---- Extensions.cpp --------------------------------------------------------------------------
     /// An extension that applies to a type, with the arguments its generic parameters take there.
     struct AppliedExtension {

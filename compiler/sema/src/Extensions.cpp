@@ -87,6 +87,8 @@ bool Checker::boundsHold(GenericParamList* generics, const Substitution& subst) 
 std::vector<Checker::AppliedExtension> Checker::extensionsFor(Type* type) {
     std::vector<AppliedExtension> out;
     if (type == nullptr || type->isError()) return out;
+    // Asked at every member lookup and conformance query: most programs extend nothing.
+    if (m_extensions.empty() && m_builtinExtensions.empty() && m_blanketExtensions.empty()) return out;
     auto consider = [&](ExtensionDecl* ext) {
         AppliedExtension a;
         a.ext = ext;

@@ -5,7 +5,8 @@
 // one is E0002).
 #include "facet/compiler/sema/RayTracingModule.h"
 
-#include <cctype>
+#include <algorithm>
+#include <vector>
 
 namespace facet::compiler::sema {
 
@@ -132,18 +133,32 @@ constexpr std::string_view kTriggers[] = {
     "PrimitiveIndex", "GeometryIndex", "HitKind", "RayFlags",
 };
 
-bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifierChar(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
 
 }  // namespace
 
 std::string_view rayTracingModuleSource() { return kSource; }
 
 bool mentionsRayTracing(std::string_view text) {
-    for (std::string_view word : kTriggers)
-        for (size_t at = text.find(word); at != std::string_view::npos; at = text.find(word, at + 1)) {
-            // A prefix trigger (RAY_FLAG_) may continue; a name must start a word.
+    // Every loaded source is scanned once, so this is on the front end's path: one vectorized search (find)
+    // per distinct first letter of the triggers, comparing that letter's triggers where it starts a word.
+    // A prefix trigger (RAY_FLAG_) may continue; a name must start a word.
+    static const auto byFirst = [] {
+        std::vector<std::pair<char, std::vector<std::string_view>>> table;
+        for (std::string_view word : kTriggers) {
+            auto it = std::find_if(table.begin(), table.end(), [&](const auto& e) { return e.first == word[0]; });
+            if (it == table.end()) it = table.insert(table.end(), {word[0], {}});
+            it->second.push_back(word);
+        }
+        return table;
+    }();
+    for (const auto& [first, words] : byFirst)
+        for (size_t at = text.find(first); at != std::string_view::npos; at = text.find(first, at + 1)) {
             if (at > 0 && identifierChar(text[at - 1])) continue;
-            return true;
+            for (std::string_view word : words)
+                if (text.compare(at, word.size(), word) == 0) return true;
         }
     return false;
 }
