@@ -32,3 +32,7 @@ def case_atomic_int64():
 
 def case_constant_buffer_resources():
     return ints([v * 3 + w * 7 for v, w in zip([10, 20, 30, 40], [1, 2, 3, 4])])
+
+
+def case_struct_dataless_globals():
+    return ints([7, 5 * 3, 7 * 3 + 5])

@@ -68,8 +68,12 @@ std::string GlslWriter::bindingDecls() {
         if (g->kind != ir::GlobalKind::Uniform || m_interface.find(g) || m_resources.findResource(g) ||
             m_resources.findUniformBlock(g))
             continue;
-        if (!globals && !(globals = findBlock(layout::kLooseBlockName))) return out;
         SourceLoc at = g->decl ? g->decl->span.begin : SourceLoc{};
+        if (m_datalessLoose.count(g)) {
+            out += "\n" + typeName(g->type, at) + " " + globalName(g) + ";  // no data: nothing to bind\n";
+            continue;
+        }
+        if (!globals && !(globals = findBlock(layout::kLooseBlockName))) return out;
         const layout::UniformField* field = globals->layout.findField(g->name);
         if (!field) {
             internalError(at, "the loose uniform '" + g->name + "' has no offset in the layout");

@@ -1,5 +1,6 @@
 // Names for everything, struct declarations, plain globals and the stage interface.
 #include "GlslWriter.h"
+#include "facet/compiler/passes/IrUtil.h"
 
 namespace facet::compiler::targets {
 
@@ -49,6 +50,10 @@ void GlslWriter::nameEverything() {
         if (g->kind != ir::GlobalKind::Uniform || m_interface.find(g) || m_resources.findResource(g) ||
             m_resources.findUniformBlock(g))
             continue;
+        if (!passes::holdsData(m_module, g->type)) {
+            m_datalessLoose.insert(g);  // keeps its plain name
+            continue;
+        }
         if (m_looseInstance.empty()) m_looseInstance = m_names.unique("globals");
         m_looseMemberNames[g] = members.unique(g->name);
         m_globalNames[g] = m_looseInstance + "." + m_looseMemberNames[g];

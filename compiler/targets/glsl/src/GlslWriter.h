@@ -154,6 +154,9 @@ public:
     std::map<const ir::Global*, std::string> m_globalNames;
     std::string m_looseInstance;  // the loose uniforms' block instance (`globals`)
     std::map<const ir::Global*, std::string> m_looseMemberNames;
+    /// Loose uniforms of a type without data (a struct of methods only): no member of the block holds them,
+    /// they are private globals of the shader.
+    std::set<const ir::Global*> m_datalessLoose;
     std::map<const ir::Function*, std::string> m_functionNames;
     // Per function being written.
     const ir::Function* m_function = nullptr;
