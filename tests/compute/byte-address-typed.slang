@@ -1,6 +1,7 @@
 // Typed byte-address access: Load<T> and Store<T> of a struct (a nested struct, an array, vectors), of scalars,
-// and Store(offset, value) with T inferred from a non-uint value; words at Slang's natural layout.
-//TEST_INPUT:ubuffer(data=[7 1069547520 1075838976 11 12 1082130432 1084227584 1086324736 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0], stride=4):out,name=buffer
+// and Store(offset, value) with T inferred from a non-uint value; words at Slang's natural layout; a store
+// whose offset and value have side effects.
+//TEST_INPUT:ubuffer(data=[7 1069547520 1075838976 11 12 1082130432 1084227584 1086324736 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0], stride=4):out,name=buffer
 RWByteAddressBuffer buffer;
 
 struct Inner {
@@ -27,4 +28,7 @@ void computeMain(uint3 dispatchThreadID : SV_DispatchThreadID) {
     buffer.Store(base + 76, buffer.Load<uint2>(base + 12).yx);
     buffer.Store<int>(base + 84, r.a * 2);
     buffer.Store(base + 88, uint(r.inner.c.y));
+    // A typed store's offset and value are each evaluated once (they are stored in locals first).
+    uint n = 1;
+    buffer.Store<uint2>(base + 96 + 4 * (n++ - 1), uint2(n, 7));
 }

@@ -8,7 +8,7 @@
 
 #include "GpuHarness.h"
 #include "facet/compiler/Session.h"
-#include "facet/rhi/reflect/ReflectedLayout.h"
+#include "facet/rhi/reflect/ReflectedProgram.h"
 
 namespace facet::test {
 namespace {
@@ -59,26 +59,10 @@ Result<Image> render(Device& device, Backend backend) {
     auto compiled = session.compileProgram(request);
     if (!compiled.ok()) return compiled.error();
     const fc::CompiledProgram& program = *compiled.value();
-    auto descs = reflect::toBlockLayoutDescs(program.bindings);
-    if (!descs.ok()) return descs.error();
-    ProgramDesc programDesc;
-    programDesc.label = "system values";
-    for (const BlockLayoutDesc& d : descs.value()) {
-        auto layout = device.createBlockLayout(d);
-        if (!layout.ok()) return layout.error();
-        programDesc.blocks.push_back(layout.value());
-    }
-    for (const fc::Kernel& kernel : program.kernels) {
-        ShaderStageDesc stage;
-        stage.stage = kernel.stage == fc::Stage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
-        stage.spirv = kernel.spirv;
-        if (backend != Backend::Vulkan) stage.glsl = kernel.code;
-        programDesc.stages.push_back(std::move(stage));
-    }
-    auto shaderProgram = device.createProgram(programDesc);
+    auto shaderProgram = reflect::createProgram(device, program, "system values");
     if (!shaderProgram.ok()) return shaderProgram.error();
     GraphicsPipelineDesc pipelineDesc;
-    pipelineDesc.program = shaderProgram.value();
+    pipelineDesc.program = shaderProgram->program;
     pipelineDesc.label = "system values";
     auto pipeline = device.createGraphicsPipeline(pipelineDesc);
     if (!pipeline.ok()) return pipeline.error();

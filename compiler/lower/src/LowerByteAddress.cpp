@@ -11,14 +11,9 @@ namespace facet::compiler::lower {
 namespace {
 
 /// The byte-address buffer expression and the method name of `buffer.Load<T>(...)` / `buffer.Store(...)`.
-Expr* withoutParens(Expr* e) {
-    while (auto* p = e->as<ParenExpr>()) e = p->inner;
-    return e;
-}
-
 MemberExpr* byteAddressCallee(CallExpr* call) {
-    Expr* callee = withoutParens(call->callee);
-    if (auto* app = callee->as<GenericAppExpr>()) callee = withoutParens(app->base);
+    Expr* callee = Lowerer::stripParensOf(call->callee);
+    if (auto* app = callee->as<GenericAppExpr>()) callee = Lowerer::stripParensOf(app->base);
     auto* member = callee->as<MemberExpr>();
     if (!member || !member->base->type || member->base->type->kind != TypeKind::Resource) return nullptr;
     const ResourceKind kind = member->base->type->resource;

@@ -30,23 +30,11 @@ std::string Checker::byteAddressProblem(Type* type, uint32_t depth) {
         case TypeKind::Array:
             if (!type->count.isConst()) return "an array whose size is not a constant";
             return byteAddressProblem(type->element, depth + 1);
-        case TypeKind::Struct: {
-            auto* decl = static_cast<StructDecl*>(type->decl);
-            resolveHeader(decl);
-            Substitution subst = genericSubst(decl->generics, type->args);
-            subst.thisType = type;
-            for (Type* base : info(decl).bases)
-                if (base->kind == TypeKind::Struct && base->decl != decl)
-                    if (std::string p = byteAddressProblem(substitute(base, subst), depth + 1); !p.empty()) return p;
-            for (Decl* member : decl->members) {
-                auto* var = member->as<VarDecl>();
-                if (var == nullptr || var->modifiers.has(ModifierKind::Static)) continue;
-                resolveHeader(var);
-                if (std::string p = byteAddressProblem(substitute(info(var).type, subst), depth + 1); !p.empty())
-                    return p;
-            }
+        case TypeKind::Struct:
+            // The data members as layout sees them: the base part first, statics skipped, arguments substituted.
+            for (const FieldInfo& field : dataFieldsOf(*this, type))
+                if (std::string p = byteAddressProblem(field.type, depth + 1); !p.empty()) return p;
             return {};
-        }
         case TypeKind::Matrix: return "a matrix (its natural layout is not translated yet)";
         case TypeKind::GenericParam:
         case TypeKind::Associated: return "a generic type '" + typeName(type) + "' (its layout is known only once specialized)";

@@ -466,4 +466,8 @@ private:
     Scope* m_saved;
 };
 
+/// The data members of a concrete struct type as the layout stage sees them (FieldQuery.cpp; also
+/// SemanticChecker::fieldsOf): the base part first, statics skipped, generic arguments substituted.
+std::vector<FieldInfo> dataFieldsOf(Checker& checker, Type* concreteStruct);
+
 }  // namespace facet::compiler::sema

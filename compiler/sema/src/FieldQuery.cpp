@@ -77,10 +77,12 @@ void collectFields(sema::Checker& c, Type* type, std::vector<FieldInfo>& out, ui
 
 }  // namespace
 
-std::vector<FieldInfo> SemanticChecker::fieldsOf(ast::Type* concreteStruct) {
+std::vector<FieldInfo> sema::dataFieldsOf(sema::Checker& checker, ast::Type* concreteStruct) {
     std::vector<FieldInfo> fields;
-    collectFields(*m_impl, concreteStruct, fields, 0);
+    collectFields(checker, concreteStruct, fields, 0);
     return fields;
 }
+
+std::vector<FieldInfo> SemanticChecker::fieldsOf(ast::Type* concreteStruct) { return sema::dataFieldsOf(*m_impl, concreteStruct); }
 
 }  // namespace facet::compiler

@@ -42,8 +42,9 @@ TEST(ByteAddressUnsupported, TypedStoreInsideAnExpression) {
                       "a typed byte-address Store<T> inside an expression");
 }
 
-TEST(ByteAddressUnsupported, TypedStoreWithSideEffectsEvaluatesThemOnce) {
-    // As a statement the offset and the value are stored in locals first: accepted, each evaluated once.
+TEST(ByteAddressUnsupported, TypedStoreWithSideEffectsIsAccepted) {
+    // As a statement the offset and the value are stored in locals first (that each is evaluated once is
+    // checked on the GPU by tests/compute/byte-address-typed.slang).
     FacetcResult r = compile("store-once", "    buffer.Store<uint2>(offset++, uint2(offset, 7));");
     EXPECT_TRUE(r.succeeded()) << r.diagnostics;
 }

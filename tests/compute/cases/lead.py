@@ -6,7 +6,8 @@ def case_byte_address_typed():
     words = [7, f(1.5), f(2.5), 11, 12, f(4.0), f(5.0), f(6.0)]
     record = [7 + 100, f(1.5), f(2.5), 11, 11 + 12, f(4.0), f(5.0), f(6.0)]
     tail = [f(1.5 * 0.5), i(-1), 6, 12, 11, (7 + 100) * 2, 2]
-    return ints(words + record + tail + [0])
+    # offset 96 (n++ read once, n is 2 afterwards), value uint2(2, 7)
+    return ints(words + record + tail + [0] + [2, 7])
 
 
 def case_array_get_count():
